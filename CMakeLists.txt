@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.18)
+project(keyframe VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(CLI11 REQUIRED)
+
+# Warnings are errors on our own code only (not on CLI11's or GoogleTest's headers).
+set(KEYFRAME_WARNINGS -Wall -Wextra -Werror -Wshadow -Wconversion -Wno-sign-conversion)
+
+add_library(keyframe_core STATIC
+  src/diagnostics.cpp
+  src/parse.cpp
+  src/validate.cpp
+  src/quaternion.cpp
+  src/interpolate.cpp
+  src/sampler.cpp
+  src/camera.cpp
+  src/scene_writer.cpp
+  src/output_files.cpp
+  src/animation.cpp)
+target_include_directories(keyframe_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_options(keyframe_core PRIVATE ${KEYFRAME_WARNINGS})
+
+add_executable(keyframe src/main.cpp)
+target_link_libraries(keyframe PRIVATE keyframe_core CLI11::CLI11)
+target_compile_options(keyframe PRIVATE ${KEYFRAME_WARNINGS})
+target_compile_definitions(keyframe PRIVATE
+  KEYFRAME_VERSION="${PROJECT_VERSION}"
+  KEYFRAME_SOURCE_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
+
+install(TARGETS keyframe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/keyframe/templates)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

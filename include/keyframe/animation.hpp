@@ -1,0 +1,38 @@
+// The whole pipeline, parse -> validate -> interpolate -> sample -> camera -> write,
+// as the command line runs it.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "keyframe/camera.hpp"
+#include "keyframe/interpolate.hpp"
+#include "keyframe/track.hpp"
+
+namespace keyframe {
+
+// The documented limit on frames per run; --max-frames raises it. 1,000,000 frames
+// is over nine hours at 30 fps, far past any render queue: a count above it is
+// almost always a unit mistake (milliseconds for seconds).
+constexpr std::uint64_t kDefaultMaxFrames = 1'000'000;
+
+struct AnimationOptions {
+  std::string input_path;  // "-" for standard input
+  std::string output_prefix;
+  std::string template_path;
+  double fps = 30;
+  std::uint64_t max_frames = kDefaultMaxFrames;
+  TrackOptions track;
+  InterpolationOptions interpolation;
+  CameraSettings camera;
+};
+
+// Exit statuses of the command.
+enum ExitStatus : int { kExitSuccess = 0, kExitInputError = 1, kExitUsageError = 2 };
+
+// Runs the pipeline; messages go to `messages` (standard error). Nothing is written
+// unless the input, the options and the template are all good.
+int run_animation(const AnimationOptions& options, std::ostream& messages);
+
+}  // namespace keyframe

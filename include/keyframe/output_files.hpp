@@ -1,0 +1,35 @@
+// Frame file names and writing files without ever leaving a half-written one.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace keyframe {
+
+// Digits in a frame number: 4, or more when the last index needs them
+// (10000 frames are 0000..9999; 10001 frames need 5).
+int frame_number_digits(std::uint64_t frame_count);
+
+// PREFIX + zero-padded index + ".pov".
+std::string frame_path(std::string_view prefix, std::uint64_t index, int digits);
+
+// Directory part of the prefix ("out/anim_" -> "out", "anim_" -> ".").
+std::string prefix_directory(std::string_view prefix);
+
+enum class WriteResult { written, unchanged };
+
+// Writes `content` to `path` unless the file already holds exactly that (then its
+// mtime is kept, so make does not redo what depends on it). The content goes to a
+// temporary file in the same directory first and is renamed into place, so `path`
+// is at every moment either the old file or the whole new one.
+// Throws std::runtime_error with a message naming the path on any failure.
+WriteResult write_file_if_changed(const std::string& path, std::string_view content);
+
+// Creates a directory and its parents; throws std::runtime_error on failure.
+void create_directories(const std::string& directory);
+
+// Whole contents of a file, or of standard input for "-"; throws std::runtime_error.
+std::string read_input(const std::string& path);
+
+}  // namespace keyframe

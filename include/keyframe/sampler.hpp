@@ -1,0 +1,60 @@
+// Sampling a track at a fixed frame rate.
+//
+// Frame i is at t_first + i / fps, computed from i (never by adding 1/fps frame
+// after frame, which drifts). There are N = floor((t_last - t_first) * fps + 1e-9) + 1
+// frames: the count is rounded down, so the last key may fall between two frames
+// and the last frame may come before it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+#include "keyframe/interpolate.hpp"
+
+namespace keyframe {
+
+// Slack on the frame count: a duration that is a whole number of frames up to
+// rounding (2.5 s * 30 fps = 74.99999999999999) still gets its last frame.
+constexpr double kFrameCountSlack = 1e-9;  // frames
+
+struct FrameTiming {
+  double start = 0;  // s
+  double fps = 30;   // frames per second
+  std::uint64_t count = 1;
+
+  double time(std::uint64_t frame) const { return start + static_cast<double>(frame) / fps; }
+};
+
+// The frames of [start, end] at `fps`; nothing when there would be more than
+// `max_frames` (or the count is not representable).
+std::optional<FrameTiming> frame_timing(double start, double end, double fps,
+                                        std::uint64_t max_frames);
+
+// Frame count before any limit, as a double (for messages about the limit).
+double unlimited_frame_count(double start, double end, double fps);
+
+// Evaluates poses at increasing times with O(1) amortised segment search: the
+// segment found last is where the next search starts. Earlier times work too
+// (a binary search), they are just not the fast path.
+class Sampler {
+ public:
+  explicit Sampler(const Interpolator& interpolator) : interpolator_(interpolator) {}
+
+  // Pose at time t (seconds). Times before the first key hold the first pose and
+  // times after the last key hold the last.
+  Pose pose(double t);
+  Vec3 position(double t);
+
+ private:
+  struct Place {
+    std::size_t segment;
+    double u;
+  };
+  Place locate(double t);
+
+  const Interpolator& interpolator_;
+  std::size_t segment_ = 0;
+};
+
+}  // namespace keyframe

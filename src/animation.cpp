@@ -1,0 +1,146 @@
+#include "keyframe/animation.hpp"
+
+#include <filesystem>
+#include <ostream>
+#include <regex>
+#include <stdexcept>
+
+#include "keyframe/output_files.hpp"
+#include "keyframe/raw_keyframes.hpp"
+#include "keyframe/sampler.hpp"
+#include "keyframe/scene_writer.hpp"
+
+namespace keyframe {
+
+namespace {
+
+// A failure that is reported as "keyframe: error: ..." (not tied to a line).
+struct RunError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string read_template(const std::string& path) {
+  std::string text;
+  try {
+    text = read_input(path);
+  } catch (const std::runtime_error& e) {
+    throw RunError(std::string("template: ") + e.what());
+  }
+  // Without it every frame would fail in POV-Ray, one by one, long after this run.
+  static const std::regex declares_object(R"(#[ \t]*declare[ \t]+KF_Object\b)");
+  if (!std::regex_search(text, declares_object)) {
+    throw RunError("template '" + path +
+                   "' declares no KF_Object (expected '#declare KF_Object = ...')");
+  }
+  return text;
+}
+
+std::string template_include_name(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  // It is written inside a POV-Ray string literal, which has no escape for these.
+  if (name.find_first_of("\"\\") != std::string::npos) {
+    throw RunError("template file name '" + name + "' must not contain '\"' or '\\'");
+  }
+  return name;
+}
+
+PathBounds sample_path_bounds(const Interpolator& interpolator, const FrameTiming& timing) {
+  // Two passes over the positions only: the box gives the centre, then the radius is
+  // the farthest sampled position from it (tighter than the box's half diagonal).
+  PathBoundsBuilder builder;
+  Sampler sampler(interpolator);
+  for (std::uint64_t i = 0; i < timing.count; ++i) builder.add_to_box(sampler.position(timing.time(i)));
+  builder.finish_box();
+  for (std::uint64_t i = 0; i < timing.count; ++i) builder.add_to_radius(sampler.position(timing.time(i)));
+  return builder.bounds();
+}
+
+void print_diagnostics(const Diagnostics& diagnostics, std::ostream& messages) {
+  for (const Diagnostic& d : diagnostics.items()) messages << diagnostics.format(d) << '\n';
+}
+
+int run(const AnimationOptions& options, std::ostream& messages) {
+  const bool from_stdin = options.input_path == "-";
+  Diagnostics diagnostics(from_stdin ? "<stdin>" : options.input_path);
+  std::string text;
+  try {
+    text = read_input(options.input_path);
+  } catch (const std::runtime_error& e) {
+    throw RunError(e.what());
+  }
+  const RawKeyframes raw = parse_keyframes(text, diagnostics);
+  std::optional<Track> track;
+  // Validating what failed to parse would only add confusing follow-on errors.
+  if (!diagnostics.has_errors()) track = build_track(raw, options.track, diagnostics);
+  print_diagnostics(diagnostics, messages);
+  if (!track) return kExitInputError;
+
+  const std::string template_text = read_template(options.template_path);
+  const std::string include_name = template_include_name(options.template_path);
+
+  const auto timing =
+      frame_timing(track->start_time(), track->end_time(), options.fps, options.max_frames);
+  if (!timing) {
+    throw RunError(
+        "the animation would have " +
+        format_number(unlimited_frame_count(track->start_time(), track->end_time(), options.fps)) +
+        " frames (" + format_number(track->end_time() - track->start_time()) + " s at " +
+        format_number(options.fps) + " fps), more than the limit of " +
+        std::to_string(options.max_frames) + "; raise it with --max-frames if that is meant");
+  }
+
+  const Interpolator interpolator(*track, options.interpolation);
+  SceneSettings scene;
+  scene.template_include = include_name;
+  scene.camera_settings = options.camera;
+  scene.frame_count = timing->count;
+  scene.path = sample_path_bounds(interpolator, *timing);
+  scene.camera = place_camera(scene.path, options.camera);
+
+  // Everything is known to be good: only now is anything written.
+  const std::string directory = prefix_directory(options.output_prefix);
+  create_directories(directory);
+  const std::filesystem::path template_copy = std::filesystem::path(directory) / include_name;
+  std::error_code same_error;
+  if (!std::filesystem::equivalent(options.template_path, template_copy, same_error)) {
+    write_file_if_changed(template_copy.string(), template_text);
+  }
+
+  const int digits = frame_number_digits(timing->count);
+  Sampler sampler(interpolator);
+  std::string buffer;
+  std::uint64_t written = 0;
+  for (std::uint64_t i = 0; i < timing->count; ++i) {
+    FrameState frame;
+    frame.index = i;
+    frame.time = timing->time(i);
+    frame.pose = sampler.pose(frame.time);
+    write_scene(buffer, scene, frame);
+    if (write_file_if_changed(frame_path(options.output_prefix, i, digits), buffer) ==
+        WriteResult::written) {
+      ++written;
+    }
+  }
+
+  messages << "keyframe: " << timing->count << (timing->count == 1 ? " frame, " : " frames, ")
+           << format_number(track->end_time() - track->start_time()) << " s at "
+           << format_number(options.fps) << " fps: " << frame_path(options.output_prefix, 0, digits);
+  if (timing->count > 1) {
+    messages << " .. " << frame_path(options.output_prefix, timing->count - 1, digits);
+  }
+  messages << " (" << written << " written, " << timing->count - written << " unchanged)\n";
+  return kExitSuccess;
+}
+
+}  // namespace
+
+int run_animation(const AnimationOptions& options, std::ostream& messages) {
+  try {
+    return run(options, messages);
+  } catch (const std::runtime_error& e) {
+    messages << "keyframe: error: " << e.what() << '\n';
+    return kExitInputError;
+  }
+}
+
+}  // namespace keyframe

@@ -1,0 +1,158 @@
+// Command line: options -> AnimationOptions -> run_animation().
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <algorithm>
+#include <vector>
+
+#include "keyframe/animation.hpp"
+
+namespace {
+
+using keyframe::AnimationOptions;
+
+// The default template: installed beside the binary (PREFIX/bin/keyframe ->
+// PREFIX/share/keyframe/templates), else the source tree's, for a build tree.
+std::string default_template_path() {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const fs::path installed =
+        exe.parent_path().parent_path() / "share" / "keyframe" / "templates" / "default.inc";
+    if (fs::exists(installed, error)) return installed.string();
+  }
+  return KEYFRAME_SOURCE_TEMPLATE_DIR "/default.inc";
+}
+
+// CLI11's own number checks let "nan" through (every comparison with NaN is false).
+CLI::Validator positive_finite() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || !(value > 0)) {
+          return "expected a finite number greater than 0, got '" + text + "'";
+        }
+        return {};
+      },
+      "");
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// For "unknown option '--fsp'": the closest real option, when it is close.
+std::string suggestion(const CLI::App& app, const std::string& unknown) {
+  const std::string name = unknown.substr(0, unknown.find('='));
+  std::string best;
+  std::size_t best_distance = 3;  // more edits than this is not a typo
+  for (const CLI::Option* option : app.get_options()) {
+    for (const std::string& long_name : option->get_lnames()) {
+      const std::size_t d = edit_distance(name, "--" + long_name);
+      if (d < best_distance) {
+        best_distance = d;
+        best = "--" + long_name;
+      }
+    }
+  }
+  return best.empty() ? std::string() : "; did you mean '" + best + "'?";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  AnimationOptions options;
+  options.template_path = default_template_path();
+  bool radians = false;
+
+  CLI::App app{
+      "keyframe: animates one object from a keyframe file and writes one POV-Ray scene per "
+      "frame.\nEach line of INFILE is a key: t, x, y, z, xa, ya, za, theta (seconds, position, "
+      "rotation axis, angle).\nFrames are written as OUTPREFIX0000.pov, OUTPREFIX0001.pov, ...; "
+      "render them with povray.",
+      "keyframe"};
+  bool version = false;
+  app.add_flag("--version", version, "Print the version and exit");
+  app.add_option("INFILE", options.input_path, "Keyframe file, or - for standard input")
+      ->type_name("")
+      ->required();
+  app.add_option("OUTPREFIX", options.output_prefix,
+                 "Start of every frame file name, e.g. out/anim_ (directories are created)")
+      ->type_name("")
+      ->required();
+  app.add_option("--fps", options.fps, "Frames per second")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(positive_finite());
+  app.add_option("--width", options.camera.width, "Image width in pixels (camera aspect)")
+      ->type_name("W")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000).description(""));
+  app.add_option("--height", options.camera.height, "Image height in pixels (camera aspect)")
+      ->type_name("H")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000).description(""));
+  app.add_option("--template", options.template_path,
+                 "POV-Ray include file that declares KF_Object and the scenery; copied beside "
+                 "the frames")
+      ->type_name("FILE")
+      ->capture_default_str();
+  app.add_option("--object-radius", options.camera.object_radius,
+                 "Radius of a sphere about the template's origin that holds its KF_Object "
+                 "(for camera placement)")
+      ->type_name("R")
+      ->capture_default_str()
+      ->check(positive_finite());
+  app.add_flag("--radians", radians, "theta is in radians (default: degrees)");
+  std::string camera_mode = "track";
+  app.add_option("--camera", camera_mode,
+                 "track: look at the object in every frame; fixed: look at the path's centre")
+      ->type_name("track|fixed")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"track", "fixed"}).description(""));
+  app.add_option("--max-frames", options.max_frames,
+                 "Refuse animations with more frames than this")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 53).description(""));
+
+  // --version must work without the required positionals.
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--version") {
+      std::cout << "keyframe " << KEYFRAME_VERSION << '\n';
+      return keyframe::kExitSuccess;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::string message = e.what();
+    for (const std::string& extra : app.remaining()) {
+      if (extra.size() > 1 && extra[0] == '-') {
+        message = "unknown option '" + extra + "'" + suggestion(app, extra);
+        break;
+      }
+    }
+    std::cerr << "keyframe: error: " << message << "\nRun 'keyframe --help' for the options.\n";
+    return keyframe::kExitUsageError;
+  }
+  options.camera.mode =
+      camera_mode == "fixed" ? keyframe::CameraMode::fixed : keyframe::CameraMode::track;
+  options.track.angle_unit = radians ? keyframe::AngleUnit::radians : keyframe::AngleUnit::degrees;
+  return keyframe::run_animation(options, std::cerr);
+}

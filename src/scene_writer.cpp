@@ -1,0 +1,122 @@
+// Writing stage: one frame's POV-Ray scene.
+#include "keyframe/scene_writer.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+namespace keyframe {
+
+void append_number(std::string& out, double value) {
+  if (!std::isfinite(value)) {
+    throw std::logic_error("internal error: a non-finite number reached the scene writer");
+  }
+  // Fixed notation never needs more than 309 digits before the point plus the decimals.
+  char buffer[400];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value,
+                                    std::chars_format::fixed, kSceneDecimals);
+  const char* begin = buffer;
+  const char* end = result.ptr;
+  // Drop trailing zeros, and the point if nothing follows it: "2.5000000000" -> "2.5".
+  while (end[-1] == '0') --end;
+  if (end[-1] == '.') --end;
+  // Whatever rounded to zero is written "0", never "-0".
+  if (end - begin == 2 && begin[0] == '-' && begin[1] == '0') ++begin;
+  out.append(begin, end);
+}
+
+std::string format_number(double value) {
+  std::string out;
+  append_number(out, value);
+  return out;
+}
+
+PovMatrix pov_matrix(const Pose& pose) {
+  const Mat3 r = rotation_matrix(pose.orientation);
+  const Vec3 ix = r.column(0), iy = r.column(1), iz = r.column(2);
+  // POV-Ray multiplies row vectors by the matrix: its first three triples are the
+  // images of x, y and z, the columns of our column-vector matrix.
+  return {{ix.x, ix.y, ix.z, iy.x, iy.y, iy.z, iz.x, iz.y, iz.z, pose.position.x,
+           pose.position.y, pose.position.z}};
+}
+
+namespace {
+
+void append_value(std::string& out, double v) { append_number(out, v); }
+
+void append_value(std::string& out, Vec3 v) {
+  out += '<';
+  append_number(out, v.x);
+  out += ", ";
+  append_number(out, v.y);
+  out += ", ";
+  append_number(out, v.z);
+  out += '>';
+}
+
+template <typename Value>
+void append_declare(std::string& out, const char* name, Value value) {
+  out += "#declare ";
+  out += name;
+  out += " = ";
+  append_value(out, value);
+  out += ";\n";
+}
+
+}  // namespace
+
+void write_scene(std::string& out, const SceneSettings& settings, const FrameState& frame) {
+  out.clear();
+  const CameraSettings& camera = settings.camera_settings;
+  const Vec3 look_at = camera_look_at(camera, settings.path, frame.pose.position);
+  const Vec3 sky = camera_sky(settings.camera.location, look_at);
+  const Quat& q = frame.pose.orientation;
+
+  out += "// Frame ";
+  out += std::to_string(frame.index);
+  out += " of an animation made by keyframe; regenerate it rather than edit it.\n";
+  out += "#version 3.7;\n\n";
+  append_declare(out, "KF_Frame", static_cast<double>(frame.index));
+  append_declare(out, "KF_Frame_Count", static_cast<double>(settings.frame_count));
+  append_declare(out, "KF_Time", frame.time);
+  append_declare(out, "KF_Position", frame.pose.position);
+  out += "#declare KF_Orientation = <";
+  append_number(out, q.w);
+  for (double c : {q.x, q.y, q.z}) {
+    out += ", ";
+    append_number(out, c);
+  }
+  out += ">;\n";
+  out += "#declare KF_Transform = transform { matrix <";
+  const PovMatrix m = pov_matrix(frame.pose);
+  for (int i = 0; i < 12; ++i) {
+    if (i > 0) out += i % 3 == 0 ? ",  " : ", ";
+    append_number(out, m.v[i]);
+  }
+  out += "> }\n";
+  append_declare(out, "KF_Camera_Location", settings.camera.location);
+  append_declare(out, "KF_Camera_Look_At", look_at);
+  append_declare(out, "KF_Camera_Sky", sky);
+  append_declare(out, "KF_Object_Radius", camera.object_radius);
+  append_declare(out, "KF_Path_Min", settings.path.min);
+  append_declare(out, "KF_Path_Max", settings.path.max);
+  append_declare(out, "KF_Path_Center", settings.path.center);
+  append_declare(out, "KF_Path_Radius", settings.path.radius);
+
+  out += "\n#include \"";
+  out += settings.template_include;
+  out += "\"\n";
+  out += "#ifndef (KF_Object)\n  #error \"the template ";
+  out += settings.template_include;
+  out += " declares no KF_Object\"\n#end\n\n";
+
+  out += "camera {\n  perspective\n  location KF_Camera_Location\n  sky KF_Camera_Sky\n";
+  out += "  up y\n  right x * ";
+  append_number(out, settings.camera.aspect);
+  out += "\n  angle ";
+  append_number(out, settings.camera.horizontal_fov_degrees);
+  out += "\n  look_at KF_Camera_Look_At\n}\n\n";
+  out += "object { KF_Object transform { KF_Transform } }\n";
+}
+
+}  // namespace keyframe

@@ -1,0 +1,130 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(KF_TEST_WARNINGS -Wall -Wextra -Werror)
+set(KF_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(KF_TOOLS ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+
+# Unit tests, one file per source stage.
+add_executable(keyframe_unit_tests
+  unit/test_quaternion.cpp
+  unit/test_interpolate.cpp
+  unit/test_sampler.cpp
+  unit/test_parse.cpp
+  unit/test_validate.cpp
+  unit/test_camera.cpp
+  unit/test_scene_writer.cpp
+  unit/test_output_files.cpp)
+target_link_libraries(keyframe_unit_tests PRIVATE keyframe_core GTest::gtest_main)
+target_compile_options(keyframe_unit_tests PRIVATE ${KF_TEST_WARNINGS})
+gtest_discover_tests(keyframe_unit_tests PROPERTIES LABELS unit)
+
+add_executable(golden_compare tools/golden_compare.cpp)
+add_executable(mask_check tools/mask_check.cpp)
+target_compile_options(golden_compare PRIVATE ${KF_TEST_WARNINGS})
+target_compile_options(mask_check PRIVATE ${KF_TEST_WARNINGS})
+
+# kf_cli_test(NAME STATUS REGEX ARGS...): keyframe ARGS exits with STATUS, prints
+# something matching REGEX, and (when STATUS is not 0) writes nothing to
+# ${KF_WORK}/NAME. ARGS may use @OUT@ for that directory.
+function(kf_cli_test name status regex)
+  string(REPLACE "@OUT@" "${KF_WORK}/${name}" args "${ARGN}")
+  add_test(NAME cli.${name}
+           COMMAND ${KF_TOOLS}/expect-exit ${status} ${KF_WORK}/${name} $<TARGET_FILE:keyframe> ${args})
+  set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS cli)
+endfunction()
+
+set(KF_EXAMPLE ${PROJECT_SOURCE_DIR}/examples/fly-by.key)
+
+kf_cli_test(help 0 "Usage: keyframe \\[OPTIONS\\] INFILE OUTPREFIX" --help)
+kf_cli_test(version 0 "^keyframe ${PROJECT_VERSION}\n" --version)
+kf_cli_test(unknown-option 2 "keyframe: error: unknown option '--fsp'; did you mean '--fps'\\?"
+            --fsp 3 ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(missing-outprefix 2 "keyframe: error: OUTPREFIX is required" ${KF_EXAMPLE})
+kf_cli_test(fps-zero 2 "keyframe: error: --fps: expected a finite number greater than 0, got '0'"
+            --fps 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(fps-negative 2 "keyframe: error: --fps: expected a finite number greater than 0, got '-3'"
+            --fps=-3 ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(fps-nan 2 "keyframe: error: --fps: expected a finite number greater than 0, got 'nan'"
+            --fps nan ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(width-zero 2 "keyframe: error: --width: Value 0 not in range"
+            --width 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(camera-unknown 2 "keyframe: error: --camera: sideways not in \\{track,fixed\\}"
+            --camera sideways ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(object-radius-zero 2 "keyframe: error: --object-radius: expected a finite number greater than 0"
+            --object-radius 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(missing-input 1 "keyframe: error: cannot open '[^']*no-such.key': No such file or directory"
+            ${CMAKE_CURRENT_SOURCE_DIR}/no-such.key @OUT@/a_)
+kf_cli_test(directory-input 1 "keyframe: error: '[^']*' is a directory, not a keyframe file"
+            ${CMAKE_CURRENT_SOURCE_DIR} @OUT@/a_)
+kf_cli_test(missing-template 1 "keyframe: error: template: cannot open '[^']*no-such.inc'"
+            --template ${CMAKE_CURRENT_SOURCE_DIR}/no-such.inc ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(template-without-object 1 "keyframe: error: template '[^']*' declares no KF_Object"
+            --template ${CMAKE_CURRENT_SOURCE_DIR}/cli/no-object.inc ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(too-many-frames 1
+            "keyframe: error: the animation would have 1200002 frames \\(4 s at 300000.25 fps\\), more than the limit of 1000000"
+            --fps 300000.25 ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(max-frames-raised 0 "keyframe: 13 frames, 4 s at 3 fps"
+            --fps 3 --max-frames 13 ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(max-frames-exceeded 1 "more than the limit of 12; raise it with --max-frames"
+            --fps 3 --max-frames 12 ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(summary 0
+            "^keyframe: 121 frames, 4 s at 30 fps: [^ ]*/a_0000.pov \\.\\. [^ ]*/a_0120.pov \\(121 written, 0 unchanged\\)\n$"
+            ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(still 0 "keyframe: 1 frame, 0 s at 30 fps: [^ ]*/a_0000.pov \\(1 written"
+            ${PROJECT_SOURCE_DIR}/examples/still.key @OUT@/a_)
+
+# Standard input, and a rerun over unchanged output (which rewrites nothing).
+add_test(NAME cli.stdin COMMAND bash -c
+         "rm -rf '${KF_WORK}/stdin' && '$<TARGET_FILE:keyframe>' - '${KF_WORK}/stdin/a_' < '${KF_EXAMPLE}'")
+set_tests_properties(cli.stdin PROPERTIES PASS_REGULAR_EXPRESSION "keyframe: 121 frames" LABELS cli)
+add_test(NAME cli.stdin-error COMMAND bash -c
+         "printf '0, 1, 2\\n' | ${KF_TOOLS}/expect-exit 1 '${KF_WORK}/stdin-error' '$<TARGET_FILE:keyframe>' - '${KF_WORK}/stdin-error/a_'")
+set_tests_properties(cli.stdin-error PROPERTIES PASS_REGULAR_EXPRESSION "<stdin>:1:8: error: too few fields" LABELS cli)
+add_test(NAME cli.rerun-unchanged COMMAND bash -c
+         "rm -rf '${KF_WORK}/rerun' && '$<TARGET_FILE:keyframe>' '${KF_EXAMPLE}' '${KF_WORK}/rerun/a_' 2>/dev/null && '$<TARGET_FILE:keyframe>' '${KF_EXAMPLE}' '${KF_WORK}/rerun/a_'")
+set_tests_properties(cli.rerun-unchanged PROPERTIES PASS_REGULAR_EXPRESSION "\\(0 written, 121 unchanged\\)" LABELS cli)
+
+# The installed binary finds the installed template.
+add_test(NAME cli.install COMMAND bash -c
+         "rm -rf '${KF_WORK}/install' && cmake --install '${CMAKE_BINARY_DIR}' --prefix '${KF_WORK}/install' >/dev/null && '${KF_WORK}/install/bin/keyframe' --help && test -f '${KF_WORK}/install/share/keyframe/templates/default.inc'")
+set_tests_properties(cli.install PROPERTIES
+  PASS_REGULAR_EXPRESSION "--template FILE=[^\n]*/work/install/share/keyframe/templates/default.inc" LABELS cli)
+
+# Every bad input in bad/: NAME.key gives the message in NAME.expect, status 1, no output.
+file(GLOB KF_BAD_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.key)
+foreach(bad ${KF_BAD_INPUTS})
+  get_filename_component(name ${bad} NAME_WE)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/bad/${name}.expect expected)
+  string(STRIP "${expected}" expected)
+  kf_cli_test(bad.${name} 1 "${expected}" ${bad} @OUT@/a_)
+endforeach()
+
+# Every example: it runs, matches its golden frames, and renders with the object
+# wholly in view.
+file(GLOB KF_EXAMPLES ${PROJECT_SOURCE_DIR}/examples/*.key)
+set(KF_GOLDEN_UPDATE)
+foreach(example ${KF_EXAMPLES})
+  get_filename_component(name ${example} NAME_WE)
+  kf_cli_test(example.${name} 0 "keyframe: [0-9]+ frames?, " ${example} @OUT@/${name}_)
+  add_test(NAME golden.${name}
+           COMMAND ${KF_TOOLS}/golden check $<TARGET_FILE:keyframe> $<TARGET_FILE:golden_compare>
+                   ${example} ${KF_WORK}/golden)
+  set_tests_properties(golden.${name} PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)[1-9][0-9]* golden files, 0 differ " LABELS golden)
+  add_test(NAME render.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/render-check $<TARGET_FILE:keyframe>
+                   $<TARGET_FILE:mask_check> ${example} ${KF_WORK}/render/${name})
+  set_tests_properties(render.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;povray")
+  list(APPEND KF_GOLDEN_UPDATE
+       COMMAND ${KF_TOOLS}/golden update $<TARGET_FILE:keyframe> $<TARGET_FILE:golden_compare>
+               ${example} ${KF_WORK}/golden)
+endforeach()
+
+# `make golden`: regenerate tests/golden/ on purpose (then read the diff).
+add_custom_target(golden ${KF_GOLDEN_UPDATE} DEPENDS keyframe golden_compare VERBATIM)
+
+add_test(NAME povray.key-transforms
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pov/key-transforms $<TARGET_FILE:keyframe>
+                 ${KF_WORK}/key-transforms)
+set_tests_properties(povray.key-transforms PROPERTIES
+  SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "60 keys checked" LABELS povray)

@@ -1,0 +1,100 @@
+// Frame names and the write-if-changed, atomic file writer.
+#include "keyframe/output_files.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace keyframe {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(FrameNames, PadToFourDigitsOrMore) {
+  EXPECT_EQ(frame_number_digits(1), 4);
+  EXPECT_EQ(frame_number_digits(10000), 4);  // 0000..9999
+  EXPECT_EQ(frame_number_digits(10001), 5);
+  EXPECT_EQ(frame_number_digits(1000001), 7);
+  EXPECT_EQ(frame_path("out/anim_", 7, 4), "out/anim_0007.pov");
+  EXPECT_EQ(frame_path("f", 12345, 5), "f12345.pov");
+}
+
+TEST(FrameNames, DirectoryOfThePrefix) {
+  EXPECT_EQ(prefix_directory("out/anim_"), "out");
+  EXPECT_EQ(prefix_directory("anim_"), ".");
+  EXPECT_EQ(prefix_directory("a/b/"), "a/b");
+  EXPECT_EQ(prefix_directory("/frame"), "/");
+}
+
+class WriteFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("keyframe-test-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const char* name) const { return (dir_ / name).string(); }
+  static std::string contents(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  std::size_t files_in_dir() const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+  }
+  fs::path dir_;
+};
+
+TEST_F(WriteFile, WritesAndLeavesNoTemporaryBehind) {
+  EXPECT_EQ(write_file_if_changed(path("a.pov"), "hello\n"), WriteResult::written);
+  EXPECT_EQ(contents(path("a.pov")), "hello\n");
+  EXPECT_EQ(files_in_dir(), 1u);
+}
+
+TEST_F(WriteFile, KeepsAnUnchangedFileAndItsTime) {
+  write_file_if_changed(path("a.pov"), "same");
+  const auto old_time = fs::last_write_time(path("a.pov")) - std::chrono::hours(1);
+  fs::last_write_time(path("a.pov"), old_time);
+  EXPECT_EQ(write_file_if_changed(path("a.pov"), "same"), WriteResult::unchanged);
+  EXPECT_EQ(fs::last_write_time(path("a.pov")), old_time);
+  EXPECT_EQ(write_file_if_changed(path("a.pov"), "different"), WriteResult::written);
+  EXPECT_EQ(contents(path("a.pov")), "different");
+  EXPECT_NE(fs::last_write_time(path("a.pov")), old_time);
+  // Same length, different bytes.
+  EXPECT_EQ(write_file_if_changed(path("a.pov"), "differenT"), WriteResult::written);
+}
+
+TEST_F(WriteFile, GivesNewFilesTheUsualMode) {
+  const mode_t old_mask = ::umask(022);
+  write_file_if_changed(path("a.pov"), "x");
+  ::umask(old_mask);
+  struct stat info;
+  ASSERT_EQ(::stat(path("a.pov").c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 0777, 0644u);
+}
+
+TEST_F(WriteFile, ReportsAnUnwritableDirectory) {
+  EXPECT_THROW(write_file_if_changed(path("missing/a.pov"), "x"), std::runtime_error);
+}
+
+TEST_F(WriteFile, ReadInputRefusesADirectory) {
+  try {
+    read_input(dir_.string());
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos);
+  }
+  EXPECT_THROW(read_input(path("does-not-exist")), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace keyframe

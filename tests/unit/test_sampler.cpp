@@ -1,0 +1,125 @@
+// Frame count, frame times and sampling around every key.
+#include "keyframe/sampler.hpp"
+
+#include <string>
+
+#include "test_support.hpp"
+
+namespace keyframe {
+namespace {
+
+using test::kPositionTolerance;
+using test::near_vec;
+using test::same_rotation;
+
+Track make_track(const std::string& text) {
+  Diagnostics diagnostics("test");
+  auto track = build_track(parse_keyframes(text, diagnostics), {}, diagnostics);
+  EXPECT_TRUE(track.has_value());
+  return *track;
+}
+
+TEST(FrameTiming, CountsWholeFramesIncludingBothEnds) {
+  EXPECT_EQ(frame_timing(0, 2.5, 30, 1000)->count, 76u);
+  EXPECT_EQ(frame_timing(0, 1, 1, 1000)->count, 2u);
+  EXPECT_EQ(frame_timing(5, 5, 30, 1000)->count, 1u);  // one key: a still
+}
+
+TEST(FrameTiming, RoundsDownWhenTheLastKeyFallsBetweenFrames) {
+  EXPECT_EQ(frame_timing(0, 0.11, 30, 1000)->count, 4u);  // 3.3 frames of time
+  EXPECT_EQ(frame_timing(0, 0.99, 1, 1000)->count, 1u);
+}
+
+TEST(FrameTiming, ToleratesRoundingOfWholeFrameDurations) {
+  // 0.1 * 3 is 0.30000000000000004 and 0.7 * 10 is 7.000000000000001; 1/3 * 3 is 1.
+  EXPECT_EQ(frame_timing(0, 0.1 * 3, 10, 1000)->count, 4u);
+  EXPECT_EQ(frame_timing(0, 1.0 / 3.0, 3, 1000)->count, 2u);
+  EXPECT_EQ(frame_timing(0.1, 0.7, 10, 1000)->count, 7u);
+}
+
+TEST(FrameTiming, TimesComeFromTheIndex) {
+  const FrameTiming timing = *frame_timing(0.1, 1000.1, 29.97, 100000);
+  ASSERT_EQ(timing.count, 29971u);
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    ASSERT_EQ(timing.time(i), 0.1 + static_cast<double>(i) / 29.97);
+  }
+  EXPECT_LE(timing.time(timing.count - 1), 1000.1);
+}
+
+TEST(FrameTiming, RefusesMoreFramesThanTheLimit) {
+  EXPECT_TRUE(frame_timing(0, 10, 30, 301).has_value());
+  EXPECT_FALSE(frame_timing(0, 10, 30, 300).has_value());
+  EXPECT_FALSE(frame_timing(0, 1e300, 30, UINT64_MAX).has_value());
+}
+
+constexpr const char* kThreeKeys =
+    "0, 0,0,0, 0,1,0, 0\n"
+    "1, 2,0,0, 0,1,0, 90\n"
+    "3, 2,4,0, 1,0,0, 90\n";
+
+TEST(Sampler, HoldsTheEndPosesOutsideTheKeys) {
+  const Track track = make_track(kThreeKeys);
+  const Interpolator interpolator(track, {});
+  Sampler sampler(interpolator);
+  EXPECT_TRUE(near_vec(sampler.pose(-5).position, track.position(0), 0));
+  EXPECT_TRUE(same_rotation(sampler.pose(-5).orientation, track.orientation(0)));
+  EXPECT_TRUE(near_vec(sampler.pose(99).position, track.position(2), 0));
+  EXPECT_TRUE(same_rotation(sampler.pose(99).orientation, track.orientation(2)));
+}
+
+// At t - eps, t and t + eps around every key, and at both ends.
+TEST(Sampler, IsExactAtEveryKeyAndContinuousAroundIt) {
+  const Track track = make_track(kThreeKeys);
+  const Interpolator interpolator(track, {});
+  constexpr double kEps = 1e-7;  // s
+  // Linear motion here is at most 2 units/s, turning at most 90 degrees/s.
+  constexpr double kPositionStep = 2 * kEps * 1.001;
+  constexpr double kQuatStep = (kPi / 2) * kEps;  // 4D arc of a 90 deg/s turn over eps
+  for (std::size_t k = 0; k < track.size(); ++k) {
+    Sampler sampler(interpolator);
+    const double t = track.time(k);
+    const Pose before = sampler.pose(t - kEps), at = sampler.pose(t), after = sampler.pose(t + kEps);
+    EXPECT_TRUE(near_vec(at.position, track.position(k), kPositionTolerance)) << "key " << k;
+    EXPECT_TRUE(same_rotation(at.orientation, track.orientation(k))) << "key " << k;
+    EXPECT_TRUE(near_vec(before.position, at.position, kPositionStep)) << "key " << k;
+    EXPECT_TRUE(near_vec(after.position, at.position, kPositionStep)) << "key " << k;
+    EXPECT_TRUE(same_rotation(before.orientation, at.orientation, kQuatStep)) << "key " << k;
+    EXPECT_TRUE(same_rotation(after.orientation, at.orientation, kQuatStep)) << "key " << k;
+  }
+}
+
+TEST(Sampler, InterpolatesLinearlyWithinASegment) {
+  const Track track = make_track(kThreeKeys);
+  const Interpolator interpolator(track, {});
+  Sampler sampler(interpolator);
+  EXPECT_TRUE(near_vec(sampler.pose(0.25).position, {0.5, 0, 0}, kPositionTolerance));
+  EXPECT_TRUE(near_vec(sampler.pose(2).position, {2, 2, 0}, kPositionTolerance));
+  // u = (t - t_i) / (t_i+1 - t_i): half-way through the 2 s second segment at t = 2.
+  const Quat expected = slerp_shortest(track.orientation(1), track.orientation(2), 0.5);
+  EXPECT_TRUE(same_rotation(sampler.pose(2).orientation, expected));
+}
+
+TEST(Sampler, GivesTheSameAnswerInAnyOrder) {
+  const Track track = make_track(kThreeKeys);
+  const Interpolator interpolator(track, {});
+  Sampler streaming(interpolator);
+  for (double t : {0.0, 0.5, 1.0, 2.9, 3.0, 0.2, 1.5, -1.0, 2.5}) {
+    Sampler fresh(interpolator);
+    const Pose a = streaming.pose(t), b = fresh.pose(t);
+    EXPECT_TRUE(near_vec(a.position, b.position, 0)) << "t = " << t;
+    EXPECT_TRUE(same_rotation(a.orientation, b.orientation, 0)) << "t = " << t;
+  }
+}
+
+TEST(Sampler, OneKeyIsAStill) {
+  const Track track = make_track("0, 1,2,3, 0,0,1, 45\n");
+  const Interpolator interpolator(track, {});
+  Sampler sampler(interpolator);
+  for (double t : {-1.0, 0.0, 1.0}) {
+    EXPECT_TRUE(near_vec(sampler.pose(t).position, {1, 2, 3}, 0));
+    EXPECT_TRUE(same_rotation(sampler.pose(t).orientation, track.orientation(0)));
+  }
+}
+
+}  // namespace
+}  // namespace keyframe

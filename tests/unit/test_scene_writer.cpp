@@ -1,0 +1,111 @@
+// The one number format, the POV-Ray matrix layout, and what every scene declares.
+#include "keyframe/scene_writer.hpp"
+
+#include <regex>
+#include <stdexcept>
+
+#include "test_support.hpp"
+
+namespace keyframe {
+namespace {
+
+using test::kUnitTolerance;
+
+TEST(FormatNumber, FixedPrecisionWithoutTrailingZeros) {
+  EXPECT_EQ(format_number(0.5), "0.5");
+  EXPECT_EQ(format_number(2), "2");
+  EXPECT_EQ(format_number(-0.125), "-0.125");
+  EXPECT_EQ(format_number(1e6), "1000000");
+  EXPECT_EQ(format_number(1.0 / 3.0), "0.3333333333");
+  EXPECT_EQ(format_number(2.0 / 3.0), "0.6666666667");
+  EXPECT_EQ(format_number(123456.75), "123456.75");
+  EXPECT_EQ(format_number(1e-12), "0");
+}
+
+TEST(FormatNumber, NeverWritesMinusZero) {
+  EXPECT_EQ(format_number(-0.0), "0");
+  EXPECT_EQ(format_number(-1e-12), "0");
+  EXPECT_EQ(format_number(-4e-11), "0");
+  EXPECT_EQ(format_number(-6e-11), "-0.0000000001");
+}
+
+TEST(FormatNumber, RefusesNonFiniteValues) {
+  EXPECT_THROW(format_number(std::nan("")), std::logic_error);
+  EXPECT_THROW(format_number(INFINITY), std::logic_error);
+  EXPECT_THROW(format_number(-INFINITY), std::logic_error);
+}
+
+TEST(FormatNumber, HandlesTheLargestDoubles) {
+  const std::string text = format_number(1.7976931348623157e308);
+  EXPECT_EQ(text.size(), 309u);
+  EXPECT_EQ(text.substr(0, 5), "17976");
+}
+
+// POV-Ray's matrix takes row vectors: the first three triples are the images of x, y, z.
+TEST(PovMatrix, TriplesAreTheImagesOfTheBasisVectors) {
+  Pose pose;
+  pose.orientation = quat_from_axis_angle({0, 1, 0}, kPi / 2);  // x -> -z, z -> x
+  pose.position = {1, 2, 3};
+  const PovMatrix m = pov_matrix(pose);
+  const double expected[12] = {0, 0, -1, 0, 1, 0, 1, 0, 0, 1, 2, 3};
+  for (int i = 0; i < 12; ++i) EXPECT_NEAR(m.v[i], expected[i], kUnitTolerance) << "entry " << i;
+}
+
+TEST(PovMatrix, RowVectorProductMatchesTheRotation) {
+  test::Random random;
+  for (int n = 0; n < 100; ++n) {
+    Pose pose;
+    pose.orientation = random.rotation();
+    const PovMatrix m = pov_matrix(pose);
+    const Vec3 v{random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)};
+    // POV-Ray: v' = v.x * row0 + v.y * row1 + v.z * row2 + row3
+    const Vec3 pov{v.x * m.v[0] + v.y * m.v[3] + v.z * m.v[6], v.x * m.v[1] + v.y * m.v[4] + v.z * m.v[7],
+                   v.x * m.v[2] + v.y * m.v[5] + v.z * m.v[8]};
+    EXPECT_TRUE(test::near_vec(pov, rotate(pose.orientation, v), 16 * kUnitTolerance));
+  }
+}
+
+TEST(WriteScene, DeclaresEveryNameOnceAndPlacesTheObject) {
+  SceneSettings settings;
+  settings.template_include = "default.inc";
+  settings.frame_count = 10;
+  settings.camera.location = {0, 2, -10};
+  settings.camera.aspect = 4.0 / 3.0;
+  settings.camera.horizontal_fov_degrees = 50;
+  FrameState frame;
+  frame.index = 3;
+  frame.time = 0.1;
+  frame.pose.position = {1, -0.0, 2};
+  std::string scene;
+  write_scene(scene, settings, frame);
+  for (const char* name : {"KF_Frame", "KF_Frame_Count", "KF_Time", "KF_Position", "KF_Orientation",
+                           "KF_Transform", "KF_Camera_Location", "KF_Camera_Look_At"}) {
+    const std::regex declare(std::string("#declare ") + name + " = ");
+    const auto n = std::distance(std::sregex_iterator(scene.begin(), scene.end(), declare),
+                                 std::sregex_iterator());
+    EXPECT_EQ(n, 1) << name;
+  }
+  EXPECT_NE(scene.find("#version 3.7;"), std::string::npos);
+  EXPECT_NE(scene.find("#declare KF_Frame = 3;"), std::string::npos);
+  EXPECT_NE(scene.find("#declare KF_Frame_Count = 10;"), std::string::npos);
+  EXPECT_NE(scene.find("#declare KF_Time = 0.1;"), std::string::npos);
+  EXPECT_NE(scene.find("#declare KF_Position = <1, 0, 2>;"), std::string::npos);
+  EXPECT_NE(scene.find("#declare KF_Orientation = <1, 0, 0, 0>;"), std::string::npos);
+  EXPECT_NE(scene.find("#include \"default.inc\""), std::string::npos);
+  EXPECT_NE(scene.find("look_at KF_Camera_Look_At"), std::string::npos);
+  EXPECT_NE(scene.find("right x * 1.3333333333"), std::string::npos);
+  EXPECT_NE(scene.find("object { KF_Object transform { KF_Transform } }"), std::string::npos);
+  EXPECT_EQ(scene.find("-0,"), std::string::npos);
+  EXPECT_EQ(scene.find("nan"), std::string::npos);
+}
+
+TEST(WriteScene, ReplacesTheBuffer) {
+  SceneSettings settings;
+  settings.template_include = "t.inc";
+  std::string scene = "old contents";
+  write_scene(scene, settings, FrameState{});
+  EXPECT_EQ(scene.find("old contents"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace keyframe

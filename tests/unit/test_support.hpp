@@ -1,0 +1,60 @@
+// Shared helpers for the unit tests: tolerances with their units, and comparisons
+// that treat q and -q as the same rotation.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "keyframe/math.hpp"
+
+namespace keyframe::test {
+
+// Quaternion components and matrix entries (unitless): a few ulps of 1, times the
+// handful of operations between input and result.
+constexpr double kUnitTolerance = 1e-12;
+// Positions, in scene units, for coordinates of order 1..10.
+constexpr double kPositionTolerance = 1e-12;
+// Angles, in radians.
+constexpr double kAngleTolerance = 1e-9;
+
+// The angle of the rotation taking a to b (radians, in [0, pi]): 0 for q and -q.
+inline double rotation_angle_between(Quat a, Quat b) {
+  const double d = std::fabs(dot(a, b));
+  return 2 * std::acos(std::fmin(1.0, d));
+}
+
+inline ::testing::AssertionResult same_rotation(Quat a, Quat b, double tolerance = kUnitTolerance) {
+  // Compare as 4-vectors up to sign: robust where acos near 1 is not.
+  const double plus = length(a - b), minus = length(a + b);
+  if (std::fmin(plus, minus) <= tolerance) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "[" << a.w << ", " << a.x << ", " << a.y << ", " << a.z << "] and [" << b.w << ", "
+         << b.x << ", " << b.y << ", " << b.z << "] differ by " << std::fmin(plus, minus)
+         << " (up to sign)";
+}
+
+inline ::testing::AssertionResult near_vec(Vec3 a, Vec3 b, double tolerance) {
+  const double d = length(a - b);
+  if (d <= tolerance) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "<" << a.x << ", " << a.y << ", " << a.z << "> and <"
+                                       << b.x << ", " << b.y << ", " << b.z << "> are " << d
+                                       << " apart";
+}
+
+// Seeded, so every run tests the same inputs.
+struct Random {
+  std::mt19937_64 engine{20261213};
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(engine); }
+  Vec3 unit_vector() {
+    for (;;) {
+      const Vec3 v{uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)};
+      const double l = length(v);
+      if (l > 0.1 && l <= 1) return v * (1 / l);
+    }
+  }
+  Quat rotation() { return quat_from_axis_angle(unit_vector(), uniform(-2 * kPi, 2 * kPi)); }
+};
+
+}  // namespace keyframe::test
