@@ -4,17 +4,17 @@
 #declare KF_Frame = 8;
 #declare KF_Frame_Count = 17;
 #declare KF_Time = 2;
-#declare KF_Position = <0, 1.1666666667, 0>;
+#declare KF_Position = <-0.1333333333, 0.9333333333, 0>;
 #declare KF_Orientation = <0.9410617012, 0.2141747107, 0.261786302, 0>;
-#declare KF_Transform = transform { matrix <0.8629358642, 0.112136011, -0.4927141254,  0.112136011, 0.9082583866, 0.4031032351,  0.4927141254, -0.4031032351, 0.7711942508,  0, 1.1666666667, 0> }
-#declare KF_Camera_Location = <6.9083550318, 5.3555700212, -14.3519000708>;
-#declare KF_Camera_Look_At = <0, 1.1666666667, 0>;
+#declare KF_Transform = transform { matrix <0.8629358642, 0.112136011, -0.4927141254,  0.112136011, 0.9082583866, 0.4031032351,  0.4927141254, -0.4031032351, 0.7711942508,  -0.1333333333, 0.9333333333, 0> }
+#declare KF_Camera_Location = <4.8952300621, 3.8634867081, -10.128289027>;
+#declare KF_Camera_Look_At = <-0.1333333333, 0.9333333333, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
 #declare KF_Object_Radius = 1;
-#declare KF_Path_Min = <-4, 0, 0>;
-#declare KF_Path_Max = <4, 1.5, 2>;
-#declare KF_Path_Center = <0, 0.75, 1>;
-#declare KF_Path_Radius = 4.1907636536;
+#declare KF_Path_Min = <-2.5, 0, 0>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.75>;
+#declare KF_Path_Radius = 2.6781523482;
 
 #include "default.inc"
 #ifndef (KF_Object)

@@ -4,17 +4,17 @@
 #declare KF_Frame = 16;
 #declare KF_Frame_Count = 17;
 #declare KF_Time = 4;
-#declare KF_Position = <6, 0, 0>;
+#declare KF_Position = <3, 0, 0>;
 #declare KF_Orientation = <1, 0, 0, 0>;
-#declare KF_Transform = transform { matrix <1, 0, 0,  0, 1, 0,  0, 0, 1,  6, 0, 0> }
-#declare KF_Camera_Location = <9.5620171882, 6.3746781255, -19.7489270849>;
-#declare KF_Camera_Look_At = <6, 0, 0>;
+#declare KF_Transform = transform { matrix <1, 0, 0,  0, 1, 0,  0, 0, 1,  3, 0, 0> }
+#declare KF_Camera_Location = <5.4464554814, 3.6309703209, -11.3532344031>;
+#declare KF_Camera_Look_At = <3, 0, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
 #declare KF_Object_Radius = 1;
-#declare KF_Path_Min = <-6, 0, 0>;
-#declare KF_Path_Max = <6, 0, 3>;
-#declare KF_Path_Center = <0, 0, 1.5>;
-#declare KF_Path_Radius = 6.1846584384;
+#declare KF_Path_Min = <-3, 0, 0>;
+#declare KF_Path_Max = <3, 0, 1.5>;
+#declare KF_Path_Center = <0, 0, 0.75>;
+#declare KF_Path_Radius = 3.0923292192;
 
 #include "default.inc"
 #ifndef (KF_Object)
