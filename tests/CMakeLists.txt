@@ -128,3 +128,9 @@ add_test(NAME povray.key-transforms
                  ${KF_WORK}/key-transforms)
 set_tests_properties(povray.key-transforms PROPERTIES
   SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "60 keys checked" LABELS povray)
+
+add_test(NAME render.render-frames
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/render-frames-check $<TARGET_FILE:keyframe>
+                 ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/render-frames)
+set_tests_properties(render.render-frames PROPERTIES
+  SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "broken template stopped cleanly" LABELS "render;povray")

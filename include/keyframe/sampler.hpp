@@ -15,7 +15,8 @@
 namespace keyframe {
 
 // Slack on the frame count: a duration that is a whole number of frames up to
-// rounding (2.5 s * 30 fps = 74.99999999999999) still gets its last frame.
+// rounding still gets its last frame (keys at 0.3 s and 0.7 s at 10 fps:
+// (0.7 - 0.3) * 10 = 3.9999999999999996 is 4 steps, so 5 frames).
 constexpr double kFrameCountSlack = 1e-9;  // frames
 
 struct FrameTiming {

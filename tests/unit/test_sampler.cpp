@@ -31,10 +31,13 @@ TEST(FrameTiming, RoundsDownWhenTheLastKeyFallsBetweenFrames) {
 }
 
 TEST(FrameTiming, ToleratesRoundingOfWholeFrameDurations) {
-  // 0.1 * 3 is 0.30000000000000004 and 0.7 * 10 is 7.000000000000001; 1/3 * 3 is 1.
-  EXPECT_EQ(frame_timing(0, 0.1 * 3, 10, 1000)->count, 4u);
+  // (0.7 - 0.3) * 10 is 3.9999999999999996 and (0.3 - 0.1) * 10 is 1.9999999999999998:
+  // whole numbers of frame steps, short by a rounding.
+  ASSERT_LT((0.7 - 0.3) * 10, 4.0);
+  EXPECT_EQ(frame_timing(0.3, 0.7, 10, 1000)->count, 5u);
+  ASSERT_LT((0.3 - 0.1) * 10, 2.0);
+  EXPECT_EQ(frame_timing(0.1, 0.3, 10, 1000)->count, 3u);
   EXPECT_EQ(frame_timing(0, 1.0 / 3.0, 3, 1000)->count, 2u);
-  EXPECT_EQ(frame_timing(0.1, 0.7, 10, 1000)->count, 7u);
 }
 
 TEST(FrameTiming, TimesComeFromTheIndex) {
