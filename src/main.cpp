@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <algorithm>
+#include <cctype>
 #include <vector>
 
 #include "keyframe/animation.hpp"
@@ -34,6 +35,19 @@ CLI::Validator positive_finite() {
         double value = 0;
         if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || !(value > 0)) {
           return "expected a finite number greater than 0, got '" + text + "'";
+        }
+        return {};
+      },
+      "");
+}
+
+CLI::Validator whole_number(int lo, int hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        int value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || value < lo || value > hi) {
+          return "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                 ", got '" + text + "'";
         }
         return {};
       },
@@ -101,11 +115,11 @@ int main(int argc, char** argv) {
   app.add_option("--width", options.camera.width, "Image width in pixels (camera aspect)")
       ->type_name("W")
       ->capture_default_str()
-      ->check(CLI::Range(1, 100000).description(""));
+      ->check(whole_number(1, 100000));
   app.add_option("--height", options.camera.height, "Image height in pixels (camera aspect)")
       ->type_name("H")
       ->capture_default_str()
-      ->check(CLI::Range(1, 100000).description(""));
+      ->check(whole_number(1, 100000));
   app.add_option("--template", options.template_path,
                  "POV-Ray include file that declares KF_Object and the scenery; copied beside "
                  "the frames")
@@ -123,7 +137,7 @@ int main(int argc, char** argv) {
                  "track: look at the object in every frame; fixed: look at the path's centre")
       ->type_name("track|fixed")
       ->capture_default_str()
-      ->check(CLI::IsMember({"track", "fixed"}).description(""));
+      ->check(CLI::IsMember({"track", "fixed"}, CLI::ignore_case).description(""));
   app.add_option("--max-frames", options.max_frames,
                  "Refuse animations with more frames than this")
       ->type_name("N")
@@ -148,9 +162,13 @@ int main(int argc, char** argv) {
         break;
       }
     }
-    std::cerr << "keyframe: error: " << message << "\nRun 'keyframe --help' for the options.\n";
+    std::cerr << "keyframe: error: " << message
+              << "\nusage: keyframe [options] INFILE OUTPREFIX ('keyframe --help' lists the options)\n";
     return keyframe::kExitUsageError;
   }
+  // IsMember ignored the case when checking, but leaves the text as typed.
+  std::transform(camera_mode.begin(), camera_mode.end(), camera_mode.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   options.camera.mode =
       camera_mode == "fixed" ? keyframe::CameraMode::fixed : keyframe::CameraMode::track;
   options.track.angle_unit = radians ? keyframe::AngleUnit::radians : keyframe::AngleUnit::degrees;

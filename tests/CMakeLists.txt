@@ -24,6 +24,8 @@ add_executable(mask_check tools/mask_check.cpp)
 target_compile_options(golden_compare PRIVATE ${KF_TEST_WARNINGS})
 target_compile_options(mask_check PRIVATE ${KF_TEST_WARNINGS})
 
+# A regex here must not contain ';': CMake would split it into a list of regexes,
+# any one of which passes the test.
 # kf_cli_test(NAME STATUS REGEX ARGS...): keyframe ARGS exits with STATUS, prints
 # something matching REGEX, and (when STATUS is not 0) writes nothing to
 # ${KF_WORK}/NAME. ARGS may use @OUT@ for that directory.
@@ -47,8 +49,11 @@ kf_cli_test(fps-negative 2 "keyframe: error: --fps: expected a finite number gre
             --fps=-3 ${KF_EXAMPLE} @OUT@/a_)
 kf_cli_test(fps-nan 2 "keyframe: error: --fps: expected a finite number greater than 0, got 'nan'"
             --fps nan ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(width-zero 2 "keyframe: error: --width: Value 0 not in range"
+kf_cli_test(width-zero 2 "keyframe: error: --width: expected a whole number from 1 to 100000, got '0'"
             --width 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(width-fraction 2 "keyframe: error: --width: expected a whole number from 1 to 100000, got '10.5'"
+            --width 10.5 ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(no-arguments 2 "keyframe: error: INFILE is required\nusage: keyframe \\[options\\] INFILE OUTPREFIX")
 kf_cli_test(camera-unknown 2 "keyframe: error: --camera: sideways not in \\{track,fixed\\}"
             --camera sideways ${KF_EXAMPLE} @OUT@/a_)
 kf_cli_test(object-radius-zero 2 "keyframe: error: --object-radius: expected a finite number greater than 0"
@@ -84,6 +89,12 @@ set_tests_properties(cli.stdin-error PROPERTIES PASS_REGULAR_EXPRESSION "<stdin>
 add_test(NAME cli.rerun-unchanged COMMAND bash -c
          "rm -rf '${KF_WORK}/rerun' && '$<TARGET_FILE:keyframe>' '${KF_EXAMPLE}' '${KF_WORK}/rerun/a_' 2>/dev/null && '$<TARGET_FILE:keyframe>' '${KF_EXAMPLE}' '${KF_WORK}/rerun/a_'")
 set_tests_properties(cli.rerun-unchanged PROPERTIES PASS_REGULAR_EXPRESSION "\\(0 written, 121 unchanged\\)" LABELS cli)
+
+# --camera fixed looks at the path's centre in every frame, whatever the case of its value.
+add_test(NAME cli.camera-fixed COMMAND bash -c
+         "rm -rf '${KF_WORK}/camera-fixed' && '$<TARGET_FILE:keyframe>' --camera Fixed '${KF_EXAMPLE}' '${KF_WORK}/camera-fixed/a_' 2>/dev/null && grep -h -e '^#declare KF_Camera_Look_At' -e '^#declare KF_Path_Center' '${KF_WORK}/camera-fixed/a_0000.pov' '${KF_WORK}/camera-fixed/a_0120.pov'")
+set_tests_properties(cli.camera-fixed PROPERTIES PASS_REGULAR_EXPRESSION
+  "KF_Camera_Look_At = <0, 0.6, 0.75>.\n#declare KF_Path_Center = <0, 0.6, 0.75>.\n#declare KF_Camera_Look_At = <0, 0.6, 0.75>." LABELS cli)
 
 # The installed binary finds the installed template.
 add_test(NAME cli.install COMMAND bash -c
