@@ -49,9 +49,11 @@ PathBounds sample_path_bounds(const Interpolator& interpolator, const FrameTimin
   // the farthest sampled position from it (tighter than the box's half diagonal).
   PathBoundsBuilder builder;
   Sampler sampler(interpolator);
-  for (std::uint64_t i = 0; i < timing.count; ++i) builder.add_to_box(sampler.position(timing.time(i)));
+  for (std::uint64_t i = 0; i < timing.count; ++i)
+    builder.add_to_box(sampler.position(timing.time(i)));
   builder.finish_box();
-  for (std::uint64_t i = 0; i < timing.count; ++i) builder.add_to_radius(sampler.position(timing.time(i)));
+  for (std::uint64_t i = 0; i < timing.count; ++i)
+    builder.add_to_radius(sampler.position(timing.time(i)));
   return builder.bounds();
 }
 
@@ -124,7 +126,8 @@ int run(const AnimationOptions& options, std::ostream& messages) {
 
   messages << "keyframe: " << timing->count << (timing->count == 1 ? " frame, " : " frames, ")
            << format_number(track->end_time() - track->start_time()) << " s at "
-           << format_number(options.fps) << " fps: " << frame_path(options.output_prefix, 0, digits);
+           << format_number(options.fps)
+           << " fps: " << frame_path(options.output_prefix, 0, digits);
   if (timing->count > 1) {
     messages << " .. " << frame_path(options.output_prefix, timing->count - 1, digits);
   }

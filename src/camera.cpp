@@ -57,8 +57,7 @@ CameraRig place_camera(const PathBounds& path, const CameraSettings& settings) {
   return rig;
 }
 
-Vec3 camera_look_at(const CameraSettings& settings, const PathBounds& path,
-                    Vec3 object_position) {
+Vec3 camera_look_at(const CameraSettings& settings, const PathBounds& path, Vec3 object_position) {
   return settings.mode == CameraMode::track ? object_position : path.center;
 }
 

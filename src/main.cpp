@@ -1,11 +1,11 @@
 // Command line: options -> AnimationOptions -> run_animation().
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <algorithm>
-#include <cctype>
 #include <vector>
 
 #include "keyframe/animation.hpp"
@@ -46,8 +46,8 @@ CLI::Validator whole_number(int lo, int hi) {
       [lo, hi](std::string& text) -> std::string {
         int value = 0;
         if (!CLI::detail::lexical_cast(text, value) || value < lo || value > hi) {
-          return "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                 ", got '" + text + "'";
+          return "expected a whole number from " + std::to_string(lo) + " to " +
+                 std::to_string(hi) + ", got '" + text + "'";
         }
         return {};
       },
@@ -138,8 +138,7 @@ int main(int argc, char** argv) {
       ->type_name("track|fixed")
       ->capture_default_str()
       ->check(CLI::IsMember({"track", "fixed"}, CLI::ignore_case).description(""));
-  app.add_option("--max-frames", options.max_frames,
-                 "Refuse animations with more frames than this")
+  app.add_option("--max-frames", options.max_frames, "Refuse animations with more frames than this")
       ->type_name("N")
       ->capture_default_str()
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 53).description(""));
@@ -162,8 +161,9 @@ int main(int argc, char** argv) {
         break;
       }
     }
-    std::cerr << "keyframe: error: " << message
-              << "\nusage: keyframe [options] INFILE OUTPREFIX ('keyframe --help' lists the options)\n";
+    std::cerr
+        << "keyframe: error: " << message
+        << "\nusage: keyframe [options] INFILE OUTPREFIX ('keyframe --help' lists the options)\n";
     return keyframe::kExitUsageError;
   }
   // IsMember ignored the case when checking, but leaves the text as typed.

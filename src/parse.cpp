@@ -57,7 +57,10 @@ class LineParser {
     std::size_t i = 0;
     while (i < line_.size()) {
       const char c = line_[i];
-      if (is_space(c)) { ++i; continue; }
+      if (is_space(c)) {
+        ++i;
+        continue;
+      }
       if (c == '#') break;
       if (c == ',') {
         if (fields == 0 || after_comma) {
@@ -86,8 +89,8 @@ class LineParser {
     if (fields == 0) return false;  // blank or comment
     if (fields < kFieldCount) {
       error(content_end, "too few fields: found " + std::to_string(fields) +
-                             " numbers, expected 8 (" + kLineForm + "); " +
-                             field_name(fields) + " is missing");
+                             " numbers, expected 8 (" + kLineForm + "); " + field_name(fields) +
+                             " is missing");
       return false;
     }
     if (after_comma) {
@@ -98,9 +101,7 @@ class LineParser {
   }
 
  private:
-  std::uint32_t column(std::size_t offset) const {
-    return 1 + static_cast<std::uint32_t>(offset);
-  }
+  std::uint32_t column(std::size_t offset) const { return 1 + static_cast<std::uint32_t>(offset); }
   void error(std::size_t offset, std::string message) {
     diagnostics_.error({line_number_, column(offset)}, std::move(message));
   }

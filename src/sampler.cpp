@@ -26,8 +26,9 @@ Sampler::Place Sampler::locate(double t) {
   if (t < track.time(segment_)) {
     // Going back in time: not the streaming case, so a binary search will do.
     const auto& times = track.times();
-    segment_ = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) -
-                                        times.begin()) - 1;
+    segment_ =
+        static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) -
+        1;
   }
   // Forward from the last segment: each key is passed once over a whole animation.
   while (t >= track.time(segment_ + 1)) ++segment_;

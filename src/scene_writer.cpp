@@ -13,8 +13,8 @@ void append_number(std::string& out, double value) {
   }
   // Fixed notation never needs more than 309 digits before the point plus the decimals.
   char buffer[400];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value,
-                                    std::chars_format::fixed, kSceneDecimals);
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed,
+                                    kSceneDecimals);
   const char* begin = buffer;
   const char* end = result.ptr;
   // Drop trailing zeros, and the point if nothing follows it: "2.5000000000" -> "2.5".
@@ -36,8 +36,8 @@ PovMatrix pov_matrix(const Pose& pose) {
   const Vec3 ix = r.column(0), iy = r.column(1), iz = r.column(2);
   // POV-Ray multiplies row vectors by the matrix: its first three triples are the
   // images of x, y and z, the columns of our column-vector matrix.
-  return {{ix.x, ix.y, ix.z, iy.x, iy.y, iy.z, iz.x, iz.y, iz.z, pose.position.x,
-           pose.position.y, pose.position.z}};
+  return {{ix.x, ix.y, ix.z, iy.x, iy.y, iy.z, iz.x, iz.y, iz.z, pose.position.x, pose.position.y,
+           pose.position.z}};
 }
 
 namespace {

@@ -66,8 +66,8 @@ std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& op
                               ": give a direction for the axis, or theta 0 for no rotation");
       }
     } else {
-      orientation = quat_from_axis_angle(unit_axis(axis),
-                                         reduced_radians(v[kAngle], options.angle_unit));
+      orientation =
+          quat_from_axis_angle(unit_axis(axis), reduced_radians(v[kAngle], options.angle_unit));
     }
     track.times_.push_back(v[kTime]);
     track.positions_.push_back({v[kX], v[kY], v[kZ]});

@@ -21,10 +21,10 @@ enum class CameraMode { track, fixed };
 
 struct CameraSettings {
   CameraMode mode = CameraMode::track;
-  int width = 640;   // pixels: only the aspect ratio matters here
-  int height = 480;  // pixels
-  double object_radius = 1.0;         // bounding radius of the template's object
-  double vertical_fov_degrees = 40.0; // full angle
+  int width = 640;                     // pixels: only the aspect ratio matters here
+  int height = 480;                    // pixels
+  double object_radius = 1.0;          // bounding radius of the template's object
+  double vertical_fov_degrees = 40.0;  // full angle
 };
 
 // The sampled path: bounding box, and the bounding sphere about the box centre.
@@ -60,8 +60,7 @@ Vec3 camera_offset_direction();
 CameraRig place_camera(const PathBounds& path, const CameraSettings& settings);
 
 // What the camera looks at in a frame whose object is at `object_position`.
-Vec3 camera_look_at(const CameraSettings& settings, const PathBounds& path,
-                    Vec3 object_position);
+Vec3 camera_look_at(const CameraSettings& settings, const PathBounds& path, Vec3 object_position);
 
 // A sky vector usable with this view: +y, unless the view is (nearly) vertical,
 // where POV-Ray could not build a camera frame from it; then +z.

@@ -49,10 +49,12 @@ inline Quat normalized(Quat a) { return a * (1.0 / length(a)); }
 
 // Hamilton product: (a * b) rotates by b first, then by a.
 constexpr Quat operator*(Quat a, Quat b) {
+  // clang-format off
   return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
           a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
           a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  // clang-format on
 }
 
 struct Mat3 {

@@ -31,8 +31,7 @@ class Track {
   const std::vector<double>& times() const { return times_; }
 
  private:
-  friend std::optional<Track> build_track(const RawKeyframes&, const TrackOptions&,
-                                          Diagnostics&);
+  friend std::optional<Track> build_track(const RawKeyframes&, const TrackOptions&, Diagnostics&);
   Track() = default;
 
   std::vector<double> times_;

@@ -27,7 +27,8 @@ struct Token {
 bool starts_number(const std::string& s, std::size_t i) {
   const char c = s[i];
   if (c >= '0' && c <= '9') return true;
-  return (c == '-' || c == '.') && i + 1 < s.size() && ((s[i + 1] >= '0' && s[i + 1] <= '9') || s[i + 1] == '.');
+  return (c == '-' || c == '.') && i + 1 < s.size() &&
+         ((s[i + 1] >= '0' && s[i + 1] <= '9') || s[i + 1] == '.');
 }
 
 std::vector<Token> tokenize(const std::string& s) {
@@ -36,7 +37,8 @@ std::vector<Token> tokenize(const std::string& s) {
   std::size_t i = 0;
   while (i < s.size()) {
     // A number starts a token only where an identifier does not continue (KF_Frame2).
-    const bool in_word = i > 0 && (std::isalnum(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '_');
+    const bool in_word =
+        i > 0 && (std::isalnum(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '_');
     if (!in_word && starts_number(s, i)) {
       char* end = nullptr;
       const double v = std::strtod(s.c_str() + i, &end);
@@ -100,8 +102,10 @@ int main(int argc, char** argv) {
     bool same = a.size() == b.size();
     std::size_t i = 0;
     for (; same && i < a.size(); ++i) {
-      if (a[i].is_number != b[i].is_number) same = false;
-      else if (!a[i].is_number) same = a[i].text == b[i].text;
+      if (a[i].is_number != b[i].is_number)
+        same = false;
+      else if (!a[i].is_number)
+        same = a[i].text == b[i].text;
       else {
         const double d = std::fabs(a[i].value - b[i].value);
         worst = std::fmax(worst, d);
@@ -117,7 +121,8 @@ int main(int argc, char** argv) {
       ++failures;
     }
   }
-  std::cout << expected.size() << " golden files, " << failures << " differ (largest number difference "
-            << worst << ", tolerance " << tolerance << ")\n";
+  std::cout << expected.size() << " golden files, " << failures
+            << " differ (largest number difference " << worst << ", tolerance " << tolerance
+            << ")\n";
   return failures == 0 ? 0 : 1;
 }

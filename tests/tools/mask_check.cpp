@@ -90,9 +90,11 @@ int main(int argc, char** argv) {
       return 1;
     }
     long different = 0;
-    for (std::size_t p = 0; p < image.object.size(); ++p) different += image.object[p] != reference.object[p];
+    for (std::size_t p = 0; p < image.object.size(); ++p)
+      different += image.object[p] != reference.object[p];
     const double fraction = pixels > 0 ? static_cast<double>(different) / pixels : 1.0;
-    std::cout << "; " << different << " pixels differ from the reference (" << fraction * 100 << "%)";
+    std::cout << "; " << different << " pixels differ from the reference (" << fraction * 100
+              << "%)";
     ok = ok && fraction <= std::atof(argv[3]);
   }
   std::cout << (ok ? ": ok\n" : ": FAIL\n");

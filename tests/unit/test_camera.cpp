@@ -1,9 +1,8 @@
 // Camera placement: the object is wholly in view in every frame, in both modes.
-#include "keyframe/camera.hpp"
-
 #include <algorithm>
 #include <vector>
 
+#include "keyframe/camera.hpp"
 #include "test_support.hpp"
 
 namespace keyframe {
@@ -17,9 +16,7 @@ PathBounds bounds_of(const std::vector<Vec3>& path) {
   return builder.bounds();
 }
 
-double angle_between(Vec3 a, Vec3 b) {
-  return std::atan2(length(cross(a, b)), dot(a, b));
-}
+double angle_between(Vec3 a, Vec3 b) { return std::atan2(length(cross(a, b)), dot(a, b)); }
 
 // The half angle of the cone inscribed in the image frustum.
 double half_cone(const CameraRig& rig, const CameraSettings& settings) {
@@ -51,7 +48,8 @@ TEST(Camera, KeepsTheObjectInViewForRandomPaths) {
     std::vector<Vec3> path;
     const double scale = std::pow(10.0, random.uniform(-3, 4));
     for (int i = 0; i < 40; ++i) {
-      path.push_back(Vec3{random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)} * scale);
+      path.push_back(Vec3{random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)} *
+                     scale);
     }
     for (CameraMode mode : {CameraMode::track, CameraMode::fixed}) {
       CameraSettings settings;

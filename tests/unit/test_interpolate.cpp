@@ -1,6 +1,5 @@
 // slerp and the Interpolator, checked by the properties that define them.
 #include "keyframe/interpolate.hpp"
-
 #include "test_support.hpp"
 
 namespace keyframe {
@@ -69,7 +68,8 @@ TEST(Slerp, NearlyParallelKeysStayFiniteAndBetween) {
   const Quat a = about({1, 2, 3}, 40), b = about({1, 2, 3}, 40 + 1e-9);
   for (double u : {0.0, 1e-3, 0.5, 0.999, 1.0}) {
     const Quat q = slerp_shortest(a, b, u);
-    EXPECT_TRUE(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z));
+    EXPECT_TRUE(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) &&
+                std::isfinite(q.z));
     EXPECT_NEAR(length(q), 1, kUnitTolerance);
     EXPECT_TRUE(same_rotation(q, about({1, 2, 3}, 40 + u * 1e-9)));
   }

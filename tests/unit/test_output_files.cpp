@@ -1,6 +1,4 @@
 // Frame names and the write-if-changed, atomic file writer.
-#include "keyframe/output_files.hpp"
-
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -9,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "keyframe/output_files.hpp"
 
 namespace keyframe {
 namespace {
@@ -49,7 +49,8 @@ class WriteFile : public ::testing::Test {
     return s.str();
   }
   std::size_t files_in_dir() const {
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+    return static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
   }
   fs::path dir_;
 };

@@ -1,9 +1,9 @@
 // The parser: what it accepts, and every error message it gives, with its column.
-#include "keyframe/raw_keyframes.hpp"
-
 #include <gtest/gtest.h>
 
 #include <string>
+
+#include "keyframe/raw_keyframes.hpp"
 
 namespace keyframe {
 namespace {
@@ -50,7 +50,9 @@ TEST(Parse, SkipsCommentsAndBlankLines) {
 }
 
 TEST(Parse, AcceptsCrlfAndAByteOrderMark) {
-  const Parsed p = parse("\xEF\xBB\xBF" "0, 0,0,0, 0,1,0, 0\r\n1, 1,1,1, 0,1,0, 5\r\n");
+  const Parsed p = parse(
+      "\xEF\xBB\xBF"
+      "0, 0,0,0, 0,1,0, 0\r\n1, 1,1,1, 0,1,0, 5\r\n");
   ASSERT_FALSE(p.diagnostics.has_errors());
   ASSERT_EQ(p.raw.keys.size(), 2u);
   EXPECT_EQ(p.raw.keys[0].column[kTime], 1u);  // columns count after the mark
@@ -68,9 +70,7 @@ TEST(Parse, AcceptsNumberForms) {
   EXPECT_EQ(v[kAxisX], 0.001);
 }
 
-TEST(Parse, LastLineNeedsNoNewline) {
-  EXPECT_EQ(parse("0, 0,0,0, 0,1,0, 0").raw.keys.size(), 1u);
-}
+TEST(Parse, LastLineNeedsNoNewline) { EXPECT_EQ(parse("0, 0,0,0, 0,1,0, 0").raw.keys.size(), 1u); }
 
 TEST(ParseErrors, TooFewFields) {
   EXPECT_EQ(only_error("0, 1, 2, 3, 0, 1, 0\n"),

@@ -1,8 +1,7 @@
 // Frame count, frame times and sampling around every key.
-#include "keyframe/sampler.hpp"
-
 #include <string>
 
+#include "keyframe/sampler.hpp"
 #include "test_support.hpp"
 
 namespace keyframe {
@@ -81,7 +80,8 @@ TEST(Sampler, IsExactAtEveryKeyAndContinuousAroundIt) {
   for (std::size_t k = 0; k < track.size(); ++k) {
     Sampler sampler(interpolator);
     const double t = track.time(k);
-    const Pose before = sampler.pose(t - kEps), at = sampler.pose(t), after = sampler.pose(t + kEps);
+    const Pose before = sampler.pose(t - kEps), at = sampler.pose(t),
+               after = sampler.pose(t + kEps);
     EXPECT_TRUE(near_vec(at.position, track.position(k), kPositionTolerance)) << "key " << k;
     EXPECT_TRUE(same_rotation(at.orientation, track.orientation(k))) << "key " << k;
     EXPECT_TRUE(near_vec(before.position, at.position, kPositionStep)) << "key " << k;

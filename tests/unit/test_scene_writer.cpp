@@ -1,9 +1,8 @@
 // The one number format, the POV-Ray matrix layout, and what every scene declares.
-#include "keyframe/scene_writer.hpp"
-
 #include <regex>
 #include <stdexcept>
 
+#include "keyframe/scene_writer.hpp"
 #include "test_support.hpp"
 
 namespace keyframe {
@@ -59,7 +58,8 @@ TEST(PovMatrix, RowVectorProductMatchesTheRotation) {
     const PovMatrix m = pov_matrix(pose);
     const Vec3 v{random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)};
     // POV-Ray: v' = v.x * row0 + v.y * row1 + v.z * row2 + row3
-    const Vec3 pov{v.x * m.v[0] + v.y * m.v[3] + v.z * m.v[6], v.x * m.v[1] + v.y * m.v[4] + v.z * m.v[7],
+    const Vec3 pov{v.x * m.v[0] + v.y * m.v[3] + v.z * m.v[6],
+                   v.x * m.v[1] + v.y * m.v[4] + v.z * m.v[7],
                    v.x * m.v[2] + v.y * m.v[5] + v.z * m.v[8]};
     EXPECT_TRUE(test::near_vec(pov, rotate(pose.orientation, v), 16 * kUnitTolerance));
   }

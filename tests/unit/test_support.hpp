@@ -38,15 +38,17 @@ inline ::testing::AssertionResult same_rotation(Quat a, Quat b, double tolerance
 inline ::testing::AssertionResult near_vec(Vec3 a, Vec3 b, double tolerance) {
   const double d = length(a - b);
   if (d <= tolerance) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "<" << a.x << ", " << a.y << ", " << a.z << "> and <"
-                                       << b.x << ", " << b.y << ", " << b.z << "> are " << d
-                                       << " apart";
+  return ::testing::AssertionFailure()
+         << "<" << a.x << ", " << a.y << ", " << a.z << "> and <" << b.x << ", " << b.y << ", "
+         << b.z << "> are " << d << " apart";
 }
 
 // Seeded, so every run tests the same inputs.
 struct Random {
   std::mt19937_64 engine{20261213};
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(engine); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(engine);
+  }
   Vec3 unit_vector() {
     for (;;) {
       const Vec3 v{uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)};

@@ -1,8 +1,7 @@
 // The track rules (src/validate.cpp) and the conversion to quaternions.
-#include "keyframe/track.hpp"
-
 #include <string>
 
+#include "keyframe/track.hpp"
 #include "test_support.hpp"
 
 namespace keyframe {
