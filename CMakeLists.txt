@@ -20,6 +20,10 @@ add_library(keyframe_core STATIC
   src/validate.cpp
   src/quaternion.cpp
   src/interpolate.cpp
+  src/translation_curve.cpp
+  src/rotation_curve.cpp
+  src/easing.cpp
+  src/arc_length.cpp
   src/sampler.cpp
   src/camera.cpp
   src/scene_writer.cpp

@@ -18,6 +18,32 @@ namespace {
 struct RunError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// The same for a bad option value: exit status 2.
+struct UsageError : RunError {
+  using RunError::RunError;
+};
+
+// --ease SPEC: a CSS timing, or table:FILE, read and checked like the keyframes.
+std::optional<Ease> resolve_ease(const std::string& spec, std::ostream& messages) {
+  const std::string table_prefix = "table:";
+  if (spec.compare(0, table_prefix.size(), table_prefix) == 0) {
+    const std::string path = spec.substr(table_prefix.size());
+    std::string text;
+    try {
+      text = read_input(path);
+    } catch (const std::runtime_error& e) {
+      throw RunError(std::string("--ease table: ") + e.what());
+    }
+    Diagnostics diagnostics(path);
+    std::optional<Ease> ease = parse_ease_table(text, diagnostics);
+    for (const Diagnostic& d : diagnostics.items()) messages << diagnostics.format(d) << '\n';
+    return ease;
+  }
+  std::string error;
+  std::optional<Ease> ease = parse_ease_spec(spec, error);
+  if (!ease) throw UsageError("--ease: " + error);
+  return ease;
+}
 
 std::string read_template(const std::string& path) {
   std::string text;
@@ -62,6 +88,11 @@ void print_diagnostics(const Diagnostics& diagnostics, std::ostream& messages) {
 }
 
 int run(const AnimationOptions& options, std::ostream& messages) {
+  InterpolationOptions interpolation = options.interpolation;
+  const std::optional<Ease> ease = resolve_ease(options.ease_spec, messages);
+  if (!ease) return kExitInputError;
+  interpolation.ease = *ease;
+
   const bool from_stdin = options.input_path == "-";
   Diagnostics diagnostics(from_stdin ? "<stdin>" : options.input_path);
   std::string text;
@@ -91,7 +122,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
         std::to_string(options.max_frames) + "; raise it with --max-frames if that is meant");
   }
 
-  const Interpolator interpolator(*track, options.interpolation);
+  const Interpolator interpolator(*track, interpolation);
   SceneSettings scene;
   scene.template_include = include_name;
   scene.camera_settings = options.camera;
@@ -140,6 +171,9 @@ int run(const AnimationOptions& options, std::ostream& messages) {
 int run_animation(const AnimationOptions& options, std::ostream& messages) {
   try {
     return run(options, messages);
+  } catch (const UsageError& e) {
+    messages << "keyframe: error: " << e.what() << '\n';
+    return kExitUsageError;
   } catch (const std::runtime_error& e) {
     messages << "keyframe: error: " << e.what() << '\n';
     return kExitInputError;

@@ -43,18 +43,12 @@ Quat slerp_shortest(Quat q1, Quat q2, double u) {
   return slerp(q1, q2, u);
 }
 
-Vec3 Interpolator::position(std::size_t segment, double u) const {
-  const std::size_t next = segment + 1 < track_.size() ? segment + 1 : segment;
-  return lerp(track_.position(segment), track_.position(next), u);
-}
-
-Quat Interpolator::orientation(std::size_t segment, double u) const {
-  const std::size_t next = segment + 1 < track_.size() ? segment + 1 : segment;
-  return slerp_shortest(track_.orientation(segment), track_.orientation(next), u);
-}
-
-Pose Interpolator::evaluate(std::size_t segment, double u) const {
-  return {position(segment, u), orientation(segment, u)};
+Interpolator::Interpolator(const Track& track, const InterpolationOptions& options)
+    : track_(track),
+      options_(options),
+      translation_(track, options.translation),
+      rotation_(track, options.rotation, options.spins) {
+  if (options.speed == SpeedMode::constant) arc_length_.emplace(translation_);
 }
 
 }  // namespace keyframe

@@ -54,6 +54,34 @@ CLI::Validator whole_number(int lo, int hi) {
       "");
 }
 
+// An option that takes one of a few words (any case) and sets an enum.
+template <typename Enum>
+void add_choice(CLI::App& app, const std::string& name, Enum& target,
+                const std::vector<std::pair<std::string, Enum>>& choices,
+                const std::string& description) {
+  std::vector<std::string> words;
+  std::string names, current;
+  for (const auto& [word, value] : choices) {
+    words.push_back(word);
+    names += (names.empty() ? "" : "|") + word;
+    if (value == target) current = word;
+  }
+  app.add_option_function<std::string>(
+         name,
+         [&target, choices](const std::string& typed) {
+           std::string word = typed;
+           std::transform(word.begin(), word.end(), word.begin(),
+                          [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+           for (const auto& [choice, value] : choices) {
+             if (choice == word) target = value;
+           }
+         },
+         description)
+      ->type_name(names)
+      ->default_str(current)
+      ->check(CLI::IsMember(words, CLI::ignore_case).description(""));
+}
+
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -132,12 +160,36 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(positive_finite());
   app.add_flag("--radians", radians, "theta is in radians (default: degrees)");
-  std::string camera_mode = "track";
-  app.add_option("--camera", camera_mode,
-                 "track: look at the object in every frame; fixed: look at the path's centre")
-      ->type_name("track|fixed")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"track", "fixed"}, CLI::ignore_case).description(""));
+  add_choice(app, "--camera", options.camera.mode,
+             {{"track", keyframe::CameraMode::track}, {"fixed", keyframe::CameraMode::fixed}},
+             "track: look at the object in every frame; fixed: look at the path's centre");
+  add_choice(app, "--translation", options.interpolation.translation,
+             {{"linear", keyframe::TranslationMode::linear},
+              {"catmull-rom", keyframe::TranslationMode::catmull_rom},
+              {"centripetal", keyframe::TranslationMode::centripetal},
+              {"chordal", keyframe::TranslationMode::chordal}},
+             "Path through the keys: straight lines, or a Catmull-Rom spline (uniform, "
+             "centripetal or chordal)");
+  add_choice(app, "--rotation", options.interpolation.rotation,
+             {{"slerp", keyframe::RotationMode::slerp},
+              {"bezier", keyframe::RotationMode::bezier},
+              {"squad", keyframe::RotationMode::squad}},
+             "Orientation between keys: shortest-arc slerp, or the smooth Shoemake Bezier or "
+             "squad curves");
+  app.add_flag("--spins", options.interpolation.spins,
+               "Between keys about the same axis, turn by the angle as written (0 -> 720 is two "
+               "turns), not the shortest way");
+  app.add_option("--ease", options.ease_spec,
+                 "Timing (t -> u): linear, ease, ease-in, ease-out, ease-in-out, "
+                 "'cubic-bezier(x1,y1,x2,y2)' or table:FILE")
+      ->type_name("SPEC")
+      ->capture_default_str();
+  add_choice(app, "--ease-scope", options.interpolation.ease_scope,
+             {{"segment", keyframe::EaseScope::segment}, {"whole", keyframe::EaseScope::whole}},
+             "segment: ease in and out of every key; whole: over the whole animation");
+  add_choice(app, "--speed", options.interpolation.speed,
+             {{"keys", keyframe::SpeedMode::keys}, {"constant", keyframe::SpeedMode::constant}},
+             "keys: at each key at its time; constant: along the path at constant speed");
   app.add_option("--max-frames", options.max_frames, "Refuse animations with more frames than this")
       ->type_name("N")
       ->capture_default_str()
@@ -166,11 +218,7 @@ int main(int argc, char** argv) {
         << "\nusage: keyframe [options] INFILE OUTPREFIX ('keyframe --help' lists the options)\n";
     return keyframe::kExitUsageError;
   }
-  // IsMember ignored the case when checking, but leaves the text as typed.
-  std::transform(camera_mode.begin(), camera_mode.end(), camera_mode.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  options.camera.mode =
-      camera_mode == "fixed" ? keyframe::CameraMode::fixed : keyframe::CameraMode::track;
+  options.track.spins = options.interpolation.spins;
   options.track.angle_unit = radians ? keyframe::AngleUnit::radians : keyframe::AngleUnit::degrees;
   return keyframe::run_animation(options, std::cerr);
 }

@@ -4,20 +4,22 @@
 #include <cmath>
 #include <string>
 
+#include "internal.hpp"
 #include "keyframe/raw_keyframes.hpp"
 
 namespace keyframe {
 
+namespace {
+const char* const kKeyFieldNames[kFieldCount] = {"t", "x", "y", "z", "xa", "ya", "za", "theta"};
+}  // namespace
+
 const char* field_name(int field) {
-  static const char* const kNames[kFieldCount] = {"t", "x", "y", "z", "xa", "ya", "za", "theta"};
-  return field >= 0 && field < kFieldCount ? kNames[field] : "?";
+  return field >= 0 && field < kFieldCount ? kKeyFieldNames[field] : "?";
 }
 
-namespace {
+namespace internal {
 
-constexpr const char* kLineForm = "t, x, y, z, xa, ya, za, theta";
-// A file that is wrong on every line would otherwise bury the first message.
-constexpr std::size_t kMaxErrors = 50;
+namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 bool ends_token(char c) { return is_space(c) || c == ',' || c == '#'; }
@@ -41,15 +43,22 @@ NumberStatus parse_number(std::string_view token, double& value) {
   return NumberStatus::ok;
 }
 
+std::string ordinal(int n) {
+  const char* suffix = n % 10 == 1 && n % 100 != 11   ? "st"
+                       : n % 10 == 2 && n % 100 != 12 ? "nd"
+                       : n % 10 == 3 && n % 100 != 13 ? "rd"
+                                                      : "th";
+  return std::to_string(n) + suffix;
+}
+
 class LineParser {
  public:
-  LineParser(std::string_view line, std::uint32_t line_number, Diagnostics& diagnostics)
-      : line_(line), line_number_(line_number), diagnostics_(diagnostics) {}
+  LineParser(std::string_view line, std::uint32_t line_number, const LineFormat& format,
+             Diagnostics& diagnostics)
+      : line_(line), line_number_(line_number), format_(format), diagnostics_(diagnostics) {}
 
-  // True when the line held a whole key (written to `key`); blank and comment-only
-  // lines and lines with errors give false.
-  bool parse(RawKey& key) {
-    key.line = line_number_;
+  bool parse(double* values, std::uint32_t* columns) {
+    const int count = format_.field_count;
     int fields = 0;
     bool after_comma = false;  // the last thing seen was a comma
     std::size_t comma_at = 0;
@@ -64,7 +73,7 @@ class LineParser {
       if (c == '#') break;
       if (c == ',') {
         if (fields == 0 || after_comma) {
-          error(i, std::string("expected a number for ") + field_name(fields) + " before ','");
+          error(i, std::string("expected a number for ") + name(fields) + " before ','");
           return false;
         }
         after_comma = true;
@@ -75,32 +84,33 @@ class LineParser {
       std::size_t end = i;
       while (end < line_.size() && !ends_token(line_[end])) ++end;
       const std::string token(line_.substr(i, end - i));
-      if (fields == kFieldCount) {
-        error(i, std::string("too many fields: a keyframe is ") + kLineForm + ", and " +
-                     quote_token(token) + " is a 9th");
+      if (fields == count) {
+        error(i, std::string("too many fields: ") + format_.record + " is " + format_.form +
+                     ", and " + quote_token(token) + " is a " + ordinal(count + 1));
         return false;
       }
-      if (!number(token, i, fields, key.value[fields])) return false;
-      key.column[fields] = column(i);
+      if (!number(token, i, fields, values[fields])) return false;
+      columns[fields] = column(i);
       ++fields;
       after_comma = false;
       i = content_end = end;
     }
     if (fields == 0) return false;  // blank or comment
-    if (fields < kFieldCount) {
-      error(content_end, "too few fields: found " + std::to_string(fields) +
-                             " numbers, expected 8 (" + kLineForm + "); " + field_name(fields) +
+    if (fields < count) {
+      error(content_end, "too few fields: found " + std::to_string(fields) + " numbers, expected " +
+                             std::to_string(count) + " (" + format_.form + "); " + name(fields) +
                              " is missing");
       return false;
     }
     if (after_comma) {
-      error(comma_at, "stray ',' after the last field (theta)");
+      error(comma_at, std::string("stray ',' after the last field (") + name(count - 1) + ")");
       return false;
     }
     return true;
   }
 
  private:
+  const char* name(int field) const { return format_.field_names[field]; }
   std::uint32_t column(std::size_t offset) const { return 1 + static_cast<std::uint32_t>(offset); }
   void error(std::size_t offset, std::string message) {
     diagnostics_.error({line_number_, column(offset)}, std::move(message));
@@ -111,15 +121,15 @@ class LineParser {
       case NumberStatus::ok:
         return true;
       case NumberStatus::not_a_number:
-        error(offset, std::string("expected a number for ") + field_name(field) + ", found " +
+        error(offset, std::string("expected a number for ") + name(field) + ", found " +
                           quote_token(token));
         return false;
       case NumberStatus::not_finite:
-        error(offset, std::string(field_name(field)) + " is " + quote_token(token) +
+        error(offset, std::string(name(field)) + " is " + quote_token(token) +
                           ": keyframe values must be finite numbers");
         return false;
       case NumberStatus::out_of_range:
-        error(offset, std::string(field_name(field)) + " " + quote_token(token) +
+        error(offset, std::string(name(field)) + " " + quote_token(token) +
                           " is out of the range of a double (about 1e-308 to 1e308)");
         return false;
     }
@@ -128,32 +138,36 @@ class LineParser {
 
   std::string_view line_;
   std::uint32_t line_number_;
+  const LineFormat& format_;
   Diagnostics& diagnostics_;
 };
 
 }  // namespace
 
+bool parse_record(std::string_view line, std::uint32_t line_number, const LineFormat& format,
+                  double* values, std::uint32_t* columns, Diagnostics& diagnostics) {
+  return LineParser(line, line_number, format, diagnostics).parse(values, columns);
+}
+
+}  // namespace internal
+
 RawKeyframes parse_keyframes(std::string_view text, Diagnostics& diagnostics) {
+  static const internal::LineFormat kFormat{kFieldCount, kKeyFieldNames,
+                                            "t, x, y, z, xa, ya, za, theta", "a keyframe"};
   RawKeyframes raw;
-  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
-  if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) {
-    text.remove_prefix(kByteOrderMark.size());
-  }
-  std::uint32_t line_number = 0;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    ++line_number;
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
+  internal::for_each_line(text, [&](std::string_view line, std::uint32_t line_number) {
     RawKey key;
-    LineParser line(text.substr(start, end - start), line_number, diagnostics);
-    if (line.parse(key)) raw.keys.push_back(key);
-    if (diagnostics.error_count() >= kMaxErrors) {
-      diagnostics.error({line_number, 1}, "too many errors; stopping here");
-      break;
+    key.line = line_number;
+    if (internal::parse_record(line, line_number, kFormat, key.value.data(), key.column.data(),
+                               diagnostics)) {
+      raw.keys.push_back(key);
     }
-    start = end + 1;
-  }
+    if (diagnostics.error_count() >= internal::kMaxErrors) {
+      diagnostics.error({line_number, 1}, "too many errors; stopping here");
+      return false;
+    }
+    return true;
+  });
   return raw;
 }
 

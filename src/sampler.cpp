@@ -20,30 +20,51 @@ std::optional<FrameTiming> frame_timing(double start, double end, double fps,
 
 Sampler::Place Sampler::locate(double t) {
   const Track& track = interpolator_.track();
+  const InterpolationOptions& options = interpolator_.options();
   const std::size_t last = track.size() - 1;
-  if (last == 0 || t <= track.start_time()) return {0, 0.0};
-  if (t >= track.end_time()) return {last - 1, 1.0};
-  if (t < track.time(segment_)) {
-    // Going back in time: not the streaming case, so a binary search will do.
-    const auto& times = track.times();
-    segment_ =
-        static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) -
-        1;
+  const double start = track.start_time(), end = track.end_time();
+  if (last == 0) return {0, 0.0, start};
+  t = std::clamp(t, start, end);
+  if (options.ease_scope == EaseScope::whole && !options.ease.is_linear()) {
+    t = start + (end - start) * options.ease((t - start) / (end - start));
   }
-  // Forward from the last segment: each key is passed once over a whole animation.
-  while (t >= track.time(segment_ + 1)) ++segment_;
-  const double t0 = track.time(segment_), t1 = track.time(segment_ + 1);
-  return {segment_, (t - t0) / (t1 - t0)};
+  std::size_t segment;
+  if (t < start) {
+    segment = 0;  // an overshooting ease: the first segment goes on backwards
+  } else if (t >= end) {
+    segment = last - 1;
+  } else {
+    if (t < track.time(segment_)) {
+      // Going back in time: not the streaming case, so a binary search will do.
+      const auto& times = track.times();
+      segment_ = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) -
+                                          times.begin()) -
+                 1;
+    }
+    // Forward from the last segment: each key is passed once over a whole animation.
+    while (t >= track.time(segment_ + 1)) ++segment_;
+    segment = segment_;
+  }
+  const double t0 = track.time(segment), t1 = track.time(segment + 1);
+  double u = (t - t0) / (t1 - t0);
+  if (options.ease_scope == EaseScope::segment && u >= 0 && u <= 1) u = options.ease(u);
+  return {segment, u, t};
+}
+
+Vec3 Sampler::position_at(const Place& place) {
+  const ArcLength* arc = interpolator_.arc_length();
+  if (!arc) return interpolator_.position(place.segment, place.u);
+  const Track& track = interpolator_.track();
+  if (track.size() == 1) return track.position(0);
+  const double fraction = (place.t - track.start_time()) / (track.end_time() - track.start_time());
+  return arc->position(arc->total() * fraction, arc_cursor_);
 }
 
 Pose Sampler::pose(double t) {
   const Place place = locate(t);
-  return interpolator_.evaluate(place.segment, place.u);
+  return {position_at(place), interpolator_.orientation(place.segment, place.u)};
 }
 
-Vec3 Sampler::position(double t) {
-  const Place place = locate(t);
-  return interpolator_.position(place.segment, place.u);
-}
+Vec3 Sampler::position(double t) { return position_at(locate(t)); }
 
 }  // namespace keyframe

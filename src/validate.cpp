@@ -25,7 +25,36 @@ double reduced_radians(double theta, AngleUnit unit) {
   return std::fmod(theta, 4 * kPi);
 }
 
+double as_radians(double theta, AngleUnit unit) {
+  return unit == AngleUnit::degrees ? degrees_to_radians(theta) : theta;
+}
+
+// Keys about one axis more than 180 degrees apart as written: shortest-arc
+// interpolation turns the other way, which may not be what was meant.
+void warn_about_long_turns(const RawKeyframes& raw, const Track& track, Diagnostics& diagnostics) {
+  for (std::size_t i = 1; i < track.size(); ++i) {
+    if (!same_axis(track.axis(i - 1), track.axis(i))) continue;
+    const double turn = std::fabs(track.angle(i) - track.angle(i - 1)) * (180.0 / kPi);
+    if (!(turn > 180)) continue;
+    const double remainder = std::fmod(turn, 360.0);
+    const double shorter = std::fmin(remainder, 360.0 - remainder);
+    diagnostics.warning(raw.keys[i].position_of(kAngle),
+                        "the keys on lines " + std::to_string(raw.keys[i - 1].line) + " and " +
+                            std::to_string(raw.keys[i].line) + " are " + format_number(turn) +
+                            " degrees apart about the same axis; the shorter way (" +
+                            format_number(shorter) +
+                            " degrees) is taken. Use --spins to turn as written");
+  }
+}
+
 }  // namespace
+
+bool same_axis(Vec3 a, Vec3 b) {
+  // Both normalised: equal directions have a dot product of 1 to within rounding.
+  constexpr double kSameAxisSlack = 1e-12;
+  const bool zero = (a.x == 0 && a.y == 0 && a.z == 0) || (b.x == 0 && b.y == 0 && b.z == 0);
+  return !zero && dot(a, b) > 1 - kSameAxisSlack;
+}
 
 // The rules a valid track obeys:
 // 1. It has at least one key (one key is a still: one frame).
@@ -46,6 +75,8 @@ std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& op
   track.times_.reserve(raw.keys.size());
   track.positions_.reserve(raw.keys.size());
   track.orientations_.reserve(raw.keys.size());
+  track.axes_.reserve(raw.keys.size());
+  track.angles_.reserve(raw.keys.size());
   for (std::size_t i = 0; i < raw.keys.size(); ++i) {
     const RawKey& key = raw.keys[i];
     const auto& v = key.value;
@@ -59,6 +90,7 @@ std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& op
     const Vec3 axis{v[kAxisX], v[kAxisY], v[kAxisZ]};
     const bool zero_axis = axis.x == 0 && axis.y == 0 && axis.z == 0;
     Quat orientation;  // identity
+    Vec3 unit{0, 0, 0};
     if (zero_axis) {
       if (v[kAngle] != 0) {
         diagnostics.error(key.position_of(kAxisX),
@@ -66,14 +98,17 @@ std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& op
                               ": give a direction for the axis, or theta 0 for no rotation");
       }
     } else {
-      orientation =
-          quat_from_axis_angle(unit_axis(axis), reduced_radians(v[kAngle], options.angle_unit));
+      unit = unit_axis(axis);
+      orientation = quat_from_axis_angle(unit, reduced_radians(v[kAngle], options.angle_unit));
     }
     track.times_.push_back(v[kTime]);
     track.positions_.push_back({v[kX], v[kY], v[kZ]});
     track.orientations_.push_back(orientation);
+    track.axes_.push_back(unit);
+    track.angles_.push_back(zero_axis ? 0.0 : as_radians(v[kAngle], options.angle_unit));
   }
   if (diagnostics.error_count() > errors_before) return std::nullopt;
+  if (!options.spins) warn_about_long_turns(raw, track, diagnostics);
   return track;
 }
 

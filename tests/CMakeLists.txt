@@ -14,8 +14,16 @@ add_executable(keyframe_unit_tests
   unit/test_validate.cpp
   unit/test_camera.cpp
   unit/test_scene_writer.cpp
-  unit/test_output_files.cpp)
+  unit/test_output_files.cpp
+  unit/test_translation_curve.cpp
+  unit/test_rotation_curve.cpp
+  unit/test_easing.cpp
+  unit/test_arc_length.cpp)
 target_link_libraries(keyframe_unit_tests PRIVATE keyframe_core GTest::gtest_main)
+target_compile_definitions(keyframe_unit_tests PRIVATE KEYFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# GLM (libglm-dev, header-only) is an independent implementation to test against.
+find_path(GLM_INCLUDE_DIR glm/gtx/spline.hpp REQUIRED)
+target_include_directories(keyframe_unit_tests SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
 target_compile_options(keyframe_unit_tests PRIVATE ${KF_TEST_WARNINGS})
 gtest_discover_tests(keyframe_unit_tests PROPERTIES LABELS unit)
 

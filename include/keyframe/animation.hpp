@@ -24,7 +24,8 @@ struct AnimationOptions {
   double fps = 30;
   std::uint64_t max_frames = kDefaultMaxFrames;
   TrackOptions track;
-  InterpolationOptions interpolation;
+  InterpolationOptions interpolation;  // its ease comes from ease_spec
+  std::string ease_spec = "linear";    // --ease: a CSS timing, or table:FILE
   CameraSettings camera;
 };
 

@@ -1,14 +1,19 @@
 // Interpolation between the keys of a Track.
 //
 // A pose between key i and key i+1 is evaluated at the segment parameter
-// u = (t - t_i) / (t_{i+1} - t_i), in [0, 1]. Every curve here passes through the
-// keys: evaluate(i, 0) is key i's pose and evaluate(i, 1) is key i+1's.
+// u = (t - t_i) / (t_{i+1} - t_i), in [0, 1], after the timing curve (easing.hpp).
+// Every curve passes through the keys: u = 0 is key i's pose and u = 1 key i+1's.
 #pragma once
 
 #include <cstddef>
+#include <optional>
 
+#include "keyframe/arc_length.hpp"
+#include "keyframe/easing.hpp"
 #include "keyframe/math.hpp"
+#include "keyframe/rotation_curve.hpp"
 #include "keyframe/track.hpp"
+#include "keyframe/translation_curve.hpp"
 
 namespace keyframe {
 
@@ -16,10 +21,6 @@ struct Pose {
   Vec3 position;
   Quat orientation;  // unit
 };
-
-// Linear interpolation: exactly a at u = 0 and exactly b at u = 1 (the form
-// a + (b - a) u can miss b by an ulp).
-inline Vec3 lerp(Vec3 a, Vec3 b, double u) { return a * (1 - u) + b * u; }
 
 // Spherical linear interpolation on the great arc from unit q1 (u = 0) to unit q2
 // (u = 1), at constant angular speed. This is the plain formula: when q1.q2 < 0 it
@@ -30,30 +31,53 @@ Quat slerp(Quat q1, Quat q2, double u);
 // q1.q2 < 0 (q and -q are the same rotation). Turns by at most 180 degrees.
 Quat slerp_shortest(Quat q1, Quat q2, double u);
 
-enum class TranslationMode { linear };
-enum class RotationMode { slerp };
+enum class EaseScope {
+  segment,  // the timing curve maps u inside every key segment
+  whole,    // it maps the time of the whole animation
+};
+
+enum class SpeedMode {
+  keys,      // the object is at each key at the key's time
+  constant,  // it moves along its path at constant speed from the first key to the last
+};
 
 struct InterpolationOptions {
   TranslationMode translation = TranslationMode::linear;
   RotationMode rotation = RotationMode::slerp;
+  bool spins = false;
+  Ease ease;  // linear
+  EaseScope ease_scope = EaseScope::segment;
+  SpeedMode speed = SpeedMode::keys;
 };
 
+// The curves of one track, built once: translation, rotation and, for constant
+// speed, the arc length table.
 class Interpolator {
  public:
-  Interpolator(const Track& track, InterpolationOptions options)
-      : track_(track), options_(options) {}
+  Interpolator(const Track& track, const InterpolationOptions& options);
+  // The arc length table refers to translation_: an Interpolator stays where it is made.
+  Interpolator(const Interpolator&) = delete;
+  Interpolator& operator=(const Interpolator&) = delete;
 
   const Track& track() const { return track_; }
+  const InterpolationOptions& options() const { return options_; }
+  const TranslationCurve& translation() const { return translation_; }
+  const RotationCurve& rotation() const { return rotation_; }
+  // Present with SpeedMode::constant.
+  const ArcLength* arc_length() const { return arc_length_ ? &*arc_length_ : nullptr; }
 
-  // Pose on segment `segment` (key segment to segment+1) at parameter u in [0, 1].
-  // A one-key track has one degenerate segment 0 whose pose is the key's.
-  Pose evaluate(std::size_t segment, double u) const;
-  Vec3 position(std::size_t segment, double u) const;
-  Quat orientation(std::size_t segment, double u) const;
+  // On key segment `segment` at parameter u (0 at its first key, 1 at the next).
+  Vec3 position(std::size_t segment, double u) const { return translation_.position(segment, u); }
+  Quat orientation(std::size_t segment, double u) const {
+    return rotation_.orientation(segment, u);
+  }
 
  private:
   const Track& track_;
   InterpolationOptions options_;
+  TranslationCurve translation_;
+  RotationCurve rotation_;
+  std::optional<ArcLength> arc_length_;
 };
 
 }  // namespace keyframe

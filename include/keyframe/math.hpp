@@ -34,6 +34,10 @@ inline Vec3 component_max(Vec3 a, Vec3 b) {
   return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)};
 }
 
+// Linear interpolation: exactly a at u = 0 and exactly b at u = 1 (the form
+// a + (b - a) u can miss b by an ulp).
+inline Vec3 lerp(Vec3 a, Vec3 b, double u) { return a * (1 - u) + b * u; }
+
 struct Quat {
   double w = 1, x = 0, y = 0, z = 0;
 };

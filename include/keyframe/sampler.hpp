@@ -38,24 +38,38 @@ double unlimited_frame_count(double start, double end, double fps);
 // Evaluates poses at increasing times with O(1) amortised segment search: the
 // segment found last is where the next search starts. Earlier times work too
 // (a binary search), they are just not the fast path.
+//
+// For a time t (seconds):
+// 1. t is held to [t_first, t_last]: before the first key the first pose, after the
+//    last key the last pose.
+// 2. With EaseScope::whole, t is remapped through the timing curve over the whole
+//    animation: t_first + T ease((t - t_first) / T).
+// 3. The key segment i holding t gives u = (t - t_i) / (t_{i+1} - t_i); with
+//    EaseScope::segment, u becomes ease(u).
+// 4. Orientation is the rotation curve at (i, u). Position is the translation curve at
+//    (i, u), or with SpeedMode::constant the point at distance L (t - t_first) / T
+//    along it (t from step 2, so a whole-animation ease is the distance-time curve).
+// An overshooting timing curve takes steps 3 and 4 past the ends of a segment, where
+// the curves go on.
 class Sampler {
  public:
   explicit Sampler(const Interpolator& interpolator) : interpolator_(interpolator) {}
 
-  // Pose at time t (seconds). Times before the first key hold the first pose and
-  // times after the last key hold the last.
   Pose pose(double t);
   Vec3 position(double t);
 
  private:
   struct Place {
     std::size_t segment;
-    double u;
+    double u;  // after the timing curve
+    double t;  // after the whole-animation timing curve, s
   };
   Place locate(double t);
+  Vec3 position_at(const Place& place);
 
   const Interpolator& interpolator_;
   std::size_t segment_ = 0;
+  std::size_t arc_cursor_ = 0;
 };
 
 }  // namespace keyframe

@@ -16,6 +16,9 @@ enum class AngleUnit { degrees, radians };
 
 struct TrackOptions {
   AngleUnit angle_unit = AngleUnit::degrees;
+  // Interpolate angles as written between keys about the same axis (720 degrees is
+  // two turns). Without it, such keys more than 180 degrees apart get a warning.
+  bool spins = false;
 };
 
 class Track {
@@ -26,6 +29,10 @@ class Track {
   // Unit quaternion of key i, as converted from its axis/angle (no hemisphere
   // change: q and -q are the same rotation, and interpolation picks the arc).
   const Quat& orientation(std::size_t i) const { return orientations_[i]; }
+  // The key's rotation as written: unit axis ((0, 0, 0) for no rotation) and angle in
+  // radians, not reduced (so 720 degrees stays two turns).
+  const Vec3& axis(std::size_t i) const { return axes_[i]; }
+  double angle(std::size_t i) const { return angles_[i]; }
   double start_time() const { return times_.front(); }
   double end_time() const { return times_.back(); }
   const std::vector<double>& times() const { return times_; }
@@ -37,7 +44,13 @@ class Track {
   std::vector<double> times_;
   std::vector<Vec3> positions_;
   std::vector<Quat> orientations_;
+  std::vector<Vec3> axes_;
+  std::vector<double> angles_;
 };
+
+// True when two unit axes are the same direction (up to rounding of their
+// normalisation); a zero axis is the same as no other.
+bool same_axis(Vec3 a, Vec3 b);
 
 // Checks `raw` against the track rules; on success returns the track, otherwise
 // reports every broken rule to `diagnostics` and returns nothing.

@@ -126,3 +126,62 @@ TEST(Sampler, OneKeyIsAStill) {
 
 }  // namespace
 }  // namespace keyframe
+
+namespace keyframe {
+namespace {
+
+Ease ease_of(const char* spec) {
+  std::string error;
+  return *parse_ease_spec(spec, error);
+}
+
+TEST(SamplerEase, SegmentScopeEasesInAndOutOfEveryKey) {
+  const Track track = make_track(kThreeKeys);
+  InterpolationOptions options;
+  options.ease = ease_of("ease-in-out");
+  const Interpolator interpolator(track, options);
+  Sampler sampler(interpolator);
+  for (std::size_t k = 0; k < track.size(); ++k) {
+    EXPECT_TRUE(near_vec(sampler.pose(track.time(k)).position, track.position(k), 0));
+  }
+  // Symmetric curve: half-way in time is half-way along.
+  EXPECT_TRUE(near_vec(sampler.pose(0.5).position, {1, 0, 0}, 1e-12));
+  // Slow near the keys: a tenth of the segment's time covers a quarter of the linear
+  // way (ease-in-out(0.1) = 0.0197, against 0.1).
+  EXPECT_LT(sampler.pose(0.1).position.x, 0.25 * 0.2);
+  EXPECT_GT(sampler.pose(0.9).position.x, 2 - 0.25 * 0.2);
+}
+
+TEST(SamplerEase, WholeScopeStartsAndEndsGentlyButKeepsTheKeysOnThePath) {
+  const Track track = make_track(kThreeKeys);
+  InterpolationOptions options;
+  options.ease = ease_of("ease-in-out");
+  options.ease_scope = EaseScope::whole;
+  const Interpolator interpolator(track, options);
+  Sampler sampler(interpolator);
+  EXPECT_TRUE(near_vec(sampler.pose(0).position, track.position(0), 0));
+  EXPECT_TRUE(near_vec(sampler.pose(3).position, track.position(2), 0));
+  // The middle key (t = 1, a third of the time) is reached at the remapped time
+  // t' = 3 ease^-1(1/3), not at 1.
+  EXPECT_FALSE(near_vec(sampler.pose(1).position, track.position(1), 1e-3));
+  EXPECT_LT(length(sampler.pose(0.03).position), 0.01);  // gentle start
+}
+
+TEST(SamplerEase, OvershootingCurvesRunPastTheKeyAndBack) {
+  const Track track = make_track("0, 0,0,0, 0,1,0, 0\n1, 1,0,0, 0,1,0, 90\n");
+  InterpolationOptions options;
+  options.ease = Ease::cubic_bezier(0.3, 0, 0.5, 1.6);
+  const Interpolator interpolator(track, options);
+  Sampler sampler(interpolator);
+  double farthest = 0;
+  for (double t = 0; t <= 1; t += 0.01) {
+    const Pose p = sampler.pose(t);
+    farthest = std::fmax(farthest, p.position.x);
+    EXPECT_NEAR(length(p.orientation), 1, test::kUnitTolerance);
+  }
+  EXPECT_GT(farthest, 1.05);
+  EXPECT_TRUE(near_vec(sampler.pose(1).position, {1, 0, 0}, 0));
+}
+
+}  // namespace
+}  // namespace keyframe

@@ -1,0 +1,55 @@
+// Timing curves: the mapping from time to curve parameter (slow in / fast out).
+//
+// An Ease maps x in [0, 1] to y, with y(0) = 0 and y(1) = 1. y may leave [0, 1] in
+// between (an overshooting curve): the animation then runs past a key and back.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "keyframe/diagnostics.hpp"
+
+namespace keyframe {
+
+class Ease {
+ public:
+  // y = x.
+  Ease() = default;
+
+  // CSS cubic-bezier(x1, y1, x2, y2): the Bezier curve from (0, 0) to (1, 1) with
+  // control points (x1, y1) and (x2, y2); x1 and x2 must be in [0, 1], which makes
+  // x(s) monotone, so y is a function of x: solve x(s) = x for s, answer y(s).
+  static Ease cubic_bezier(double x1, double y1, double x2, double y2);
+
+  // A monotone cubic (Fritsch-Carlson) through points (x_k, y_k), x strictly
+  // increasing from 0 to 1, y_0 = 0 and y_n = 1 (checked by parse_ease_table).
+  // Between two points it never leaves the range of their y values, so a monotone
+  // table gives a monotone mapping.
+  static Ease monotone_table(std::vector<double> x, std::vector<double> y);
+
+  bool is_linear() const { return kind_ == Kind::linear; }
+  // y for x in [0, 1] (x is clamped to that range).
+  double operator()(double x) const;
+
+ private:
+  enum class Kind { linear, cubic_bezier, table };
+  double bezier(double x) const;
+  double table(double x) const;
+
+  Kind kind_ = Kind::linear;
+  double x1_ = 0, y1_ = 0, x2_ = 1, y2_ = 1;
+  std::vector<double> xs_, ys_, slopes_;
+};
+
+// The CSS keywords and cubic-bezier(...): "linear", "ease", "ease-in", "ease-out",
+// "ease-in-out", "cubic-bezier(x1, y1, x2, y2)". On a bad spec returns nothing and
+// sets `error` to a message naming what was expected.
+std::optional<Ease> parse_ease_spec(std::string_view spec, std::string& error);
+
+// A table file: lines "x y" (or "x, y"), '#' comments, from 0 0 to 1 1, x strictly
+// increasing. Errors go to `diagnostics` with their line and column.
+std::optional<Ease> parse_ease_table(std::string_view text, Diagnostics& diagnostics);
+
+}  // namespace keyframe

@@ -1,0 +1,209 @@
+// Timing stage: t -> u mappings (CSS cubic-bezier and keywords, monotone tables).
+#include "keyframe/easing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "internal.hpp"
+#include "keyframe/scene_writer.hpp"
+
+namespace keyframe {
+
+namespace {
+
+// x(s) is solved to this (in x, unitless): far below CSS's 1e-7 and a frame's worth.
+constexpr double kSolveTolerance = 1e-12;
+
+// One coordinate of the Bezier from 0 to 1 with inner control values p1 and p2.
+double bezier_coordinate(double p1, double p2, double s) {
+  const double c = 3 * p1, b = 3 * (p2 - p1) - c, a = 1 - c - b;
+  return ((a * s + b) * s + c) * s;
+}
+
+double bezier_slope(double p1, double p2, double s) {
+  const double c = 3 * p1, b = 3 * (p2 - p1) - c, a = 1 - c - b;
+  return (3 * a * s + 2 * b) * s + c;
+}
+
+std::string trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t");
+  return std::string(s.substr(first, last - first + 1));
+}
+
+}  // namespace
+
+Ease Ease::cubic_bezier(double x1, double y1, double x2, double y2) {
+  Ease e;
+  e.kind_ = Kind::cubic_bezier;
+  e.x1_ = x1;
+  e.y1_ = y1;
+  e.x2_ = x2;
+  e.y2_ = y2;
+  return e;
+}
+
+Ease Ease::monotone_table(std::vector<double> x, std::vector<double> y) {
+  Ease e;
+  e.kind_ = Kind::table;
+  const std::size_t n = x.size();
+  // Fritsch-Carlson: secant slopes, their averages as first tangents, then limited.
+  std::vector<double> secant(n - 1), m(n);
+  for (std::size_t k = 0; k + 1 < n; ++k) secant[k] = (y[k + 1] - y[k]) / (x[k + 1] - x[k]);
+  m[0] = secant[0];
+  m[n - 1] = secant[n - 2];
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    // Where the data turns (or is flat on one side), a non-zero tangent would overshoot.
+    m[k] = secant[k - 1] * secant[k] <= 0 ? 0 : (secant[k - 1] + secant[k]) / 2;
+  }
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (secant[k] == 0) {
+      m[k] = m[k + 1] = 0;  // a flat stretch stays flat
+      continue;
+    }
+    const double alpha = m[k] / secant[k], beta = m[k + 1] / secant[k];
+    // Inside the circle of radius 3 the Hermite piece is monotone.
+    const double r2 = alpha * alpha + beta * beta;
+    if (r2 > 9) {
+      const double tau = 3 / std::sqrt(r2);
+      m[k] = tau * alpha * secant[k];
+      m[k + 1] = tau * beta * secant[k];
+    }
+  }
+  e.xs_ = std::move(x);
+  e.ys_ = std::move(y);
+  e.slopes_ = std::move(m);
+  return e;
+}
+
+double Ease::operator()(double x) const {
+  x = std::clamp(x, 0.0, 1.0);
+  switch (kind_) {
+    case Kind::linear:
+      return x;
+    case Kind::cubic_bezier:
+      return bezier(x);
+    case Kind::table:
+      return table(x);
+  }
+  return x;
+}
+
+double Ease::bezier(double x) const {
+  // The ends exactly, so keys are reached exactly.
+  if (x <= 0) return 0;
+  if (x >= 1) return 1;
+  // Newton from s = x, which converges in a few steps on any CSS curve...
+  double s = x;
+  for (int i = 0; i < 8; ++i) {
+    const double error = bezier_coordinate(x1_, x2_, s) - x;
+    if (std::fabs(error) < kSolveTolerance) return bezier_coordinate(y1_, y2_, s);
+    const double slope = bezier_slope(x1_, x2_, s);
+    if (std::fabs(slope) < 1e-9) break;  // flat in x (x1 = 0 or x2 = 1 at an end)
+    s -= error / slope;
+    if (s < 0 || s > 1) break;
+  }
+  // ...and bisection where it does not: x(s) is monotone for x1, x2 in [0, 1].
+  double lo = 0, hi = 1;
+  s = x;
+  for (int i = 0; i < 100 && hi - lo > kSolveTolerance; ++i) {
+    if (bezier_coordinate(x1_, x2_, s) < x)
+      lo = s;
+    else
+      hi = s;
+    s = (lo + hi) / 2;
+  }
+  return bezier_coordinate(y1_, y2_, s);
+}
+
+double Ease::table(double x) const {
+  if (x <= 0) return ys_.front();
+  if (x >= 1) return ys_.back();
+  const std::size_t k =
+      static_cast<std::size_t>(std::upper_bound(xs_.begin(), xs_.end(), x) - xs_.begin() - 1);
+  const double h = xs_[k + 1] - xs_[k];
+  const double t = (x - xs_[k]) / h;
+  // Cubic Hermite basis.
+  const double t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * ys_[k] + (t3 - 2 * t2 + t) * h * slopes_[k] +
+         (-2 * t3 + 3 * t2) * ys_[k + 1] + (t3 - t2) * h * slopes_[k + 1];
+}
+
+std::optional<Ease> parse_ease_spec(std::string_view spec, std::string& error) {
+  const std::string s = trim(spec);
+  // The CSS Easing keywords, with their CSS control points.
+  if (s == "linear") return Ease();
+  if (s == "ease") return Ease::cubic_bezier(0.25, 0.1, 0.25, 1.0);
+  if (s == "ease-in") return Ease::cubic_bezier(0.42, 0.0, 1.0, 1.0);
+  if (s == "ease-out") return Ease::cubic_bezier(0.0, 0.0, 0.58, 1.0);
+  if (s == "ease-in-out") return Ease::cubic_bezier(0.42, 0.0, 0.58, 1.0);
+  const std::string prefix = "cubic-bezier(";
+  if (s.compare(0, prefix.size(), prefix) == 0 && s.back() == ')') {
+    const std::string inside = s.substr(prefix.size(), s.size() - prefix.size() - 1);
+    static const char* const kNames[4] = {"x1", "y1", "x2", "y2"};
+    static const internal::LineFormat kFormat{4, kNames, "x1, y1, x2, y2", "cubic-bezier(...)"};
+    double v[4];
+    std::uint32_t columns[4];
+    Diagnostics diagnostics("--ease");
+    if (!internal::parse_record(inside, 1, kFormat, v, columns, diagnostics)) {
+      error = diagnostics.items().empty() ? "cubic-bezier() needs 4 numbers: x1, y1, x2, y2"
+                                          : diagnostics.items().front().message;
+      return std::nullopt;
+    }
+    for (int i : {0, 2}) {
+      if (v[i] < 0 || v[i] > 1) {
+        error = std::string(kNames[i]) + " is " + format_number(v[i]) +
+                ", but x1 and x2 must be in [0, 1] (x must increase with time)";
+        return std::nullopt;
+      }
+    }
+    return Ease::cubic_bezier(v[0], v[1], v[2], v[3]);
+  }
+  error = "unknown timing '" + s +
+          "': expected linear, ease, ease-in, ease-out, ease-in-out, cubic-bezier(x1, y1, x2, "
+          "y2) or table:FILE";
+  return std::nullopt;
+}
+
+std::optional<Ease> parse_ease_table(std::string_view text, Diagnostics& diagnostics) {
+  static const char* const kNames[2] = {"x", "y"};
+  static const internal::LineFormat kFormat{2, kNames, "x, y", "a table line"};
+  std::vector<double> xs, ys;
+  std::vector<std::uint32_t> lines;
+  const std::size_t errors_before = diagnostics.error_count();
+  internal::for_each_line(text, [&](std::string_view line, std::uint32_t line_number) {
+    double v[2];
+    std::uint32_t columns[2];
+    if (internal::parse_record(line, line_number, kFormat, v, columns, diagnostics)) {
+      if (!xs.empty() && !(v[0] > xs.back())) {
+        diagnostics.error({line_number, columns[0]},
+                          "x " + format_number(v[0]) + " is not after the x " +
+                              format_number(xs.back()) + " on line " +
+                              std::to_string(lines.back()) + ": x must increase");
+      }
+      xs.push_back(v[0]);
+      ys.push_back(v[1]);
+      lines.push_back(line_number);
+    }
+    return diagnostics.error_count() - errors_before < internal::kMaxErrors;
+  });
+  if (diagnostics.error_count() > errors_before) return std::nullopt;
+  if (xs.size() < 2) {
+    diagnostics.error({1, 1},
+                      "a timing table needs at least two lines, '0 0' first and '1 1' last");
+    return std::nullopt;
+  }
+  if (xs.front() != 0 || ys.front() != 0) {
+    diagnostics.error({lines.front(), 1}, "the first line of a timing table must be '0 0'");
+  }
+  if (xs.back() != 1 || ys.back() != 1) {
+    diagnostics.error({lines.back(), 1}, "the last line of a timing table must be '1 1'");
+  }
+  if (diagnostics.error_count() > errors_before) return std::nullopt;
+  return Ease::monotone_table(std::move(xs), std::move(ys));
+}
+
+}  // namespace keyframe

@@ -1,0 +1,48 @@
+// What the stages share and nobody outside src/ needs.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "keyframe/diagnostics.hpp"
+
+namespace keyframe::internal {
+
+// A line of numbers: how many, their names in messages, and the whole form
+// ("t, x, y, z, xa, ya, za, theta").
+struct LineFormat {
+  int field_count;
+  const char* const* field_names;
+  const char* form;
+  const char* record;  // "a keyframe", "a table line"
+};
+
+// Parses one line of `format` (comments, blank lines, comma and/or space separators;
+// docs/file-format.md). True when it held a whole record, with `values` and
+// `columns` filled; false for a blank or comment line, or after reporting an error.
+bool parse_record(std::string_view line, std::uint32_t line_number, const LineFormat& format,
+                  double* values, std::uint32_t* columns, Diagnostics& diagnostics);
+
+// Calls visit(line, line_number) for every line of `text`, after a UTF-8 byte-order
+// mark, without the '\n'; stops early when visit returns false.
+template <typename Visit>
+void for_each_line(std::string_view text, Visit visit) {
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) {
+    text.remove_prefix(kByteOrderMark.size());
+  }
+  std::uint32_t line_number = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    ++line_number;
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    if (!visit(text.substr(start, end - start), line_number)) return;
+    start = end + 1;
+  }
+}
+
+// A file that is wrong on every line would otherwise bury the first message.
+constexpr std::size_t kMaxErrors = 50;
+
+}  // namespace keyframe::internal

@@ -1,0 +1,145 @@
+// Timing curves: the CSS curves against published values and their own definition,
+// monotone tables, and every parse error.
+#include <string>
+
+#include "keyframe/easing.hpp"
+#include "test_support.hpp"
+
+namespace keyframe {
+namespace {
+
+Ease spec(const std::string& text) {
+  std::string error;
+  const auto ease = parse_ease_spec(text, error);
+  EXPECT_TRUE(ease.has_value()) << text << ": " << error;
+  return ease ? *ease : Ease();
+}
+
+std::string spec_error(const std::string& text) {
+  std::string error;
+  EXPECT_FALSE(parse_ease_spec(text, error).has_value()) << text;
+  return error;
+}
+
+double bezier(double p1, double p2, double s) {
+  return 3 * (1 - s) * (1 - s) * s * p1 + 3 * (1 - s) * s * s * p2 + s * s * s;
+}
+
+// The definition itself, without any solver: the point (x(s), y(s)) is on the curve.
+TEST(Ease, KeywordsAreTheCssCurves) {
+  const struct {
+    const char* name;
+    double x1, y1, x2, y2;
+  } keywords[] = {{"ease", 0.25, 0.1, 0.25, 1.0},
+                  {"ease-in", 0.42, 0.0, 1.0, 1.0},
+                  {"ease-out", 0.0, 0.0, 0.58, 1.0},
+                  {"ease-in-out", 0.42, 0.0, 0.58, 1.0}};
+  for (const auto& k : keywords) {
+    const Ease ease = spec(k.name);
+    for (double s = 0; s <= 1; s += 1.0 / 64) {
+      EXPECT_NEAR(ease(bezier(k.x1, k.x2, s)), bezier(k.y1, k.y2, s), 1e-9) << k.name << " s " << s;
+    }
+  }
+}
+
+// Published by Chromium's gfx::CubicBezier tests (to 1.5e-4, as there).
+TEST(Ease, MatchesPublishedCubicBezierValues) {
+  const Ease basic = Ease::cubic_bezier(0.25, 0.0, 0.75, 1.0);
+  const double x[] = {0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45,
+                      0.5,  0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95};
+  const double y[] = {0.01136, 0.03978, 0.079780, 0.12803, 0.18235, 0.24115,
+                      0.30323, 0.36761, 0.43345,  0.5,     0.63238, 0.69676,
+                      0.75884, 0.81764, 0.87196,  0.92021, 0.96021, 0.98863};
+  for (int i = 0; i < 18; ++i) EXPECT_NEAR(basic(x[i]), y[i], 1.5e-4) << "x " << x[i];
+  EXPECT_DOUBLE_EQ(Ease::cubic_bezier(0.5, 1.0, 0.5, 1.0)(0.5), 0.875);
+  EXPECT_DOUBLE_EQ(Ease::cubic_bezier(0.5, 2.0, 0.5, 2.0)(0.5), 1.625);     // overshoot
+  EXPECT_DOUBLE_EQ(Ease::cubic_bezier(0.5, -1.0, 0.5, -1.0)(0.5), -0.625);  // undershoot
+  // y outside [0, 1] (Chromium's UnclampedYValues).
+  const Ease unclamped = Ease::cubic_bezier(0.5, -1.0, 0.5, 2.0);
+  EXPECT_NEAR(unclamped(0.2), -0.20651, 1.5e-4);
+  EXPECT_NEAR(unclamped(0.65), 1.01672, 1.5e-4);
+  EXPECT_NEAR(unclamped(0.8), 1.20651, 1.5e-4);
+}
+
+TEST(Ease, EndsAreExactAndLinearIsIdentity) {
+  for (const char* name : {"linear", "ease", "ease-in", "ease-out", "ease-in-out"}) {
+    EXPECT_EQ(spec(name)(0), 0) << name;
+    EXPECT_EQ(spec(name)(1), 1) << name;
+  }
+  EXPECT_TRUE(spec("linear").is_linear());
+  EXPECT_EQ(spec("linear")(0.3), 0.3);
+  EXPECT_NEAR(spec("ease-in-out")(0.5), 0.5, 1e-12);  // symmetric
+}
+
+TEST(Ease, CubicBezierSpecs) {
+  EXPECT_DOUBLE_EQ(spec("cubic-bezier(0.5, 1, 0.5, 1)")(0.5), 0.875);
+  EXPECT_DOUBLE_EQ(spec(" cubic-bezier(0.5,2,0.5,2) ")(0.5), 1.625);
+  EXPECT_EQ(spec_error("cubic-bezier(1.5, 0, 0.5, 1)"),
+            "x1 is 1.5, but x1 and x2 must be in [0, 1] (x must increase with time)");
+  EXPECT_EQ(spec_error("cubic-bezier(0.5, 0, 0.5)"),
+            "too few fields: found 3 numbers, expected 4 (x1, y1, x2, y2); y2 is missing");
+  EXPECT_EQ(spec_error("cubic-bezier(0.5, a, 0.5, 1)"), "expected a number for y1, found 'a'");
+  EXPECT_EQ(spec_error("slow"),
+            "unknown timing 'slow': expected linear, ease, ease-in, ease-out, ease-in-out, "
+            "cubic-bezier(x1, y1, x2, y2) or table:FILE");
+}
+
+std::optional<Ease> table(const std::string& text, std::string* first_error = nullptr) {
+  Diagnostics diagnostics("timing.txt");
+  auto ease = parse_ease_table(text, diagnostics);
+  if (first_error && !diagnostics.items().empty()) {
+    *first_error = diagnostics.format(diagnostics.items().front());
+  }
+  return ease;
+}
+
+TEST(EaseTable, PassesThroughItsPointsAndIsMonotone) {
+  const auto ease = table("# slow start, quick finish\n0 0\n0.5 0.1\n0.8 0.3\n0.9, 0.9\n1 1\n");
+  ASSERT_TRUE(ease);
+  EXPECT_DOUBLE_EQ((*ease)(0.5), 0.1);
+  EXPECT_DOUBLE_EQ((*ease)(0.8), 0.3);
+  EXPECT_DOUBLE_EQ((*ease)(0.9), 0.9);
+  double previous = 0;
+  for (double x = 0; x <= 1; x += 1.0 / 1024) {
+    const double y = (*ease)(x);
+    EXPECT_GE(y, previous - 1e-15) << "x " << x;
+    previous = y;
+  }
+}
+
+TEST(EaseTable, FlatStretchesStayFlat) {
+  const auto ease = table("0 0\n0.3 0.5\n0.7 0.5\n1 1\n");
+  ASSERT_TRUE(ease);
+  for (double x = 0.3; x <= 0.7; x += 0.05) EXPECT_DOUBLE_EQ((*ease)(x), 0.5);
+}
+
+// Without Fritsch-Carlson's limit, the plain tangents overshoot this step.
+TEST(EaseTable, LimitsTangentsSoThatASteepStepDoesNotOvershoot) {
+  const auto ease = table("0 0\n0.45 0.01\n0.55 0.99\n1 1\n");
+  ASSERT_TRUE(ease);
+  for (double x = 0; x <= 1; x += 1.0 / 512) {
+    EXPECT_GE((*ease)(x), -1e-15);
+    EXPECT_LE((*ease)(x), 1 + 1e-15);
+  }
+}
+
+TEST(EaseTable, Errors) {
+  std::string error;
+  EXPECT_FALSE(table("0 0\n0.5 0.5\n0.5 0.6\n1 1\n", &error));
+  EXPECT_EQ(error,
+            "timing.txt:3:1: error: x 0.5 is not after the x 0.5 on line 2: x must increase");
+  EXPECT_FALSE(table("0.1 0\n1 1\n", &error));
+  EXPECT_EQ(error, "timing.txt:1:1: error: the first line of a timing table must be '0 0'");
+  EXPECT_FALSE(table("0 0\n1 0.9\n", &error));
+  EXPECT_EQ(error, "timing.txt:2:1: error: the last line of a timing table must be '1 1'");
+  EXPECT_FALSE(table("0 0\n", &error));
+  EXPECT_EQ(error,
+            "timing.txt:1:1: error: a timing table needs at least two lines, '0 0' first and '1 "
+            "1' last");
+  EXPECT_FALSE(table("0 0 0\n1 1\n", &error));
+  EXPECT_EQ(error,
+            "timing.txt:1:5: error: too many fields: a table line is x, y, and '0' is a 3rd");
+}
+
+}  // namespace
+}  // namespace keyframe
