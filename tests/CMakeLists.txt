@@ -87,6 +87,30 @@ kf_cli_test(summary 0
 kf_cli_test(still 0 "keyframe: 1 frame, 0 s at 30 fps: [^ ]*/a_0000.pov \\(1 written"
             ${PROJECT_SOURCE_DIR}/examples/still.key @OUT@/a_)
 
+# Smooth motion options.
+kf_cli_test(translation-unknown 2
+            "keyframe: error: --translation: cubic not in \\{linear,catmull-rom,centripetal,chordal\\}"
+            --translation cubic ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(rotation-unknown 2 "keyframe: error: --rotation: nlerp not in \\{slerp,bezier,squad\\}"
+            --rotation nlerp ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(ease-unknown 2 "keyframe: error: --ease: unknown timing 'slow': expected linear, ease,"
+            --ease slow ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(ease-bezier-x 2 "keyframe: error: --ease: x2 is -0.5, but x1 and x2 must be in \\[0, 1\\]"
+            --ease "cubic-bezier(0.2, 0, -0.5, 1)" ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(ease-table-missing 1 "keyframe: error: --ease table: cannot open '[^']*no-such.txt'"
+            --ease table:${CMAKE_CURRENT_SOURCE_DIR}/no-such.txt ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(ease-table-bad 1 "bad-table.txt:3:1: error: x 0.5 is not after the x 0.5 on line 2: x must increase"
+            --ease table:${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-table.txt ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(ease-scope-unknown 2 "keyframe: error: --ease-scope: all not in \\{segment,whole\\}"
+            --ease-scope all ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(speed-unknown 2 "keyframe: error: --speed: fast not in \\{keys,constant\\}"
+            --speed fast ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(spins-warning 0
+            "spin.key:7:31: warning: the keys on lines 6 and 7 are 720 degrees apart about the same axis. the shorter way \\(0 degrees\\) is taken. Use --spins to turn as written\n[^\n]*spin.key:8:31: warning: the keys on lines 7 and 8 are 270 degrees apart[^\n]*\nkeyframe: 91 frames"
+            ${PROJECT_SOURCE_DIR}/examples/spin.key @OUT@/a_)
+kf_cli_test(spins-quiet 0 "^keyframe: 91 frames"
+            --spins ${PROJECT_SOURCE_DIR}/examples/spin.key @OUT@/a_)
+
 # Standard input, and a rerun over unchanged output (which rewrites nothing).
 add_test(NAME cli.stdin COMMAND bash -c
          "rm -rf '${KF_WORK}/stdin' && '$<TARGET_FILE:keyframe>' - '${KF_WORK}/stdin/a_' < '${KF_EXAMPLE}'")
@@ -119,24 +143,56 @@ foreach(bad ${KF_BAD_INPUTS})
   kf_cli_test(bad.${name} 1 "${expected}" ${bad} @OUT@/a_)
 endforeach()
 
-# Every example: it runs, matches its golden frames, and renders with the object
-# wholly in view.
+# Every example: it runs, and renders with the object wholly in view.
 file(GLOB KF_EXAMPLES ${PROJECT_SOURCE_DIR}/examples/*.key)
-set(KF_GOLDEN_UPDATE)
 foreach(example ${KF_EXAMPLES})
   get_filename_component(name ${example} NAME_WE)
   kf_cli_test(example.${name} 0 "keyframe: [0-9]+ frames?, " ${example} @OUT@/${name}_)
-  add_test(NAME golden.${name}
-           COMMAND ${KF_TOOLS}/golden check $<TARGET_FILE:keyframe> $<TARGET_FILE:golden_compare>
-                   ${example} ${KF_WORK}/golden)
-  set_tests_properties(golden.${name} PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)[1-9][0-9]* golden files, 0 differ " LABELS golden)
   add_test(NAME render.${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/render-check $<TARGET_FILE:keyframe>
                    $<TARGET_FILE:mask_check> ${example} ${KF_WORK}/render/${name})
   set_tests_properties(render.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;povray")
-  list(APPEND KF_GOLDEN_UPDATE
-       COMMAND ${KF_TOOLS}/golden update $<TARGET_FILE:keyframe> $<TARGET_FILE:golden_compare>
-               ${example} ${KF_WORK}/golden)
+endforeach()
+
+# Golden frames: every example as it is, and every mode. "NAME|EXAMPLE|OPTIONS".
+set(KF_EXAMPLES_DIR ${PROJECT_SOURCE_DIR}/examples)
+set(KF_GOLDEN_CASES
+  "fly-by|fly-by|"
+  "tumble|tumble|"
+  "zigzag|zigzag|"
+  "still|still|"
+  "spin|spin|--spins"
+  "eased-stop|eased-stop|"
+  "catmull-rom|zigzag|--translation catmull-rom"
+  "centripetal|fly-by|--translation centripetal"
+  "chordal|fly-by|--translation chordal"
+  "bezier|tumble|--rotation bezier"
+  "squad|tumble|--rotation squad"
+  "spin-bezier|spin|--spins --rotation bezier"
+  "ease-out|eased-stop|--ease ease-out"
+  "ease-whole|fly-by|--ease ease-in-out --ease-scope whole"
+  "cubic-bezier|eased-stop|--ease cubic-bezier(0.3,-0.4,0.6,1.4)"
+  "ease-table|eased-stop|--ease table:${KF_EXAMPLES_DIR}/slow-start.txt"
+  "speed-constant|zigzag|--translation catmull-rom --speed constant"
+  "speed-eased|fly-by|--translation centripetal --speed constant --ease ease-in-out --ease-scope whole"
+  "camera-fixed|fly-by|--camera fixed")
+set(KF_GOLDEN_UPDATE)
+foreach(case ${KF_GOLDEN_CASES})
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 example)
+  list(LENGTH fields n)
+  set(options)
+  if(n GREATER 2)
+    list(GET fields 2 option_text)
+    separate_arguments(options UNIX_COMMAND "${option_text}")
+  endif()
+  set(args $<TARGET_FILE:keyframe> $<TARGET_FILE:golden_compare> ${name}
+           ${KF_EXAMPLES_DIR}/${example}.key ${KF_WORK}/golden ${options})
+  add_test(NAME golden.${name} COMMAND ${KF_TOOLS}/golden check ${args})
+  set_tests_properties(golden.${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "(^|\n)[1-9][0-9]* golden files, 0 differ " LABELS golden)
+  list(APPEND KF_GOLDEN_UPDATE COMMAND ${KF_TOOLS}/golden update ${args})
 endforeach()
 
 # `make golden`: regenerate tests/golden/ on purpose (then read the diff).

@@ -1,0 +1,34 @@
+// Frame 6 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 6;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 1.5;
+#declare KF_Position = <0, 0.75, 0>;
+#declare KF_Orientation = <-0.0491634258, 0.6525858694, 0.7508075433, -0.0894576639>;
+#declare KF_Transform = transform { matrix <-0.1434292813, 0.9887288772, -0.0429330728,  0.9711366963, 0.132258019, -0.1984976916,  -0.1905821566, -0.0701642637, -0.9791605679,  0, 0.75, 0> }
+#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Look_At = <0, 0.75, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <0, 0, 0>;
+#declare KF_Path_Max = <0, 1, 0>;
+#declare KF_Path_Center = <0, 0.5, 0>;
+#declare KF_Path_Radius = 0.5;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,34 @@
+// Frame 7 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 7;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 1.75;
+#declare KF_Position = <0, 0.875, 0>;
+#declare KF_Orientation = <0.0585410102, 0.2701308639, 0.9565603519, -0.0927068477>;
+#declare KF_Transform = transform { matrix <-0.847204533, 0.5059386435, -0.1620819804,  0.5276472535, 0.8368695135, -0.1457319225,  0.0619100569, -0.2089868571, -0.975956781,  0, 0.875, 0> }
+#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Look_At = <0, 0.875, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <0, 0, 0>;
+#declare KF_Path_Max = <0, 1, 0>;
+#declare KF_Path_Center = <0, 0.5, 0>;
+#declare KF_Path_Radius = 0.5;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,34 @@
+// Frame 9 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 9;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 2.25;
+#declare KF_Position = <0, 0.875, 0>;
+#declare KF_Orientation = <0.2460310635, -0.0185017383, 0.9505086559, 0.1888377517>;
+#declare KF_Transform = transform { matrix <-0.8782528029, 0.0577477809, -0.4746969644,  -0.1280920307, 0.9279959784, 0.3498798304,  0.4607216577, 0.3680878398, -0.8076180386,  0, 0.875, 0> }
+#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Look_At = <0, 0.875, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <0, 0, 0>;
+#declare KF_Path_Max = <0, 1, 0>;
+#declare KF_Path_Center = <0, 0.5, 0>;
+#declare KF_Path_Radius = 0.5;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,34 @@
+// Frame 10 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 10;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 2.5;
+#declare KF_Position = <0, 0.75, 0>;
+#declare KF_Orientation = <0.2976777995, 0.1437287388, 0.8578289058, 0.3935219761>;
+#declare KF_Transform = transform { matrix <-0.7814599547, 0.4808748453, -0.3975924074,  0.0123038218, 0.648965008, 0.7607187617,  0.6238340766, 0.5895793429, -0.5130567641,  0, 0.75, 0> }
+#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Look_At = <0, 0.75, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <0, 0, 0>;
+#declare KF_Path_Max = <0, 1, 0>;
+#declare KF_Path_Center = <0, 0.5, 0>;
+#declare KF_Path_Radius = 0.5;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,34 @@
+// Frame 11 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 11;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 2.75;
+#declare KF_Position = <0, 0.625, 0>;
+#declare KF_Orientation = <0.3633224904, 0.3582854312, 0.6869922659, 0.5173682869>;
+#declare KF_Transform = transform { matrix <-0.4792566355, 0.8682217094, -0.1284684423,  0.1163355716, 0.2079232109, 0.9712023338,  0.8699305214, 0.4505097132, -0.2006536473,  0, 0.625, 0> }
+#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Look_At = <0, 0.625, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <0, 0, 0>;
+#declare KF_Path_Max = <0, 1, 0>;
+#declare KF_Path_Center = <0, 0.5, 0>;
+#declare KF_Path_Radius = 0.5;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

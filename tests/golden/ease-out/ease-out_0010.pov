@@ -1,0 +1,34 @@
+// Frame 10 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 10;
+#declare KF_Frame_Count = 11;
+#declare KF_Time = 2.5;
+#declare KF_Position = <2, 0.1, 0>;
+#declare KF_Orientation = <0.984807753, 0, -0.1736481777, 0>;
+#declare KF_Transform = transform { matrix <0.9396926208, 0, 0.3420201433,  0, 1, 0,  -0.3420201433, 0, 0.9396926208,  2, 0.1, 0> }
+#declare KF_Camera_Location = <4.1747229994, 3.4664819996, -10.3882733321>;
+#declare KF_Camera_Look_At = <2, 0.1, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-3, 0.1, 0>;
+#declare KF_Path_Max = <2, 0.6, 0>;
+#declare KF_Path_Center = <-0.5, 0.35, 0>;
+#declare KF_Path_Radius = 2.5124689053;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,34 @@
+// Frame 0 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 0;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 0;
+#declare KF_Position = <-2.5, 0, 1.5>;
+#declare KF_Orientation = <1, 0, 0, 0>;
+#declare KF_Transform = transform { matrix <1, 0, 0,  0, 1, 0,  0, 0, 1,  -2.5, 0, 1.5> }
+#declare KF_Camera_Location = <4.8885515847, 3.8362232952, -10.113447966>;
+#declare KF_Camera_Look_At = <-2.5, 0, 1.5>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, 0>;
+#declare KF_Path_Max = <2.5, 1.1543778108, 1.5>;
+#declare KF_Path_Center = <0, 0.5771889054, 0.75>;
+#declare KF_Path_Radius = 2.6731343087;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

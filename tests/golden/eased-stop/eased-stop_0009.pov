@@ -1,0 +1,34 @@
+// Frame 9 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 9;
+#declare KF_Frame_Count = 11;
+#declare KF_Time = 2.25;
+#declare KF_Position = <1.5, 0.15, 0>;
+#declare KF_Orientation = <0.9876434595, 0, -0.1564719655, 0.0087704626>;
+#declare KF_Transform = transform { matrix <0.950879206, 0.0173241801, 0.3090770265,  -0.0173241801, 0.999846158, -0.002744663,  -0.3090770265, -0.002744663, 0.9510330481,  1.5, 0.15, 0> }
+#declare KF_Camera_Location = <4.1747229994, 3.4664819996, -10.3882733321>;
+#declare KF_Camera_Look_At = <1.5, 0.15, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-3, 0.1, 0>;
+#declare KF_Path_Max = <2, 0.6, 0>;
+#declare KF_Path_Center = <-0.5, 0.35, 0>;
+#declare KF_Path_Radius = 2.5124689053;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,34 @@
+// Frame 2 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 2;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 0.5;
+#declare KF_Position = <-2.3199938582, 0, 0.8485270348>;
+#declare KF_Orientation = <1, 0, 0, 0>;
+#declare KF_Transform = transform { matrix <1, 0, 0,  0, 1, 0,  0, 0, 1,  -2.3199938582, 0, 0.8485270348> }
+#declare KF_Camera_Location = <5.4464265613, 3.6309510409, -11.3532597356>;
+#declare KF_Camera_Look_At = <-2.3199938582, 0, 0.8485270348>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-3, 0, 0>;
+#declare KF_Path_Max = <3, 0, 1.4998208015>;
+#declare KF_Path_Center = <0, 0, 0.7499104008>;
+#declare KF_Path_Radius = 3.0923074894;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

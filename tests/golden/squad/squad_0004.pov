@@ -1,0 +1,34 @@
+// Frame 4 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 4;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 1;
+#declare KF_Position = <0, 0.5, 0>;
+#declare KF_Orientation = <0.0871557427, 0.9961946981, 0, 0>;
+#declare KF_Transform = transform { matrix <1, 0, 0,  0, -0.984807753, 0.1736481777,  0, -0.1736481777, -0.984807753,  0, 0.5, 0> }
+#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Look_At = <0, 0.5, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <0, 0, 0>;
+#declare KF_Path_Max = <0, 1, 0>;
+#declare KF_Path_Center = <0, 0.5, 0>;
+#declare KF_Path_Radius = 0.5;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,34 @@
+// Frame 9 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 9;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 2.25;
+#declare KF_Position = <0, 0.875, 0>;
+#declare KF_Orientation = <0.217477446, -0.0121591658, 0.9610203892, 0.170280729>;
+#declare KF_Transform = transform { matrix <-0.9051114304, 0.0506940236, -0.4221414628,  -0.0974348486, 0.9417132561, 0.3219978162,  0.4138595763, 0.3325751935, -0.8474160677,  0, 0.875, 0> }
+#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Look_At = <0, 0.875, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <0, 0, 0>;
+#declare KF_Path_Max = <0, 1, 0>;
+#declare KF_Path_Center = <0, 0.5, 0>;
+#declare KF_Path_Radius = 0.5;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,34 @@
+// Frame 15 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 15;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 3.75;
+#declare KF_Position = <0, 0.125, 0>;
+#declare KF_Orientation = <0.8611425452, 0.2230905157, 0.1684867452, -0.4245896317>;
+#declare KF_Transform = transform { matrix <0.5826717227, -0.6560888024, -0.479626049,  0.806439982, 0.5399085329, 0.2411500189,  0.1007383694, -0.5273009193, 0.8436856769,  0, 0.125, 0> }
+#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Look_At = <0, 0.125, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <0, 0, 0>;
+#declare KF_Path_Max = <0, 1, 0>;
+#declare KF_Path_Center = <0, 0.5, 0>;
+#declare KF_Path_Radius = 0.5;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle 51.7740087592
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }
