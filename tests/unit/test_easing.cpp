@@ -50,7 +50,13 @@ TEST(Ease, MatchesPublishedCubicBezierValues) {
   const double y[] = {0.01136, 0.03978, 0.079780, 0.12803, 0.18235, 0.24115,
                       0.30323, 0.36761, 0.43345,  0.5,     0.63238, 0.69676,
                       0.75884, 0.81764, 0.87196,  0.92021, 0.96021, 0.98863};
-  for (int i = 0; i < 18; ++i) EXPECT_NEAR(basic(x[i]), y[i], 1.5e-4) << "x " << x[i];
+  double worst = 0;
+  for (int i = 0; i < 18; ++i) {
+    EXPECT_NEAR(basic(x[i]), y[i], 1.5e-4) << "x " << x[i];
+    worst = std::fmax(worst, std::fabs(basic(x[i]) - y[i]));
+  }
+  std::printf("cubic-bezier(0.25, 0, 0.75, 1) vs Chromium's published values: largest deviation %.3g\n",
+              worst);
   EXPECT_DOUBLE_EQ(Ease::cubic_bezier(0.5, 1.0, 0.5, 1.0)(0.5), 0.875);
   EXPECT_DOUBLE_EQ(Ease::cubic_bezier(0.5, 2.0, 0.5, 2.0)(0.5), 1.625);     // overshoot
   EXPECT_DOUBLE_EQ(Ease::cubic_bezier(0.5, -1.0, 0.5, -1.0)(0.5), -0.625);  // undershoot
