@@ -155,6 +155,8 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     }
   }
 
+  // Only after every frame is in place: an interrupted run removes nothing.
+  const std::size_t removed = remove_stale_frames(options.output_prefix, timing->count, digits);
   messages << "keyframe: " << timing->count << (timing->count == 1 ? " frame, " : " frames, ")
            << format_number(track->end_time() - track->start_time()) << " s at "
            << format_number(options.fps)
@@ -162,7 +164,9 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   if (timing->count > 1) {
     messages << " .. " << frame_path(options.output_prefix, timing->count - 1, digits);
   }
-  messages << " (" << written << " written, " << timing->count - written << " unchanged)\n";
+  messages << " (" << written << " written, " << timing->count - written << " unchanged";
+  if (removed > 0) messages << ", " << removed << " stale frame files removed";
+  messages << ")\n";
   return kExitSuccess;
 }
 

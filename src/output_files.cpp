@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 namespace keyframe {
 
@@ -94,6 +95,35 @@ std::string prefix_directory(std::string_view prefix) {
   if (slash == std::string_view::npos) return ".";
   if (slash == 0) return "/";
   return std::string(prefix.substr(0, slash));
+}
+
+std::size_t remove_stale_frames(const std::string& prefix, std::uint64_t frame_count, int digits) {
+  namespace fs = std::filesystem;
+  const std::string directory = prefix_directory(prefix);
+  const std::size_t slash = prefix.rfind('/');
+  const std::string stem = slash == std::string::npos ? prefix : prefix.substr(slash + 1);
+  std::vector<fs::path> stale;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(directory, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= stem.size() + 4 || name.compare(0, stem.size(), stem) != 0) continue;
+    const std::string extension = name.substr(name.size() - 4);
+    if (extension != ".pov" && extension != ".png") continue;
+    const std::string number = name.substr(stem.size(), name.size() - stem.size() - 4);
+    if (number.find_first_not_of("0123456789") != std::string::npos) continue;
+    // One of this run's frames: exactly `digits` digits and an index below the count.
+    const bool current = static_cast<int>(number.size()) == digits && number.size() <= 19 &&
+                         std::stoull(number) < frame_count;
+    if (!current && entry.is_regular_file()) stale.push_back(entry.path());
+  }
+  if (error) throw std::runtime_error("cannot list '" + directory + "': " + error.message());
+  for (const fs::path& path : stale) {
+    if (!fs::remove(path, error) && error) {
+      throw std::runtime_error("cannot remove the stale frame '" + path.string() +
+                               "': " + error.message());
+    }
+  }
+  return stale.size();
 }
 
 void create_directories(const std::string& directory) {

@@ -128,6 +128,12 @@ add_test(NAME cli.camera-fixed COMMAND bash -c
 set_tests_properties(cli.camera-fixed PROPERTIES PASS_REGULAR_EXPRESSION
   "KF_Camera_Look_At = <0, 0.6, 0.75>.\n#declare KF_Path_Center = <0, 0.6, 0.75>.\n#declare KF_Camera_Look_At = <0, 0.6, 0.75>." LABELS cli)
 
+# A shorter run over a longer one's frames leaves exactly its own.
+add_test(NAME cli.stale-frames COMMAND bash -c
+         "rm -rf '${KF_WORK}/stale' && '$<TARGET_FILE:keyframe>' --fps 10 '${KF_EXAMPLE}' '${KF_WORK}/stale/a_' 2>/dev/null && touch '${KF_WORK}/stale/a_0040.png' '${KF_WORK}/stale/keep.txt' && '$<TARGET_FILE:keyframe>' --fps 5 '${KF_EXAMPLE}' '${KF_WORK}/stale/a_' && ls '${KF_WORK}/stale' | tr '\\n' ' '")
+set_tests_properties(cli.stale-frames PROPERTIES PASS_REGULAR_EXPRESSION
+  "\\(21 written, 0 unchanged, 21 stale frame files removed\\)\na_0000.pov [^\n]*a_0020.pov default.inc keep.txt" LABELS cli)
+
 # The installed binary finds the installed template.
 add_test(NAME cli.install COMMAND bash -c
          "rm -rf '${KF_WORK}/install' && cmake --install '${CMAKE_BINARY_DIR}' --prefix '${KF_WORK}/install' >/dev/null && '${KF_WORK}/install/bin/keyframe' --help && test -f '${KF_WORK}/install/share/keyframe/templates/default.inc'")

@@ -26,6 +26,13 @@ enum class WriteResult { written, unchanged };
 // Throws std::runtime_error with a message naming the path on any failure.
 WriteResult write_file_if_changed(const std::string& path, std::string_view content);
 
+// Removes what an earlier run with the same prefix left beyond this run's frames:
+// files named PREFIX + digits + ".pov" or ".png" that are not one of this run's
+// `frame_count` names with `digits` digits (a longer run, or one padded wider).
+// Nothing else is touched. Returns how many files were removed; throws
+// std::runtime_error when one cannot be.
+std::size_t remove_stale_frames(const std::string& prefix, std::uint64_t frame_count, int digits);
+
 // Creates a directory and its parents; throws std::runtime_error on failure.
 void create_directories(const std::string& directory);
 

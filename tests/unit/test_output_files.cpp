@@ -99,3 +99,39 @@ TEST_F(WriteFile, ReadInputRefusesADirectory) {
 
 }  // namespace
 }  // namespace keyframe
+
+namespace keyframe {
+namespace {
+
+class StaleFrames : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ =
+        std::filesystem::temp_directory_path() / ("keyframe-stale-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  void touch(const std::string& name) { std::ofstream(dir_ / name) << "x"; }
+  bool exists(const std::string& name) { return std::filesystem::exists(dir_ / name); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(StaleFrames, RemovesFramesBeyondThisRunAndNothingElse) {
+  for (const char* name :
+       {"a_0000.pov", "a_0001.pov", "a_0001.png", "a_0002.pov", "a_0002.png", "a_00003.pov",
+        "a_0002.pov.bak", "a_notes.pov", "b_0005.pov", "a_0009.txt", "default.inc"}) {
+    touch(name);
+  }
+  EXPECT_EQ(remove_stale_frames((dir_ / "a_").string(), 2, 4), 3u);
+  for (const char* kept : {"a_0000.pov", "a_0001.pov", "a_0001.png", "a_0002.pov.bak",
+                           "a_notes.pov", "b_0005.pov", "a_0009.txt", "default.inc"}) {
+    EXPECT_TRUE(exists(kept)) << kept;
+  }
+  for (const char* removed : {"a_0002.pov", "a_0002.png", "a_00003.pov"}) {
+    EXPECT_FALSE(exists(removed)) << removed;
+  }
+}
+
+}  // namespace
+}  // namespace keyframe
