@@ -83,8 +83,40 @@ PathBounds sample_path_bounds(const Interpolator& interpolator, const FrameTimin
   return builder.bounds();
 }
 
-void print_diagnostics(const Diagnostics& diagnostics, std::ostream& messages) {
-  for (const Diagnostic& d : diagnostics.items()) messages << diagnostics.format(d) << '\n';
+// Keys closer together than one frame: between them there is no frame, so one of
+// the two poses may never be shown.
+void warn_about_close_keys(const RawKeyframes& raw, const Track& track, double fps,
+                           Diagnostics& diagnostics) {
+  const double frame = 1 / fps;
+  for (std::size_t i = 1; i < track.size(); ++i) {
+    const double gap = track.time(i) - track.time(i - 1);
+    if (gap >= frame) continue;
+    diagnostics.warning(raw.keys[i].position_of(kTime),
+                        "the key on line " + std::to_string(raw.keys[i].line) + " is " +
+                            format_number(gap) + " s after the key on line " +
+                            std::to_string(raw.keys[i - 1].line) + ", less than one frame (" +
+                            format_number(frame) + " s at " + format_number(fps) +
+                            " fps): one of their poses may never be shown");
+  }
+}
+
+// Prints the diagnostics: warnings left out with --quiet, and turned into errors
+// with --werror. True when there is an error (after --werror).
+bool report(const Diagnostics& diagnostics, const AnimationOptions& options,
+            std::ostream& messages) {
+  bool failed = diagnostics.has_errors();
+  for (const Diagnostic& d : diagnostics.items()) {
+    if (d.severity == Severity::warning && options.werror) {
+      Diagnostic as_error = d;
+      as_error.severity = Severity::error;
+      as_error.message += " [--werror]";
+      messages << diagnostics.format(as_error) << '\n';
+      failed = true;
+    } else if (d.severity == Severity::error || !options.quiet) {
+      messages << diagnostics.format(d) << '\n';
+    }
+  }
+  return failed;
 }
 
 int run(const AnimationOptions& options, std::ostream& messages) {
@@ -105,8 +137,8 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   std::optional<Track> track;
   // Validating what failed to parse would only add confusing follow-on errors.
   if (!diagnostics.has_errors()) track = build_track(raw, options.track, diagnostics);
-  print_diagnostics(diagnostics, messages);
-  if (!track) return kExitInputError;
+  if (track) warn_about_close_keys(raw, *track, options.fps, diagnostics);
+  if (report(diagnostics, options, messages) || !track) return kExitInputError;
 
   const std::string template_text = read_template(options.template_path);
   const std::string include_name = template_include_name(options.template_path);
@@ -120,6 +152,14 @@ int run(const AnimationOptions& options, std::ostream& messages) {
         " frames (" + format_number(track->end_time() - track->start_time()) + " s at " +
         format_number(options.fps) + " fps), more than the limit of " +
         std::to_string(options.max_frames) + "; raise it with --max-frames if that is meant");
+  }
+
+  if (options.check) {
+    messages << "keyframe: " << diagnostics.source_name() << ": " << track->size()
+             << (track->size() == 1 ? " key, " : " keys, ") << timing->count
+             << (timing->count == 1 ? " frame" : " frames") << " at " << format_number(options.fps)
+             << " fps; nothing written (--check)\n";
+    return kExitSuccess;
   }
 
   const Interpolator interpolator(*track, interpolation);

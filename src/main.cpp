@@ -14,6 +14,9 @@ namespace {
 
 using keyframe::AnimationOptions;
 
+constexpr const char* kUsageLine =
+    "usage: keyframe [options] INFILE OUTPREFIX ('keyframe --help' lists the options)\n";
+
 // The default template: installed beside the binary (PREFIX/bin/keyframe ->
 // PREFIX/share/keyframe/templates), else the source tree's, for a build tree.
 std::string default_template_path() {
@@ -134,8 +137,7 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("OUTPREFIX", options.output_prefix,
                  "Start of every frame file name, e.g. out/anim_ (directories are created)")
-      ->type_name("")
-      ->required();
+      ->type_name("");
   app.add_option("--fps", options.fps, "Frames per second")
       ->type_name("N")
       ->capture_default_str()
@@ -190,6 +192,10 @@ int main(int argc, char** argv) {
   add_choice(app, "--speed", options.interpolation.speed,
              {{"keys", keyframe::SpeedMode::keys}, {"constant", keyframe::SpeedMode::constant}},
              "keys: at each key at its time; constant: along the path at constant speed");
+  app.add_flag("--check", options.check,
+               "Check the keyframe file, the options and the template; write nothing");
+  app.add_flag("--quiet", options.quiet, "Print no warnings");
+  app.add_flag("--werror", options.werror, "Treat warnings as errors (exit status 1)");
   app.add_option("--max-frames", options.max_frames, "Refuse animations with more frames than this")
       ->type_name("N")
       ->capture_default_str()
@@ -213,9 +219,11 @@ int main(int argc, char** argv) {
         break;
       }
     }
-    std::cerr
-        << "keyframe: error: " << message
-        << "\nusage: keyframe [options] INFILE OUTPREFIX ('keyframe --help' lists the options)\n";
+    std::cerr << "keyframe: error: " << message << '\n' << kUsageLine;
+    return keyframe::kExitUsageError;
+  }
+  if (options.output_prefix.empty() && !options.check) {
+    std::cerr << "keyframe: error: OUTPREFIX is required\n" << kUsageLine;
     return keyframe::kExitUsageError;
   }
   options.track.spins = options.interpolation.spins;

@@ -46,7 +46,7 @@ endfunction()
 
 set(KF_EXAMPLE ${PROJECT_SOURCE_DIR}/examples/fly-by.key)
 
-kf_cli_test(help 0 "Usage: keyframe \\[OPTIONS\\] INFILE OUTPREFIX" --help)
+kf_cli_test(help 0 "Usage: keyframe \\[OPTIONS\\] INFILE \\[OUTPREFIX\\]" --help)
 kf_cli_test(version 0 "^keyframe ${PROJECT_VERSION}\n" --version)
 kf_cli_test(unknown-option 2 "keyframe: error: unknown option '--fsp'; did you mean '--fps'\\?"
             --fsp 3 ${KF_EXAMPLE} @OUT@/a_)
@@ -110,6 +110,25 @@ kf_cli_test(spins-warning 0
             ${PROJECT_SOURCE_DIR}/examples/spin.key @OUT@/a_)
 kf_cli_test(spins-quiet 0 "^keyframe: 91 frames"
             --spins ${PROJECT_SOURCE_DIR}/examples/spin.key @OUT@/a_)
+
+# --check, --quiet, --werror, and a warning.
+kf_cli_test(check-good 0 "^keyframe: [^ ]*fly-by.key: 4 keys, 121 frames at 30 fps. nothing written \\(--check\\)\n$"
+            --check ${KF_EXAMPLE})
+kf_cli_test(check-bad 1 "too-few-fields.key:1:20: error: too few fields"
+            --check ${CMAKE_CURRENT_SOURCE_DIR}/bad/too-few-fields.key @OUT@/a_)
+kf_cli_test(check-writes-nothing 0 "nothing written"
+            --check ${KF_EXAMPLE} @OUT@/a_)
+set_tests_properties(cli.check-writes-nothing PROPERTIES FIXTURES_SETUP check-writes-nothing)
+add_test(NAME cli.check-writes-nothing-verify COMMAND test ! -e ${KF_WORK}/check-writes-nothing)
+set_tests_properties(cli.check-writes-nothing-verify PROPERTIES
+  FIXTURES_REQUIRED check-writes-nothing LABELS cli)
+kf_cli_test(close-keys-warning 0
+            "close-keys.key:3:1: warning: the key on line 3 is 0.01 s after the key on line 2, less than one frame \\(0.0333333333 s at 30 fps\\): one of their poses may never be shown\nkeyframe: 31 frames"
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli/close-keys.key @OUT@/a_)
+kf_cli_test(quiet 0 "^keyframe: 31 frames"
+            --quiet ${CMAKE_CURRENT_SOURCE_DIR}/cli/close-keys.key @OUT@/a_)
+kf_cli_test(werror 1 "close-keys.key:3:1: error: the key on line 3 is 0.01 s after [^\n]* \\[--werror\\]"
+            --werror ${CMAKE_CURRENT_SOURCE_DIR}/cli/close-keys.key @OUT@/a_)
 
 # Standard input, and a rerun over unchanged output (which rewrites nothing).
 add_test(NAME cli.stdin COMMAND bash -c

@@ -26,6 +26,9 @@ struct AnimationOptions {
   TrackOptions track;
   InterpolationOptions interpolation;  // its ease comes from ease_spec
   std::string ease_spec = "linear";    // --ease: a CSS timing, or table:FILE
+  bool check = false;                  // validate everything, write nothing
+  bool quiet = false;                  // leave warnings out
+  bool werror = false;                 // treat warnings as errors
   CameraSettings camera;
 };
 
