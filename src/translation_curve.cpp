@@ -28,8 +28,6 @@ double alpha_of(TranslationMode mode) {
   }
 }
 
-}  // namespace
-
 // The tangent at p1 of the Catmull-Rom spline through p0, p1, p2 with knots t0 < t1 < t2
 // (steps d01 = t1 - t0, d12 = t2 - t1), for the segment p1 -> p2 parameterised by
 // u in [0, 1] (hence the factor d12):
@@ -42,23 +40,25 @@ Vec3 catmull_rom_tangent(Vec3 p0, Vec3 p1, Vec3 p2, double alpha, bool at_end) {
   return m * (at_end ? d01 : d12);
 }
 
-TranslationCurve::TranslationCurve(const Track& track, TranslationMode mode) : mode_(mode) {
+}  // namespace
+
+TranslationCurve::TranslationCurve(const Track& track, TranslationMode mode)
+    : track_(track), mode_(mode) {
   const std::size_t n = track.size();
-  keys_.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) keys_.push_back(track.position(i));
+  auto key = [&](std::size_t i) { return track.position(i); };
   if (n == 1) {
-    segments_.push_back({keys_[0], {}, {}, {}});
+    segments_.push_back({key(0), {}, {}, {}});
     return;
   }
   const double alpha = alpha_of(mode);
   // Reflected phantoms: the end tangent is then the one of the mirror image.
-  const Vec3 before = keys_[0] * 2 - keys_[1];
-  const Vec3 after = keys_[n - 1] * 2 - keys_[n - 2];
+  const Vec3 before = key(0) * 2 - key(1);
+  const Vec3 after = key(n - 1) * 2 - key(n - 2);
   segments_.reserve(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const Vec3 p0 = i == 0 ? before : keys_[i - 1];
-    const Vec3 p1 = keys_[i], p2 = keys_[i + 1];
-    const Vec3 p3 = i + 2 < n ? keys_[i + 2] : after;
+    const Vec3 p0 = i == 0 ? before : key(i - 1);
+    const Vec3 p1 = key(i), p2 = key(i + 1);
+    const Vec3 p3 = i + 2 < n ? key(i + 2) : after;
     Cubic c;
     c.c0 = p1;
     if (mode == TranslationMode::linear) {
@@ -79,9 +79,11 @@ TranslationCurve::TranslationCurve(const Track& track, TranslationMode mode) : m
 
 Vec3 TranslationCurve::position(std::size_t segment, double u) const {
   // The keys as written: the cubic reproduces them only up to rounding.
-  if (u == 0 || keys_.size() == 1) return keys_[segment];
-  if (u == 1) return keys_[segment + 1];
-  if (mode_ == TranslationMode::linear) return lerp(keys_[segment], keys_[segment + 1], u);
+  if (u == 0 || track_.size() == 1) return track_.position(segment);
+  if (u == 1) return track_.position(segment + 1);
+  if (mode_ == TranslationMode::linear) {
+    return lerp(track_.position(segment), track_.position(segment + 1), u);
+  }
   const Cubic& c = segments_[segment];
   return c.c0 + (c.c1 + (c.c2 + c.c3 * u) * u) * u;
 }

@@ -61,8 +61,6 @@ class Interpolator {
 
   const Track& track() const { return track_; }
   const InterpolationOptions& options() const { return options_; }
-  const TranslationCurve& translation() const { return translation_; }
-  const RotationCurve& rotation() const { return rotation_; }
   // Present with SpeedMode::constant.
   const ArcLength* arc_length() const { return arc_length_ ? &*arc_length_ : nullptr; }
 

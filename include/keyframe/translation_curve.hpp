@@ -24,6 +24,7 @@ enum class TranslationMode { linear, catmull_rom, centripetal, chordal };
 
 class TranslationCurve {
  public:
+  // Keeps a reference to `track`, whose keys it passes through.
   TranslationCurve(const Track& track, TranslationMode mode);
 
   // Segments: one fewer than the keys; a single key has one segment that stays put.
@@ -37,13 +38,9 @@ class TranslationCurve {
   struct Cubic {
     Vec3 c0, c1, c2, c3;  // p(u) = c0 + c1 u + c2 u^2 + c3 u^3
   };
+  const Track& track_;
   TranslationMode mode_;
-  std::vector<Vec3> keys_;
   std::vector<Cubic> segments_;
 };
-
-// The Catmull-Rom tangent at p1, scaled to a segment p1 -> p2 of parameter length 1,
-// for knot exponent alpha (0 uniform, 1/2 centripetal, 1 chordal) — exposed for tests.
-Vec3 catmull_rom_tangent(Vec3 p0, Vec3 p1, Vec3 p2, double alpha, bool at_end);
 
 }  // namespace keyframe
