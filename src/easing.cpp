@@ -173,6 +173,7 @@ std::optional<Ease> parse_ease_table(std::string_view text, Diagnostics& diagnos
   std::vector<double> xs, ys;
   std::vector<std::uint32_t> lines;
   const std::size_t errors_before = diagnostics.error_count();
+  if (!internal::check_encoding(text, diagnostics)) return std::nullopt;
   internal::for_each_line(text, [&](std::string_view line, std::uint32_t line_number) {
     double v[2];
     std::uint32_t columns[2];

@@ -23,8 +23,18 @@ struct LineFormat {
 bool parse_record(std::string_view line, std::uint32_t line_number, const LineFormat& format,
                   double* values, std::uint32_t* columns, Diagnostics& diagnostics);
 
+// No line of a keyframe or table file comes near this; a longer one is a binary or
+// generated file gone wrong, and quoting it would flood the terminal.
+constexpr std::size_t kMaxLineBytes = 64 * 1024;
+
+// Whole-file checks before any line is read: a file in UTF-16 (which editors on some
+// systems save by default) gets one message instead of one per line. False after
+// reporting an error.
+bool check_encoding(std::string_view text, Diagnostics& diagnostics);
+
 // Calls visit(line, line_number) for every line of `text`, after a UTF-8 byte-order
-// mark, without the '\n'; stops early when visit returns false.
+// mark, without its line end (LF, CRLF, or a lone CR as old Mac editors write);
+// stops early when visit returns false.
 template <typename Visit>
 void for_each_line(std::string_view text, Visit visit) {
   constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
@@ -35,10 +45,11 @@ void for_each_line(std::string_view text, Visit visit) {
   std::size_t start = 0;
   while (start < text.size()) {
     ++line_number;
-    std::size_t end = text.find('\n', start);
+    std::size_t end = text.find_first_of("\r\n", start);
     if (end == std::string_view::npos) end = text.size();
     if (!visit(text.substr(start, end - start), line_number)) return;
-    start = end + 1;
+    const bool crlf = end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n';
+    start = end + (crlf ? 2 : 1);
   }
 }
 

@@ -43,6 +43,74 @@ NumberStatus parse_number(std::string_view token, double& value) {
   return NumberStatus::ok;
 }
 
+// The length of the UTF-8 sequence starting at text[i], or 0 when it is not one
+// (overlong forms, surrogates and code points past U+10FFFF included, as RFC 3629
+// forbids them).
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  if (lead < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xBF;  // the range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;   // overlong
+    if (lead == 0xED) high = 0x9F;  // surrogates
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;   // overlong
+    if (lead == 0xF4) high = 0x8F;  // past U+10FFFF
+  } else {
+    return 0;
+  }
+  if (i + length > text.size()) return 0;
+  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
+  for (std::size_t k = 2; k < length; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return length;
+}
+
+std::string hex_byte(unsigned char c) {
+  static const char kDigits[] = "0123456789ABCDEF";
+  return std::string("0x") + kDigits[c >> 4] + kDigits[c & 15];
+}
+
+// Bytes no text file holds, checked over the whole line, comments included: a number
+// cannot be trusted in a line that is not text.
+bool check_line_bytes(std::string_view line, std::uint32_t line_number,
+                      Diagnostics& diagnostics) {
+  const auto column = [](std::size_t offset) { return 1 + static_cast<std::uint32_t>(offset); };
+  if (line.size() > kMaxLineBytes) {
+    diagnostics.error({line_number, 1}, "line " + std::to_string(line_number) + " is " +
+                                            std::to_string(line.size()) +
+                                            " bytes long, more than the limit of " +
+                                            std::to_string(kMaxLineBytes) +
+                                            ": this does not look like a text file of numbers");
+    return false;
+  }
+  for (std::size_t i = 0; i < line.size();) {
+    const unsigned char c = static_cast<unsigned char>(line[i]);
+    if (c == 0) {
+      diagnostics.error({line_number, column(i)},
+                        "NUL byte (0x00): expected text; is this a binary file?");
+      return false;
+    }
+    const std::size_t length = utf8_sequence_length(line, i);
+    if (length == 0) {
+      diagnostics.error({line_number, column(i)},
+                        "byte " + hex_byte(c) +
+                            " is not UTF-8: expected UTF-8 text (save the file as UTF-8; it "
+                            "may be Latin-1 or another legacy encoding)");
+      return false;
+    }
+    i += length;
+  }
+  return true;
+}
+
 std::string ordinal(int n) {
   const char* suffix = n % 10 == 1 && n % 100 != 11   ? "st"
                        : n % 10 == 2 && n % 100 != 12 ? "nd"
@@ -144,8 +212,20 @@ class LineParser {
 
 }  // namespace
 
+bool check_encoding(std::string_view text, Diagnostics& diagnostics) {
+  const bool utf16 = text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') ||
+                                          (text[0] == '\xFE' && text[1] == '\xFF'));
+  if (utf16) {
+    diagnostics.error({1, 1}, "the file is UTF-16 text: expected UTF-8 (or ASCII); save it as "
+                              "UTF-8");
+    return false;
+  }
+  return true;
+}
+
 bool parse_record(std::string_view line, std::uint32_t line_number, const LineFormat& format,
                   double* values, std::uint32_t* columns, Diagnostics& diagnostics) {
+  if (!check_line_bytes(line, line_number, diagnostics)) return false;
   return LineParser(line, line_number, format, diagnostics).parse(values, columns);
 }
 
@@ -155,7 +235,9 @@ RawKeyframes parse_keyframes(std::string_view text, Diagnostics& diagnostics) {
   static const internal::LineFormat kFormat{kFieldCount, kKeyFieldNames,
                                             "t, x, y, z, xa, ya, za, theta", "a keyframe"};
   RawKeyframes raw;
+  if (!internal::check_encoding(text, diagnostics)) return raw;
   internal::for_each_line(text, [&](std::string_view line, std::uint32_t line_number) {
+    raw.line_count = line_number;
     RawKey key;
     key.line = line_number;
     if (internal::parse_record(line, line_number, kFormat, key.value.data(), key.column.data(),

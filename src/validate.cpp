@@ -67,8 +67,10 @@ std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& op
                                  Diagnostics& diagnostics) {
   const std::size_t errors_before = diagnostics.error_count();
   if (raw.keys.empty()) {
-    diagnostics.error({1, 1}, std::string("no keyframes: expected lines of 't, x, y, z, xa, ya, "
-                                          "za, theta'"));
+    diagnostics.error({1, 1}, std::string(raw.line_count == 0
+                                              ? "the input is empty"
+                                              : "no keyframes, only blank lines and comments") +
+                                  ": expected lines of 't, x, y, z, xa, ya, za, theta'");
     return std::nullopt;
   }
   Track track;

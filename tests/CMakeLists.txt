@@ -34,53 +34,29 @@ target_compile_options(mask_check PRIVATE ${KF_TEST_WARNINGS})
 
 # A regex here must not contain ';': CMake would split it into a list of regexes,
 # any one of which passes the test.
-# kf_cli_test(NAME STATUS REGEX ARGS...): keyframe ARGS exits with STATUS, prints
+# kf_expect(TEST LABEL STATUS REGEX ARGS...): keyframe ARGS exits with STATUS, prints
 # something matching REGEX, and (when STATUS is not 0) writes nothing to
-# ${KF_WORK}/NAME. ARGS may use @OUT@ for that directory.
+# ${KF_WORK}/TEST. ARGS may use @OUT@ for that directory.
+function(kf_expect test label status regex)
+  string(REPLACE "@OUT@" "${KF_WORK}/${test}" args "${ARGN}")
+  add_test(NAME ${test}
+           COMMAND ${KF_TOOLS}/expect-exit ${status} ${KF_WORK}/${test} $<TARGET_FILE:keyframe> ${args})
+  set_tests_properties(${test} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS ${label})
+endfunction()
 function(kf_cli_test name status regex)
-  string(REPLACE "@OUT@" "${KF_WORK}/${name}" args "${ARGN}")
-  add_test(NAME cli.${name}
-           COMMAND ${KF_TOOLS}/expect-exit ${status} ${KF_WORK}/${name} $<TARGET_FILE:keyframe> ${args})
-  set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS cli)
+  kf_expect(cli.${name} cli ${status} "${regex}" ${ARGN})
+endfunction()
+# Bad input (tests/bad/): status 1 (2 for usage errors), the message, nothing written.
+function(kf_bad_test name status regex)
+  kf_expect(bad.${name} cli ${status} "${regex}" ${ARGN})
 endfunction()
 
 set(KF_EXAMPLE ${PROJECT_SOURCE_DIR}/examples/fly-by.key)
 
 kf_cli_test(help 0 "Usage: keyframe \\[OPTIONS\\] INFILE \\[OUTPREFIX\\]" --help)
 kf_cli_test(version 0 "^keyframe ${PROJECT_VERSION}\n" --version)
-kf_cli_test(unknown-option 2 "keyframe: error: unknown option '--fsp'; did you mean '--fps'\\?"
-            --fsp 3 ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(missing-outprefix 2 "keyframe: error: OUTPREFIX is required" ${KF_EXAMPLE})
-kf_cli_test(fps-zero 2 "keyframe: error: --fps: expected a finite number greater than 0, got '0'"
-            --fps 0 ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(fps-negative 2 "keyframe: error: --fps: expected a finite number greater than 0, got '-3'"
-            --fps=-3 ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(fps-nan 2 "keyframe: error: --fps: expected a finite number greater than 0, got 'nan'"
-            --fps nan ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(width-zero 2 "keyframe: error: --width: expected a whole number from 1 to 100000, got '0'"
-            --width 0 ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(width-fraction 2 "keyframe: error: --width: expected a whole number from 1 to 100000, got '10.5'"
-            --width 10.5 ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(no-arguments 2 "keyframe: error: INFILE is required\nusage: keyframe \\[options\\] INFILE OUTPREFIX")
-kf_cli_test(camera-unknown 2 "keyframe: error: --camera: sideways not in \\{track,fixed\\}"
-            --camera sideways ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(object-radius-zero 2 "keyframe: error: --object-radius: expected a finite number greater than 0"
-            --object-radius 0 ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(missing-input 1 "keyframe: error: cannot open '[^']*no-such.key': No such file or directory"
-            ${CMAKE_CURRENT_SOURCE_DIR}/no-such.key @OUT@/a_)
-kf_cli_test(directory-input 1 "keyframe: error: '[^']*' is a directory, not a keyframe file"
-            ${CMAKE_CURRENT_SOURCE_DIR} @OUT@/a_)
-kf_cli_test(missing-template 1 "keyframe: error: template: cannot open '[^']*no-such.inc'"
-            --template ${CMAKE_CURRENT_SOURCE_DIR}/no-such.inc ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(template-without-object 1 "keyframe: error: template '[^']*' declares no KF_Object"
-            --template ${CMAKE_CURRENT_SOURCE_DIR}/cli/no-object.inc ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(too-many-frames 1
-            "keyframe: error: the animation would have 1200002 frames \\(4 s at 300000.25 fps\\), more than the limit of 1000000"
-            --fps 300000.25 ${KF_EXAMPLE} @OUT@/a_)
 kf_cli_test(max-frames-raised 0 "keyframe: 13 frames, 4 s at 3 fps"
             --fps 3 --max-frames 13 ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(max-frames-exceeded 1 "more than the limit of 12; raise it with --max-frames"
-            --fps 3 --max-frames 12 ${KF_EXAMPLE} @OUT@/a_)
 kf_cli_test(summary 0
             "^keyframe: 121 frames, 4 s at 30 fps: [^ ]*/a_0000.pov \\.\\. [^ ]*/a_0120.pov \\(121 written, 0 unchanged\\)\n$"
             ${KF_EXAMPLE} @OUT@/a_)
@@ -88,23 +64,6 @@ kf_cli_test(still 0 "keyframe: 1 frame, 0 s at 30 fps: [^ ]*/a_0000.pov \\(1 wri
             ${PROJECT_SOURCE_DIR}/examples/still.key @OUT@/a_)
 
 # Smooth motion options.
-kf_cli_test(translation-unknown 2
-            "keyframe: error: --translation: cubic not in \\{linear,catmull-rom,centripetal,chordal\\}"
-            --translation cubic ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(rotation-unknown 2 "keyframe: error: --rotation: nlerp not in \\{slerp,bezier,squad\\}"
-            --rotation nlerp ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(ease-unknown 2 "keyframe: error: --ease: unknown timing 'slow': expected linear, ease,"
-            --ease slow ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(ease-bezier-x 2 "keyframe: error: --ease: x2 is -0.5, but x1 and x2 must be in \\[0, 1\\]"
-            --ease "cubic-bezier(0.2, 0, -0.5, 1)" ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(ease-table-missing 1 "keyframe: error: --ease table: cannot open '[^']*no-such.txt'"
-            --ease table:${CMAKE_CURRENT_SOURCE_DIR}/no-such.txt ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(ease-table-bad 1 "bad-table.txt:3:1: error: x 0.5 is not after the x 0.5 on line 2: x must increase"
-            --ease table:${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-table.txt ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(ease-scope-unknown 2 "keyframe: error: --ease-scope: all not in \\{segment,whole\\}"
-            --ease-scope all ${KF_EXAMPLE} @OUT@/a_)
-kf_cli_test(speed-unknown 2 "keyframe: error: --speed: fast not in \\{keys,constant\\}"
-            --speed fast ${KF_EXAMPLE} @OUT@/a_)
 kf_cli_test(spins-warning 0
             "spin.key:7:31: warning: the keys on lines 6 and 7 are 720 degrees apart about the same axis. the shorter way \\(0 degrees\\) is taken. Use --spins to turn as written\n[^\n]*spin.key:8:31: warning: the keys on lines 7 and 8 are 270 degrees apart[^\n]*\nkeyframe: 91 frames"
             ${PROJECT_SOURCE_DIR}/examples/spin.key @OUT@/a_)
@@ -165,8 +124,26 @@ foreach(bad ${KF_BAD_INPUTS})
   get_filename_component(name ${bad} NAME_WE)
   file(READ ${CMAKE_CURRENT_SOURCE_DIR}/bad/${name}.expect expected)
   string(STRIP "${expected}" expected)
-  kf_cli_test(bad.${name} 1 "${expected}" ${bad} @OUT@/a_)
+  kf_bad_test(${name} 1 "${expected}" ${bad} @OUT@/a_)
 endforeach()
+include(bad/options.cmake)
+
+# Bad inputs too big or too odd to keep in the repository, made at configure time.
+set(KF_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+string(REPEAT "x" 1048576 kf_megabyte)
+file(WRITE ${KF_GENERATED}/long-line.key "0, 0,0,0, 0,1,0, 0\n1, 1,0,0, 0,1,0, 0 # ${kf_megabyte}\n")
+kf_bad_test(long-line 1
+            "long-line.key:2:1: error: line 2 is 1048597 bytes long, more than the limit of 65536: this does not look like a text file of numbers"
+            ${KF_GENERATED}/long-line.key @OUT@/a_)
+add_test(NAME bad.stdin-empty COMMAND bash -c
+         "${KF_TOOLS}/expect-exit 1 '${KF_WORK}/stdin-empty' '$<TARGET_FILE:keyframe>' - '${KF_WORK}/stdin-empty/a_' < /dev/null")
+set_tests_properties(bad.stdin-empty PROPERTIES PASS_REGULAR_EXPRESSION
+  "<stdin>:1:1: error: the input is empty: expected lines of 't, x, y, z, xa, ya, za, theta'" LABELS cli)
+# Root reads any file whatever its mode, so the test drops to another user for it.
+add_test(NAME bad.unreadable-input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/unreadable-input $<TARGET_FILE:keyframe> ${KF_WORK}/unreadable)
+set_tests_properties(bad.unreadable-input PROPERTIES SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION
+  "keyframe: error: cannot open '[^']*/secret.key': Permission denied\nexit status 1, nothing written" LABELS cli)
 
 # Every example: it runs, and renders with the object wholly in view.
 file(GLOB KF_EXAMPLES ${PROJECT_SOURCE_DIR}/examples/*.key)

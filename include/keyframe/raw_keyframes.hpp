@@ -28,11 +28,12 @@ struct RawKey {
 
 struct RawKeyframes {
   std::vector<RawKey> keys;
+  std::uint32_t line_count = 0;  // lines read, blank and comment lines included
 };
 
 // Parses keyframe text (see docs/file-format.md). Every problem found is reported to
 // `diagnostics` with its line and column; lines with errors are left out of the result.
-// The text may start with a UTF-8 byte-order mark and may use CRLF line ends.
+// The text may start with a UTF-8 byte-order mark; lines end in LF, CRLF or CR.
 RawKeyframes parse_keyframes(std::string_view text, Diagnostics& diagnostics);
 
 }  // namespace keyframe

@@ -119,11 +119,63 @@ TEST(ParseErrors, EmptyFields) {
             "anim.key:1:24: error: stray ',' after the last field (theta)");
 }
 
-TEST(ParseErrors, UnprintableBytesAreShownEscaped) {
-  EXPECT_EQ(only_error(std::string("0, 1\xff, 2, 3, 0, 1, 0, 90\n")),
-            "anim.key:1:4: error: expected a number for x, found '1\\xFF'");
+TEST(ParseErrors, NonAsciiTextIsShownEscaped) {
+  EXPECT_EQ(only_error("0, 1\u00e9, 2, 3, 0, 1, 0, 90\n"),
+            "anim.key:1:4: error: expected a number for x, found '1\\xC3\\xA9'");
+}
+
+TEST(ParseErrors, BytesThatAreNotUtf8) {
+  const std::string expected_tail =
+      " is not UTF-8: expected UTF-8 text (save the file as UTF-8; it may be Latin-1 or another "
+      "legacy encoding)";
+  EXPECT_EQ(only_error("0, 1\xff, 2, 3, 0, 1, 0, 90\n"),
+            "anim.key:1:5: error: byte 0xFF" + expected_tail);
+  // In a comment too: the line is not text, so none of it can be trusted.
+  EXPECT_EQ(only_error("0, 1, 2, 3, 0, 1, 0, 90  # caf\xe9\n"),
+            "anim.key:1:31: error: byte 0xE9" + expected_tail);
+  // Well-formed in shape but forbidden: overlong '/', a surrogate, past U+10FFFF, cut short.
+  for (const char* bad : {"\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "\xE2\x82"}) {
+    const Parsed p = parse(std::string("0, 0,0,0, 0,1,0, 0 # ") + bad + "\n");
+    ASSERT_EQ(p.diagnostics.error_count(), 1u) << bad;
+    EXPECT_EQ(p.diagnostics.items()[0].where.column, 22u) << bad;
+  }
+  // Every valid length is accepted: 2, 3 and 4 bytes, and the largest code point.
+  EXPECT_FALSE(parse("0, 0,0,0, 0,1,0, 0 # \u00e9 \u20ac \U0001F600 \U0010FFFF\n")
+                   .diagnostics.has_errors());
+}
+
+TEST(ParseErrors, NulByte) {
   EXPECT_EQ(only_error(std::string("0, 1, 2, 3, 0, 1, 0, 9\0\n", 24)),
-            "anim.key:1:22: error: expected a number for theta, found '9\\x00'");
+            "anim.key:1:23: error: NUL byte (0x00): expected text; is this a binary file?");
+}
+
+TEST(ParseErrors, Utf16IsNamedOnce) {
+  const std::string utf16("\xFF\xFE" "0\0,\0 \0" "1\0\n\0", 12);
+  EXPECT_EQ(only_error(utf16),
+            "anim.key:1:1: error: the file is UTF-16 text: expected UTF-8 (or ASCII); save it as "
+            "UTF-8");
+}
+
+TEST(ParseErrors, OverlongLine) {
+  const std::string line = "0, 0,0,0, 0,1,0, 0 #" + std::string(1 << 20, 'x');
+  EXPECT_EQ(only_error("0, 0,0,0, 0,1,0, 0\n" + line + "\n"),
+            "anim.key:2:1: error: line 2 is 1048596 bytes long, more than the limit of 65536: "
+            "this does not look like a text file of numbers");
+  // The limit itself is allowed.
+  const std::string longest = "0, 0,0,0, 0,1,0, 0 #" + std::string(65536 - 20, 'x');
+  EXPECT_FALSE(parse(longest).diagnostics.has_errors());
+}
+
+TEST(Parse, AcceptsOldMacLineEnds) {
+  const Parsed p = parse("0, 0,0,0, 0,1,0, 0\r1, 1,1,1, 0,1,0, 5\r\r2, 1,1,1, 0,1,0, 5");
+  ASSERT_FALSE(p.diagnostics.has_errors());
+  ASSERT_EQ(p.raw.keys.size(), 3u);
+  EXPECT_EQ(p.raw.keys[2].line, 4u);
+}
+
+TEST(Parse, CountsLinesForTheEmptyFileMessage) {
+  EXPECT_EQ(parse("").raw.line_count, 0u);
+  EXPECT_EQ(parse("\n# c\n").raw.line_count, 2u);
 }
 
 TEST(ParseErrors, EveryBadLineIsReportedAndLeftOut) {

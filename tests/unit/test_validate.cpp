@@ -29,7 +29,7 @@ TEST(Validate, NoKeys) {
   const Built b = build("# nothing but a comment\n");
   EXPECT_FALSE(b.track);
   EXPECT_EQ(b.first_error(),
-            "anim.key:1:1: error: no keyframes: expected lines of 't, x, y, z, xa, ya, za, theta'");
+            "anim.key:1:1: error: no keyframes, only blank lines and comments: expected lines of 't, x, y, z, xa, ya, za, theta'");
 }
 
 TEST(Validate, TimesMustIncreaseAndTheMessageNamesBothLines) {

@@ -1,0 +1,50 @@
+# Bad options and bad files named by options: each a test of its message, exit
+# status and that nothing is written. Included by tests/CMakeLists.txt.
+kf_bad_test(unknown-option 2 "keyframe: error: unknown option '--fsp'; did you mean '--fps'\\?"
+            --fsp 3 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(missing-outprefix 2 "keyframe: error: OUTPREFIX is required" ${KF_EXAMPLE})
+kf_bad_test(fps-zero 2 "keyframe: error: --fps: expected a finite number greater than 0, got '0'"
+            --fps 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(fps-negative 2 "keyframe: error: --fps: expected a finite number greater than 0, got '-3'"
+            --fps=-3 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(fps-nan 2 "keyframe: error: --fps: expected a finite number greater than 0, got 'nan'"
+            --fps nan ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(width-zero 2 "keyframe: error: --width: expected a whole number from 1 to 100000, got '0'"
+            --width 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(width-fraction 2 "keyframe: error: --width: expected a whole number from 1 to 100000, got '10.5'"
+            --width 10.5 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(no-arguments 2 "keyframe: error: INFILE is required\nusage: keyframe \\[options\\] INFILE OUTPREFIX")
+kf_bad_test(camera-unknown 2 "keyframe: error: --camera: sideways not in \\{track,fixed\\}"
+            --camera sideways ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(object-radius-zero 2 "keyframe: error: --object-radius: expected a finite number greater than 0"
+            --object-radius 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(missing-input 1 "keyframe: error: cannot open '[^']*no-such.key': No such file or directory"
+            ${CMAKE_CURRENT_SOURCE_DIR}/no-such.key @OUT@/a_)
+kf_bad_test(directory-input 1 "keyframe: error: '[^']*' is a directory, not a keyframe file"
+            ${CMAKE_CURRENT_SOURCE_DIR} @OUT@/a_)
+kf_bad_test(missing-template 1 "keyframe: error: template: cannot open '[^']*no-such.inc'"
+            --template ${CMAKE_CURRENT_SOURCE_DIR}/no-such.inc ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(template-without-object 1 "keyframe: error: template '[^']*' declares no KF_Object"
+            --template ${CMAKE_CURRENT_SOURCE_DIR}/cli/no-object.inc ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(too-many-frames 1
+            "keyframe: error: the animation would have 1200002 frames \\(4 s at 300000.25 fps\\), more than the limit of 1000000"
+            --fps 300000.25 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(max-frames-exceeded 1 "more than the limit of 12; raise it with --max-frames"
+            --fps 3 --max-frames 12 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(translation-unknown 2
+            "keyframe: error: --translation: cubic not in \\{linear,catmull-rom,centripetal,chordal\\}"
+            --translation cubic ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(rotation-unknown 2 "keyframe: error: --rotation: nlerp not in \\{slerp,bezier,squad\\}"
+            --rotation nlerp ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(ease-unknown 2 "keyframe: error: --ease: unknown timing 'slow': expected linear, ease,"
+            --ease slow ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(ease-bezier-x 2 "keyframe: error: --ease: x2 is -0.5, but x1 and x2 must be in \\[0, 1\\]"
+            --ease "cubic-bezier(0.2, 0, -0.5, 1)" ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(ease-table-missing 1 "keyframe: error: --ease table: cannot open '[^']*no-such.txt'"
+            --ease table:${CMAKE_CURRENT_SOURCE_DIR}/no-such.txt ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(ease-table-bad 1 "bad-table.txt:3:1: error: x 0.5 is not after the x 0.5 on line 2: x must increase"
+            --ease table:${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-table.txt ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(ease-scope-unknown 2 "keyframe: error: --ease-scope: all not in \\{segment,whole\\}"
+            --ease-scope all ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(speed-unknown 2 "keyframe: error: --speed: fast not in \\{keys,constant\\}"
+            --speed fast ${KF_EXAMPLE} @OUT@/a_)
