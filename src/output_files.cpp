@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -97,6 +98,45 @@ std::string prefix_directory(std::string_view prefix) {
   return std::string(prefix.substr(0, slash));
 }
 
+namespace {
+
+constexpr std::string_view kTemporaryMark = ".tmp.";
+constexpr std::size_t kTemporarySuffix = 6;  // mkstemp's XXXXXX
+
+bool all_digits(std::string_view s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+bool is_alphanumeric(std::string_view s) {
+  for (const char c : s) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) return false;
+  }
+  return true;
+}
+
+// What a directory entry named `name` is to a run with prefix stem `stem`.
+enum class EntryKind { other, frame, temporary };
+
+EntryKind classify(std::string_view name, std::string_view stem, std::string_view& number) {
+  if (name.substr(0, stem.size()) != stem) return EntryKind::other;
+  std::string_view rest = name.substr(stem.size());
+  const std::size_t digits_end = rest.find_first_not_of("0123456789");
+  number = rest.substr(0, digits_end);
+  if (!all_digits(number)) return EntryKind::other;
+  const std::string_view extension = rest.substr(number.size());
+  if (extension == ".pov" || extension == ".png") return EntryKind::frame;
+  // A temporary frame that a killed run left: PREFIX + digits + ".pov.tmp." + 6 characters.
+  const std::string_view mark = extension.substr(0, 4 + kTemporaryMark.size());
+  const std::string_view suffix = extension.substr(mark.size());
+  if (mark.substr(0, 4) == ".pov" && mark.substr(4) == kTemporaryMark &&
+      suffix.size() == kTemporarySuffix && is_alphanumeric(suffix)) {
+    return EntryKind::temporary;
+  }
+  return EntryKind::other;
+}
+
+}  // namespace
+
 std::size_t remove_stale_frames(const std::string& prefix, std::uint64_t frame_count, int digits) {
   namespace fs = std::filesystem;
   const std::string directory = prefix_directory(prefix);
@@ -106,14 +146,12 @@ std::size_t remove_stale_frames(const std::string& prefix, std::uint64_t frame_c
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(directory, error)) {
     const std::string name = entry.path().filename().string();
-    if (name.size() <= stem.size() + 4 || name.compare(0, stem.size(), stem) != 0) continue;
-    const std::string extension = name.substr(name.size() - 4);
-    if (extension != ".pov" && extension != ".png") continue;
-    const std::string number = name.substr(stem.size(), name.size() - stem.size() - 4);
-    if (number.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string_view number;
+    const EntryKind kind = classify(name, stem, number);
+    if (kind == EntryKind::other) continue;
     // One of this run's frames: exactly `digits` digits and an index below the count.
-    const bool current = static_cast<int>(number.size()) == digits && number.size() <= 19 &&
-                         std::stoull(number) < frame_count;
+    const bool current = kind == EntryKind::frame && static_cast<int>(number.size()) == digits &&
+                         number.size() <= 19 && std::stoull(std::string(number)) < frame_count;
     if (!current && entry.is_regular_file()) stale.push_back(entry.path());
   }
   if (error) throw std::runtime_error("cannot list '" + directory + "': " + error.message());
@@ -158,7 +196,8 @@ std::string read_input(const std::string& path) {
 WriteResult write_file_if_changed(const std::string& path, std::string_view content) {
   if (holds_exactly(path, content)) return WriteResult::unchanged;
   // Same directory as the target, so the rename below cannot cross filesystems.
-  std::string temporary = path + ".tmp.XXXXXX";
+  // remove_stale_frames() knows this name: a run killed here leaves it for the next to remove.
+  std::string temporary = path + std::string(kTemporaryMark) + std::string(kTemporarySuffix, 'X');
   const int fd = ::mkstemp(temporary.data());
   if (fd < 0) throw system_error("cannot create a file beside", path);
   const bool ok = ::fchmod(fd, new_file_mode()) == 0 && write_all(fd, content);

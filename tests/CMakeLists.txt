@@ -112,6 +112,21 @@ add_test(NAME cli.stale-frames COMMAND bash -c
 set_tests_properties(cli.stale-frames PROPERTIES PASS_REGULAR_EXPRESSION
   "\\(21 written, 0 unchanged, 21 stale frame files removed\\)\na_0000.pov [^\n]*a_0020.pov default.inc keep.txt" LABELS cli)
 
+# SIGKILL at many moments of a large run leaves only whole frames; a rerun repairs the set.
+add_test(NAME cli.kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-test $<TARGET_FILE:keyframe>
+                               ${KF_EXAMPLE} ${KF_WORK}/kill)
+set_tests_properties(cli.kill PROPERTIES
+  PASS_REGULAR_EXPRESSION "[0-9]+ kills, [1-9][0-9]* while frames were being written, 0 failures"
+  LABELS cli COST 100)  # the longest test: start it first
+
+# A full disk, a read-only filesystem and a failing close(): caught, and no half file.
+add_library(fail_close MODULE tools/fail_close.cpp)
+target_link_libraries(fail_close PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME cli.write-errors
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/write-errors $<TARGET_FILE:keyframe>
+                 $<TARGET_FILE:fail_close> ${KF_EXAMPLE} ${KF_WORK}/write-errors)
+set_tests_properties(cli.write-errors PROPERTIES PASS_REGULAR_EXPRESSION "write errors caught" LABELS cli)
+
 # The installed binary finds the installed template.
 add_test(NAME cli.install COMMAND bash -c
          "rm -rf '${KF_WORK}/install' && cmake --install '${CMAKE_BINARY_DIR}' --prefix '${KF_WORK}/install' >/dev/null && '${KF_WORK}/install/bin/keyframe' --help && test -f '${KF_WORK}/install/share/keyframe/templates/default.inc'")

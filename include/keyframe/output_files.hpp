@@ -28,7 +28,8 @@ WriteResult write_file_if_changed(const std::string& path, std::string_view cont
 
 // Removes what an earlier run with the same prefix left beyond this run's frames:
 // files named PREFIX + digits + ".pov" or ".png" that are not one of this run's
-// `frame_count` names with `digits` digits (a longer run, or one padded wider).
+// `frame_count` names with `digits` digits (a longer run, or one padded wider), and
+// the temporary files PREFIX + digits + ".pov.tmp.XXXXXX" of a run that was killed.
 // Nothing else is touched. Returns how many files were removed; throws
 // std::runtime_error when one cannot be.
 std::size_t remove_stale_frames(const std::string& prefix, std::uint64_t frame_count, int digits);

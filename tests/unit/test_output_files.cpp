@@ -120,15 +120,20 @@ class StaleFrames : public ::testing::Test {
 TEST_F(StaleFrames, RemovesFramesBeyondThisRunAndNothingElse) {
   for (const char* name :
        {"a_0000.pov", "a_0001.pov", "a_0001.png", "a_0002.pov", "a_0002.png", "a_00003.pov",
-        "a_0002.pov.bak", "a_notes.pov", "b_0005.pov", "a_0009.txt", "default.inc"}) {
+        "a_0002.pov.bak", "a_notes.pov", "b_0005.pov", "a_0009.txt", "default.inc",
+        "a_0000.pov.tmp.Ab12yZ", "a_0007.pov.tmp.Ab12yZ", "a_0000.pov.tmp.Ab12y", "a_.pov",
+        "a_0000.pov.tmp.Ab1-yZ", "b_0000.pov.tmp.Ab12yZ", "a_0000.png.tmp.Ab12yZ"}) {
     touch(name);
   }
-  EXPECT_EQ(remove_stale_frames((dir_ / "a_").string(), 2, 4), 3u);
-  for (const char* kept : {"a_0000.pov", "a_0001.pov", "a_0001.png", "a_0002.pov.bak",
-                           "a_notes.pov", "b_0005.pov", "a_0009.txt", "default.inc"}) {
+  EXPECT_EQ(remove_stale_frames((dir_ / "a_").string(), 2, 4), 5u);
+  for (const char* kept :
+       {"a_0000.pov", "a_0001.pov", "a_0001.png", "a_0002.pov.bak", "a_notes.pov", "b_0005.pov",
+        "a_0009.txt", "default.inc", "a_0000.pov.tmp.Ab12y", "a_.pov", "a_0000.pov.tmp.Ab1-yZ",
+        "b_0000.pov.tmp.Ab12yZ", "a_0000.png.tmp.Ab12yZ"}) {
     EXPECT_TRUE(exists(kept)) << kept;
   }
-  for (const char* removed : {"a_0002.pov", "a_0002.png", "a_00003.pov"}) {
+  for (const char* removed : {"a_0002.pov", "a_0002.png", "a_00003.pov", "a_0000.pov.tmp.Ab12yZ",
+                              "a_0007.pov.tmp.Ab12yZ"}) {
     EXPECT_FALSE(exists(removed)) << removed;
   }
 }
