@@ -35,13 +35,14 @@ Quat slerp(Quat q1, Quat q2, double u) {
   return normalized(q1 * (std::sin((1 - u) * arc) / s) + q2 * (std::sin(u * arc) / s));
 }
 
-Quat slerp_shortest(Quat q1, Quat q2, double u) {
-  // q2 and -q2 are the same rotation; the one on q1's side of the 4D sphere is
+Quat nearer_sign(Quat from, Quat q) {
+  // q and -q are the same rotation; the one on `from`'s side of the 4D sphere is
   // reached by the shorter turn (at most 180 degrees in 3D, 90 on the sphere), and
   // keeps slerp() far from its antipodal case.
-  if (dot(q1, q2) < 0) q2 = -q2;
-  return slerp(q1, q2, u);
+  return dot(from, q) < -kHalfTurnTie ? -q : q;
 }
+
+Quat slerp_shortest(Quat q1, Quat q2, double u) { return slerp(q1, nearer_sign(q1, q2), u); }
 
 Interpolator::Interpolator(const Track& track, const InterpolationOptions& options)
     : track_(track),

@@ -75,7 +75,7 @@ RotationCurve::RotationCurve(const Track& track, RotationMode mode, bool spins) 
   // One hemisphere, in order: the curves below are built on these signs, and slerp
   // inside them never flips, so they do not jump where a dot product changes sign.
   for (std::size_t i = 1; i < keys_.size(); ++i) {
-    if (dot(keys_[i - 1], keys_[i]) < 0) keys_[i] = -keys_[i];
+    keys_[i] = nearer_sign(keys_[i - 1], keys_[i]);
   }
   const std::size_t m = keys_.size();
   const Quat before = quat_double(keys_[1], keys_[0]);

@@ -18,7 +18,8 @@ add_executable(keyframe_unit_tests
   unit/test_translation_curve.cpp
   unit/test_rotation_curve.cpp
   unit/test_easing.cpp
-  unit/test_arc_length.cpp)
+  unit/test_arc_length.cpp
+  unit/test_hardening.cpp)
 target_link_libraries(keyframe_unit_tests PRIVATE keyframe_core GTest::gtest_main)
 target_compile_definitions(keyframe_unit_tests PRIVATE KEYFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # GLM (libglm-dev, header-only) is an independent implementation to test against.
