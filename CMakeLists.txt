@@ -8,6 +8,19 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# `make sanitize`: everything, tests included, under AddressSanitizer and
+# UndefinedBehaviorSanitizer (with the float checks 'undefined' leaves out); the
+# first report stops the program.
+option(KEYFRAME_SANITIZE "Build with ASan and UBSan" OFF)
+if(KEYFRAME_SANITIZE)
+  set(KEYFRAME_SANITIZERS -fsanitize=address,undefined,float-divide-by-zero,float-cast-overflow
+                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # GCC 12 warns of uninitialised members inside <regex> and <functional> once
+  # sanitizer instrumentation changes its inlining (false positives, GCC bug 105562).
+  add_compile_options(${KEYFRAME_SANITIZERS} -Wno-maybe-uninitialized)
+  add_link_options(${KEYFRAME_SANITIZERS})
+endif()
+
 include(GNUInstallDirs)
 find_package(CLI11 REQUIRED)
 

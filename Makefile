@@ -22,7 +22,13 @@ MAKEFLAGS += --no-print-directory
 KEYFRAME := $(BUILD)/keyframe
 ENSURE   := tools/ensure-packages
 
-.PHONY: all build test render golden install clean distclean deps-build deps-test deps-render
+SANITIZE_BUILD ?= build-sanitize
+# Every report is fatal, leaks too, with an exit status no test expects (a test that
+# expects status 1 for bad input must not pass on a sanitizer's default 1).
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=86 \
+                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=87
+
+.PHONY: all build test sanitize render golden install clean distclean deps-build deps-test deps-render
 
 all: build
 
@@ -41,6 +47,12 @@ build: deps-build
 test: deps-test build
 	@cd $(BUILD) && ctest --output-on-failure -j $(CTEST_JOBS)
 
+# The whole test suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+sanitize: deps-test
+	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DKEYFRAME_SANITIZE=ON >/dev/null
+	@cmake --build $(SANITIZE_BUILD) -j $(CORES)
+	@cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(CTEST_JOBS)
+
 render: deps-render build
 	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) "$(KEYS)" "$(OUT)/$(NAME)_"
 	@tools/render-frames "$(OUT)" "$(NAME)_" $(WIDTH) $(HEIGHT) $(JOBS)
@@ -53,7 +65,7 @@ install: build
 	@cmake --install $(BUILD) --prefix "$(PREFIX)"
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD)
 
 distclean: clean
 	rm -rf out
