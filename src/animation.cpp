@@ -221,6 +221,11 @@ int run_animation(const AnimationOptions& options, std::ostream& messages) {
   } catch (const std::runtime_error& e) {
     messages << "keyframe: error: " << e.what() << '\n';
     return kExitInputError;
+  } catch (const std::logic_error& e) {
+    // A broken invariant (a non-finite number reaching a scene, say): say so plainly
+    // rather than abort. The frames already renamed into place are whole.
+    messages << "keyframe: " << e.what() << "; this is a bug in keyframe, please report it\n";
+    return kExitInternalError;
   }
 }
 

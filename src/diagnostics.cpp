@@ -21,6 +21,12 @@ std::string Diagnostics::format(const Diagnostic& d) const {
   return out;
 }
 
+std::string message_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", value == 0 ? 0.0 : value);  // no "-0"
+  return buffer;
+}
+
 std::string quote_token(const std::string& token) {
   // Long enough for any sensible number, short enough for one line of a terminal.
   constexpr std::size_t kMaxShown = 40;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "keyframe/animation.hpp"
+#include "keyframe/scene_writer.hpp"
 
 namespace {
 
@@ -32,12 +33,16 @@ std::string default_template_path() {
 }
 
 // CLI11's own number checks let "nan" through (every comparison with NaN is false).
-CLI::Validator positive_finite() {
+// The upper bounds keep every product downstream finite: with times and
+// coordinates within 1e9 (validate.cpp), frame counts stay below 2e15 and camera
+// distances below 1e19.
+CLI::Validator positive_up_to(double highest) {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [highest](std::string& text) -> std::string {
         double value = 0;
-        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || !(value > 0)) {
-          return "expected a finite number greater than 0, got '" + text + "'";
+        if (!CLI::detail::lexical_cast(text, value) || !(value > 0) || !(value <= highest)) {
+          return "expected a number greater than 0 and at most " +
+                 keyframe::format_number(highest) + ", got '" + text + "'";
         }
         return {};
       },
@@ -141,7 +146,7 @@ int main(int argc, char** argv) {
   app.add_option("--fps", options.fps, "Frames per second")
       ->type_name("N")
       ->capture_default_str()
-      ->check(positive_finite());
+      ->check(positive_up_to(1e6));
   app.add_option("--width", options.camera.width, "Image width in pixels (camera aspect)")
       ->type_name("W")
       ->capture_default_str()
@@ -160,7 +165,7 @@ int main(int argc, char** argv) {
                  "(for camera placement)")
       ->type_name("R")
       ->capture_default_str()
-      ->check(positive_finite());
+      ->check(positive_up_to(1e9));
   app.add_flag("--radians", radians, "theta is in radians (default: degrees)");
   add_choice(app, "--camera", options.camera.mode,
              {{"track", keyframe::CameraMode::track}, {"fixed", keyframe::CameraMode::fixed}},

@@ -62,6 +62,9 @@ bool same_axis(Vec3 a, Vec3 b) {
 // 3. A rotation axis of (0, 0, 0) comes only with theta = 0 (no rotation); any other
 //    axis is normalised here, whatever its length.
 // 4. Every number is finite (the parser already refuses anything else).
+// 5. Times and coordinates are within +-kMaxMagnitude, so that every sum, product and
+//    distance computed from them (Catmull-Rom tangents, arc lengths, camera distance,
+//    frame counts) stays finite; POV-Ray's own precision gives out long before.
 // Every key that breaks a rule is reported, not just the first.
 std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& options,
                                  Diagnostics& diagnostics) {
@@ -89,6 +92,14 @@ std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& op
                             format_number(previous.value[kTime]) + " of the key on line " +
                             std::to_string(previous.line) + ": key times must increase");
     }
+    for (int field : {kTime, kX, kY, kZ}) {
+      if (std::fabs(v[field]) > kMaxMagnitude) {
+        diagnostics.error(key.position_of(field),
+                          std::string(field_name(field)) + " is " + message_number(v[field]) +
+                              ": " + (field == kTime ? "times" : "coordinates") +
+                              " must be within -1e9 and 1e9");
+      }
+    }
     const Vec3 axis{v[kAxisX], v[kAxisY], v[kAxisZ]};
     const bool zero_axis = axis.x == 0 && axis.y == 0 && axis.z == 0;
     Quat orientation;  // identity
@@ -96,7 +107,7 @@ std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& op
     if (zero_axis) {
       if (v[kAngle] != 0) {
         diagnostics.error(key.position_of(kAxisX),
-                          "rotation axis is (0, 0, 0) but theta is " + format_number(v[kAngle]) +
+                          "rotation axis is (0, 0, 0) but theta is " + message_number(v[kAngle]) +
                               ": give a direction for the axis, or theta 0 for no rotation");
       }
     } else {

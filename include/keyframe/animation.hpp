@@ -33,7 +33,12 @@ struct AnimationOptions {
 };
 
 // Exit statuses of the command.
-enum ExitStatus : int { kExitSuccess = 0, kExitInputError = 1, kExitUsageError = 2 };
+enum ExitStatus : int {
+  kExitSuccess = 0,
+  kExitInputError = 1,     // bad input, or a file that cannot be read or written
+  kExitUsageError = 2,     // bad options
+  kExitInternalError = 3,  // a bug in keyframe
+};
 
 // Runs the pipeline; messages go to `messages` (standard error). Nothing is written
 // unless the input, the options and the template are all good.

@@ -46,6 +46,10 @@ class Diagnostics {
   std::size_t error_count_ = 0;
 };
 
+// A number of any size as it may be shown in a message: 10 significant digits, so
+// 1e308 is "1e+308" rather than 309 digits ("25000000000", "0.1", "-1.5e-07").
+std::string message_number(double value);
+
 // A token as it may be quoted in a message: printable ASCII as is, other bytes as
 // \xNN, and long tokens cut short, so that a message is always one readable line.
 std::string quote_token(const std::string& token);

@@ -14,6 +14,9 @@ namespace keyframe {
 
 enum class AngleUnit { degrees, radians };
 
+// The largest |t| (seconds) and |x|, |y|, |z| (scene units) a track may have.
+constexpr double kMaxMagnitude = 1e9;
+
 struct TrackOptions {
   AngleUnit angle_unit = AngleUnit::degrees;
   // Interpolate angles as written between keys about the same axis (720 degrees is

@@ -3,12 +3,16 @@
 kf_bad_test(unknown-option 2 "keyframe: error: unknown option '--fsp'; did you mean '--fps'\\?"
             --fsp 3 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(missing-outprefix 2 "keyframe: error: OUTPREFIX is required" ${KF_EXAMPLE})
-kf_bad_test(fps-zero 2 "keyframe: error: --fps: expected a finite number greater than 0, got '0'"
+kf_bad_test(fps-zero 2 "keyframe: error: --fps: expected a number greater than 0 and at most 1000000, got '0'"
             --fps 0 ${KF_EXAMPLE} @OUT@/a_)
-kf_bad_test(fps-negative 2 "keyframe: error: --fps: expected a finite number greater than 0, got '-3'"
+kf_bad_test(fps-negative 2 "keyframe: error: --fps: expected a number greater than 0 and at most 1000000, got '-3'"
             --fps=-3 ${KF_EXAMPLE} @OUT@/a_)
-kf_bad_test(fps-nan 2 "keyframe: error: --fps: expected a finite number greater than 0, got 'nan'"
+kf_bad_test(fps-nan 2 "keyframe: error: --fps: expected a number greater than 0 and at most 1000000, got 'nan'"
             --fps nan ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(fps-huge 2 "keyframe: error: --fps: expected a number greater than 0 and at most 1000000, got '1e308'"
+            --fps 1e308 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(object-radius-huge 2 "keyframe: error: --object-radius: expected a number greater than 0 and at most 1000000000, got '1e300'"
+            --object-radius 1e300 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(width-zero 2 "keyframe: error: --width: expected a whole number from 1 to 100000, got '0'"
             --width 0 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(width-fraction 2 "keyframe: error: --width: expected a whole number from 1 to 100000, got '10.5'"
@@ -16,7 +20,7 @@ kf_bad_test(width-fraction 2 "keyframe: error: --width: expected a whole number 
 kf_bad_test(no-arguments 2 "keyframe: error: INFILE is required\nusage: keyframe \\[options\\] INFILE OUTPREFIX")
 kf_bad_test(camera-unknown 2 "keyframe: error: --camera: sideways not in \\{track,fixed\\}"
             --camera sideways ${KF_EXAMPLE} @OUT@/a_)
-kf_bad_test(object-radius-zero 2 "keyframe: error: --object-radius: expected a finite number greater than 0"
+kf_bad_test(object-radius-zero 2 "keyframe: error: --object-radius: expected a number greater than 0 and at most 1000000000, got '0'"
             --object-radius 0 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(missing-input 1 "keyframe: error: cannot open '[^']*no-such.key': No such file or directory"
             ${CMAKE_CURRENT_SOURCE_DIR}/no-such.key @OUT@/a_)

@@ -32,6 +32,17 @@ TEST(Validate, NoKeys) {
             "anim.key:1:1: error: no keyframes, only blank lines and comments: expected lines of 't, x, y, z, xa, ya, za, theta'");
 }
 
+TEST(Validate, TimesAndCoordinatesWithinABillion) {
+  EXPECT_TRUE(build("-1e9, 1e9,-1e9,1e9, 0,1,0, 0\n1e9, 0,0,0, 1e300,0,0, 1e300\n").track);
+  const Built b = build("0, 1e9,-1.5e9,0, 0,1,0, 0\n2e9, 0,0,0, 0,1,0, 0\n");
+  EXPECT_FALSE(b.track);
+  ASSERT_EQ(b.diagnostics.error_count(), 2u);
+  EXPECT_EQ(b.diagnostics.format(b.diagnostics.items()[0]),
+            "anim.key:1:8: error: y is -1500000000: coordinates must be within -1e9 and 1e9");
+  EXPECT_EQ(b.diagnostics.format(b.diagnostics.items()[1]),
+            "anim.key:2:1: error: t is 2000000000: times must be within -1e9 and 1e9");
+}
+
 TEST(Validate, TimesMustIncreaseAndTheMessageNamesBothLines) {
   const Built b = build("0, 0,0,0, 0,1,0, 0\n# gap\n  2, 0,0,0, 0,1,0, 0\n1.5, 0,0,0, 0,1,0, 0\n");
   EXPECT_FALSE(b.track);
