@@ -139,6 +139,8 @@ file(GLOB KF_BAD_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.key)
 foreach(bad ${KF_BAD_INPUTS})
   get_filename_component(name ${bad} NAME_WE)
   file(READ ${CMAKE_CURRENT_SOURCE_DIR}/bad/${name}.expect expected)
+  # An edited .expect file reconfigures, so the test never runs an old regex.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/${name}.expect)
   string(STRIP "${expected}" expected)
   kf_bad_test(${name} 1 "${expected}" ${bad} @OUT@/a_)
 endforeach()
