@@ -21,6 +21,13 @@ if(KEYFRAME_SANITIZE)
   add_link_options(${KEYFRAME_SANITIZERS})
 endif()
 
+# `make fuzz`: the libFuzzer target over parsing, validation and what follows
+# (tests/fuzz/), with ASan and UBSan; clang only.
+option(KEYFRAME_FUZZ "Build the libFuzzer target keyframe_fuzz (clang)" OFF)
+if(KEYFRAME_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+endif()
+
 include(GNUInstallDirs)
 find_package(CLI11 REQUIRED)
 
@@ -54,6 +61,12 @@ target_compile_definitions(keyframe PRIVATE
 
 install(TARGETS keyframe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/keyframe/templates)
+
+if(KEYFRAME_FUZZ)
+  add_executable(keyframe_fuzz tests/fuzz/fuzz_keyframes.cpp)
+  target_link_libraries(keyframe_fuzz PRIVATE keyframe_core)
+  target_link_options(keyframe_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

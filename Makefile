@@ -28,7 +28,11 @@ SANITIZE_BUILD ?= build-sanitize
 SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=86 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=87
 
-.PHONY: all build test sanitize render golden install clean distclean deps-build deps-test deps-render
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SECONDS ?= 600
+FUZZ_JOBS    ?= $(CORES)
+
+.PHONY: all build test sanitize fuzz render golden install clean distclean deps-build deps-test deps-render deps-fuzz
 
 all: build
 
@@ -38,6 +42,8 @@ deps-test:
 	@$(ENSURE) test
 deps-render:
 	@$(ENSURE) render
+deps-fuzz:
+	@$(ENSURE) fuzz
 
 # CMake decides what to rebuild; this target always asks it.
 build: deps-build
@@ -53,6 +59,13 @@ sanitize: deps-test
 	@cmake --build $(SANITIZE_BUILD) -j $(CORES)
 	@cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(CTEST_JOBS)
 
+# libFuzzer over parsing and validation for FUZZ_SECONDS, on FUZZ_JOBS cores; a crash
+# lands in tests/fuzz-regressions/ (commit it with the fix), which ctest replays.
+fuzz: deps-fuzz
+	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF -DKEYFRAME_FUZZ=ON >/dev/null
+	@cmake --build $(FUZZ_BUILD) -j $(CORES) --target keyframe_fuzz
+	@tools/run-fuzzer $(FUZZ_BUILD)/keyframe_fuzz $(FUZZ_BUILD)/corpus $(FUZZ_SECONDS) $(FUZZ_JOBS)
+
 render: deps-render build
 	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) "$(KEYS)" "$(OUT)/$(NAME)_"
 	@tools/render-frames "$(OUT)" "$(NAME)_" $(WIDTH) $(HEIGHT) $(JOBS)
@@ -65,7 +78,7 @@ install: build
 	@cmake --install $(BUILD) --prefix "$(PREFIX)"
 
 clean:
-	rm -rf $(BUILD) $(SANITIZE_BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD)
 
 distclean: clean
 	rm -rf out

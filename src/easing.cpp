@@ -154,8 +154,15 @@ std::optional<Ease> parse_ease_spec(std::string_view spec, std::string& error) {
     }
     for (int i : {0, 2}) {
       if (v[i] < 0 || v[i] > 1) {
-        error = std::string(kNames[i]) + " is " + format_number(v[i]) +
+        error = std::string(kNames[i]) + " is " + message_number(v[i]) +
                 ", but x1 and x2 must be in [0, 1] (x must increase with time)";
+        return std::nullopt;
+      }
+    }
+    for (int i : {1, 3}) {
+      if (v[i] < kEaseLowestY || v[i] > kEaseHighestY) {
+        error = std::string(kNames[i]) + " is " + message_number(v[i]) +
+                ", but y1 and y2 must be in [-1, 2] (an ease may overshoot by one segment at most)";
         return std::nullopt;
       }
     }
@@ -180,9 +187,14 @@ std::optional<Ease> parse_ease_table(std::string_view text, Diagnostics& diagnos
     if (internal::parse_record(line, line_number, kFormat, v, columns, diagnostics)) {
       if (!xs.empty() && !(v[0] > xs.back())) {
         diagnostics.error({line_number, columns[0]},
-                          "x " + format_number(v[0]) + " is not after the x " +
-                              format_number(xs.back()) + " on line " +
+                          "x " + message_number(v[0]) + " is not after the x " +
+                              message_number(xs.back()) + " on line " +
                               std::to_string(lines.back()) + ": x must increase");
+      }
+      if (v[1] < kEaseLowestY || v[1] > kEaseHighestY) {
+        diagnostics.error({line_number, columns[1]},
+                          "y " + message_number(v[1]) +
+                              " is outside [-1, 2]: an ease may overshoot by one segment at most");
       }
       xs.push_back(v[0]);
       ys.push_back(v[1]);

@@ -140,6 +140,12 @@ class LineParser {
       }
       if (c == '#') break;
       if (c == ',') {
+        // A second comma after the last field: there is no next field to name.
+        if (fields == count && after_comma) {
+          error(comma_at,
+                std::string("stray ',' after the last field (") + name(count - 1) + ")");
+          return false;
+        }
         if (fields == 0 || after_comma) {
           error(i, std::string("expected a number for ") + name(fields) + " before ','");
           return false;

@@ -47,6 +47,19 @@ void warn_about_long_turns(const RawKeyframes& raw, const Track& track, Diagnost
   }
 }
 
+void check_spin_sizes(const RawKeyframes& raw, const Track& track, Diagnostics& diagnostics) {
+  for (std::size_t i = 1; i < track.size(); ++i) {
+    if (!same_axis(track.axis(i - 1), track.axis(i))) continue;
+    const double turns = std::fabs(track.angle(i) - track.angle(i - 1)) / (2 * kPi);
+    if (!(turns > kMaxSpinTurns + 1e-9)) continue;  // 360000 degrees is 1000 turns, rounded
+    diagnostics.error(raw.keys[i].position_of(kAngle),
+                      "the keys on lines " + std::to_string(raw.keys[i - 1].line) + " and " +
+                          std::to_string(raw.keys[i].line) + " are " + message_number(turns) +
+                          " turns apart: with --spins, at most " +
+                          std::to_string(kMaxSpinTurns) + " turns between two keys");
+  }
+}
+
 }  // namespace
 
 bool same_axis(Vec3 a, Vec3 b) {
@@ -65,6 +78,9 @@ bool same_axis(Vec3 a, Vec3 b) {
 // 5. Times and coordinates are within +-kMaxMagnitude, so that every sum, product and
 //    distance computed from them (Catmull-Rom tangents, arc lengths, camera distance,
 //    frame counts) stays finite; POV-Ray's own precision gives out long before.
+// 6. With --spins, consecutive keys about one axis turn by at most kMaxSpinTurns
+//    whole turns: each half turn becomes a piece of the rotation curve, and a huge
+//    angle would ask for more pieces than memory holds.
 // Every key that breaks a rule is reported, not just the first.
 std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& options,
                                  Diagnostics& diagnostics) {
@@ -120,6 +136,7 @@ std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& op
     track.axes_.push_back(unit);
     track.angles_.push_back(zero_axis ? 0.0 : as_radians(v[kAngle], options.angle_unit));
   }
+  if (options.spins) check_spin_sizes(raw, track, diagnostics);
   if (diagnostics.error_count() > errors_before) return std::nullopt;
   if (!options.spins) warn_about_long_turns(raw, track, diagnostics);
   return track;

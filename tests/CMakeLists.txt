@@ -28,6 +28,15 @@ target_include_directories(keyframe_unit_tests SYSTEM PRIVATE ${GLM_INCLUDE_DIR}
 target_compile_options(keyframe_unit_tests PRIVATE ${KF_TEST_WARNINGS})
 gtest_discover_tests(keyframe_unit_tests PROPERTIES LABELS unit)
 
+# The fuzz entry point over every input that ever crashed it, and over its seeds.
+add_executable(fuzz_replay fuzz/fuzz_keyframes.cpp fuzz/replay_main.cpp)
+target_link_libraries(fuzz_replay PRIVATE keyframe_core)
+target_compile_options(fuzz_replay PRIVATE ${KF_TEST_WARNINGS})
+add_test(NAME fuzz.regressions
+         COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions
+                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set_tests_properties(fuzz.regressions PROPERTIES PASS_REGULAR_EXPRESSION "[1-9][0-9]* inputs replayed" LABELS unit)
+
 add_executable(golden_compare tools/golden_compare.cpp)
 add_executable(mask_check tools/mask_check.cpp)
 target_compile_options(golden_compare PRIVATE ${KF_TEST_WARNINGS})

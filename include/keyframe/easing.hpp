@@ -13,6 +13,12 @@
 
 namespace keyframe {
 
+// The range of y a timing curve may reach: an overshoot of up to one whole segment
+// either way. Beyond it no ease is meant, and the curves extrapolated that far would
+// leave the scene (and, far enough, overflow).
+constexpr double kEaseLowestY = -1;
+constexpr double kEaseHighestY = 2;
+
 class Ease {
  public:
   // y = x.

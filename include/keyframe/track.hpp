@@ -16,6 +16,8 @@ enum class AngleUnit { degrees, radians };
 
 // The largest |t| (seconds) and |x|, |y|, |z| (scene units) a track may have.
 constexpr double kMaxMagnitude = 1e9;
+// With spins, the most whole turns between two keys about one axis.
+constexpr int kMaxSpinTurns = 1000;
 
 struct TrackOptions {
   AngleUnit angle_unit = AngleUnit::degrees;

@@ -82,6 +82,14 @@ TEST(Ease, CubicBezierSpecs) {
   EXPECT_DOUBLE_EQ(spec(" cubic-bezier(0.5,2,0.5,2) ")(0.5), 1.625);
   EXPECT_EQ(spec_error("cubic-bezier(1.5, 0, 0.5, 1)"),
             "x1 is 1.5, but x1 and x2 must be in [0, 1] (x must increase with time)");
+  // Overshoot up to a whole segment either way, no further.
+  EXPECT_DOUBLE_EQ(spec("cubic-bezier(0, -1, 1, 2)")(0), 0);
+  EXPECT_EQ(spec_error("cubic-bezier(0.5, 2.5, 0.5, 1)"),
+            "y1 is 2.5, but y1 and y2 must be in [-1, 2] (an ease may overshoot by one segment at "
+            "most)");
+  EXPECT_EQ(spec_error("cubic-bezier(0.5, 0, 0.5, -1e300)"),
+            "y2 is -1e+300, but y1 and y2 must be in [-1, 2] (an ease may overshoot by one segment "
+            "at most)");
   EXPECT_EQ(spec_error("cubic-bezier(0.5, 0, 0.5)"),
             "too few fields: found 3 numbers, expected 4 (x1, y1, x2, y2); y2 is missing");
   EXPECT_EQ(spec_error("cubic-bezier(0.5, a, 0.5, 1)"), "expected a number for y1, found 'a'");
@@ -142,6 +150,11 @@ TEST(EaseTable, Errors) {
   EXPECT_EQ(error,
             "timing.txt:1:1: error: a timing table needs at least two lines, '0 0' first and '1 "
             "1' last");
+  EXPECT_FALSE(table("0 0\n0.5 1e300\n1 1\n", &error));
+  EXPECT_EQ(error,
+            "timing.txt:2:5: error: y 1e+300 is outside [-1, 2]: an ease may overshoot by one "
+            "segment at most");
+  EXPECT_TRUE(table("0 0\n0.3 -1\n0.6 2\n1 1\n"));
   EXPECT_FALSE(table("0 0 0\n1 1\n", &error));
   EXPECT_EQ(error,
             "timing.txt:1:5: error: too many fields: a table line is x, y, and '0' is a 3rd");

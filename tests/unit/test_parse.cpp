@@ -117,6 +117,11 @@ TEST(ParseErrors, EmptyFields) {
             "anim.key:1:1: error: expected a number for t before ','");
   EXPECT_EQ(only_error("0, 1, 2, 3, 0, 1, 0, 90,\n"),
             "anim.key:1:24: error: stray ',' after the last field (theta)");
+  // Two of them: once read past the end of the field names (found by the fuzz replay).
+  EXPECT_EQ(only_error("0, 1, 2, 3, 0, 1, 0, 90,,\n"),
+            "anim.key:1:24: error: stray ',' after the last field (theta)");
+  EXPECT_EQ(only_error("0, 1, 2, 3, 0, 1, 0, 90 , , 5\n"),
+            "anim.key:1:25: error: stray ',' after the last field (theta)");
 }
 
 TEST(ParseErrors, NonAsciiTextIsShownEscaped) {

@@ -43,6 +43,21 @@ TEST(Validate, TimesAndCoordinatesWithinABillion) {
             "anim.key:2:1: error: t is 2000000000: times must be within -1e9 and 1e9");
 }
 
+TEST(Validate, SpinsTurnAThousandTimesAtMost) {
+  TrackOptions spins;
+  spins.spins = true;
+  EXPECT_TRUE(build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 360000\n", spins).track);
+  const Built b = build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 360000.5\n2, 0,0,0, 0,1,0, 1e300\n",
+                        spins);
+  EXPECT_FALSE(b.track);
+  ASSERT_EQ(b.diagnostics.error_count(), 2u);
+  EXPECT_EQ(b.first_error(),
+            "anim.key:2:18: error: the keys on lines 1 and 2 are 1000.001389 turns apart: with "
+            "--spins, at most 1000 turns between two keys");
+  // Without --spins the same keys are only orientations: no limit.
+  EXPECT_TRUE(build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 1e300\n").track);
+}
+
 TEST(Validate, TimesMustIncreaseAndTheMessageNamesBothLines) {
   const Built b = build("0, 0,0,0, 0,1,0, 0\n# gap\n  2, 0,0,0, 0,1,0, 0\n1.5, 0,0,0, 0,1,0, 0\n");
   EXPECT_FALSE(b.track);
