@@ -11,10 +11,12 @@ namespace {
 
 // The axis scaled to length 1. Dividing by the largest component first keeps the
 // squares from under- or overflowing, so 1e-300 and 1e300 axes normalise exactly
-// like unit ones. The caller has ruled out the zero axis.
+// like unit ones. A division, not a product with 1 / largest: for a subnormal
+// component (1.5e-323) the reciprocal overflows to inf. The caller has ruled out the
+// zero axis.
 Vec3 unit_axis(Vec3 a) {
   const double largest = std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z)));
-  const Vec3 scaled = a * (1.0 / largest);
+  const Vec3 scaled{a.x / largest, a.y / largest, a.z / largest};
   return scaled * (1.0 / length(scaled));
 }
 

@@ -95,6 +95,15 @@ TEST(Validate, NormalisesTheAxisWhateverItsLength) {
     EXPECT_TRUE(same_rotation(b.track->orientation(0), expected)) << text;
     EXPECT_NEAR(length(b.track->orientation(0)), 1, test::kUnitTolerance);
   }
+  // Subnormal components, whose reciprocals overflow (found by the fuzzer).
+  for (const char* text : {"0, 0,0,0, 0,1.5e-323,0, 50\n", "0, 0,0,0, 0,4.9e-324,4.9e-324, 50\n"}) {
+    const Built b = build(text);
+    ASSERT_TRUE(b.track) << text;
+    EXPECT_TRUE(std::isfinite(b.track->orientation(0).w)) << text;
+    EXPECT_NEAR(length(b.track->orientation(0)), 1, test::kUnitTolerance) << text;
+  }
+  EXPECT_TRUE(same_rotation(build("0, 0,0,0, 0,1.5e-323,0, 50\n").track->orientation(0),
+                            quat_from_axis_angle({0, 1, 0}, degrees_to_radians(50))));
 }
 
 TEST(Validate, DegreesByDefaultRadiansOnRequest) {
