@@ -49,10 +49,11 @@ CLI::Validator positive_up_to(double highest) {
       "");
 }
 
-CLI::Validator whole_number(int lo, int hi) {
+template <typename Whole>
+CLI::Validator whole_number(Whole lo, Whole hi) {
   return CLI::Validator(
       [lo, hi](std::string& text) -> std::string {
-        int value = 0;
+        Whole value = 0;
         if (!CLI::detail::lexical_cast(text, value) || value < lo || value > hi) {
           return "expected a whole number from " + std::to_string(lo) + " to " +
                  std::to_string(hi) + ", got '" + text + "'";
@@ -204,7 +205,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-frames", options.max_frames, "Refuse animations with more frames than this")
       ->type_name("N")
       ->capture_default_str()
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 53).description(""));
+      ->check(whole_number(std::uint64_t{1}, std::uint64_t{1} << 53));
 
   // --version must work without the required positionals.
   for (int i = 1; i < argc; ++i) {
@@ -218,11 +219,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::string message = e.what();
-    for (const std::string& extra : app.remaining()) {
+    const std::vector<std::string> extras = app.remaining();
+    for (const std::string& extra : extras) {
       if (extra.size() > 1 && extra[0] == '-') {
         message = "unknown option '" + extra + "'" + suggestion(app, extra);
         break;
       }
+    }
+    if (message == e.what() && !extras.empty()) {
+      message = "unexpected argument '" + extras.front() + "': expected only INFILE and OUTPREFIX";
     }
     std::cerr << "keyframe: error: " << message << '\n' << kUsageLine;
     return keyframe::kExitUsageError;

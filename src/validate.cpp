@@ -42,7 +42,7 @@ void warn_about_long_turns(const RawKeyframes& raw, const Track& track, Diagnost
     const double shorter = std::fmin(remainder, 360.0 - remainder);
     diagnostics.warning(raw.keys[i].position_of(kAngle),
                         "the keys on lines " + std::to_string(raw.keys[i - 1].line) + " and " +
-                            std::to_string(raw.keys[i].line) + " are " + format_number(turn) +
+                            std::to_string(raw.keys[i].line) + " are " + message_number(turn) +
                             " degrees apart about the same axis; the shorter way (" +
                             format_number(shorter) +
                             " degrees) is taken. Use --spins to turn as written");
@@ -77,9 +77,10 @@ bool same_axis(Vec3 a, Vec3 b) {
 // 3. A rotation axis of (0, 0, 0) comes only with theta = 0 (no rotation); any other
 //    axis is normalised here, whatever its length.
 // 4. Every number is finite (the parser already refuses anything else).
-// 5. Times and coordinates are within +-kMaxMagnitude, so that every sum, product and
-//    distance computed from them (Catmull-Rom tangents, arc lengths, camera distance,
-//    frame counts) stays finite; POV-Ray's own precision gives out long before.
+// 5. Times, coordinates and angles are within +-kMaxMagnitude, so that every sum,
+//    product and distance computed from them (Catmull-Rom tangents, arc lengths, camera
+//    distance, frame counts, turns between keys) stays finite; POV-Ray's own precision
+//    gives out long before. (An angle of 1e9 degrees is still exact to 1.2e-7 degrees.)
 // 6. With --spins, consecutive keys about one axis turn by at most kMaxSpinTurns
 //    whole turns: each half turn becomes a piece of the rotation curve, and a huge
 //    angle would ask for more pieces than memory holds.
@@ -106,16 +107,16 @@ std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& op
     if (i > 0 && !(v[kTime] > raw.keys[i - 1].value[kTime])) {
       const RawKey& previous = raw.keys[i - 1];
       diagnostics.error(key.position_of(kTime),
-                        "time " + format_number(v[kTime]) + " is not after the time " +
-                            format_number(previous.value[kTime]) + " of the key on line " +
+                        "time " + message_number(v[kTime]) + " is not after the time " +
+                            message_number(previous.value[kTime]) + " of the key on line " +
                             std::to_string(previous.line) + ": key times must increase");
     }
-    for (int field : {kTime, kX, kY, kZ}) {
+    for (int field : {kTime, kX, kY, kZ, kAngle}) {
       if (std::fabs(v[field]) > kMaxMagnitude) {
-        diagnostics.error(key.position_of(field),
-                          std::string(field_name(field)) + " is " + message_number(v[field]) +
-                              ": " + (field == kTime ? "times" : "coordinates") +
-                              " must be within -1e9 and 1e9");
+        const char* what = field == kTime ? "times" : field == kAngle ? "angles" : "coordinates";
+        diagnostics.error(key.position_of(field), std::string(field_name(field)) + " is " +
+                                                      message_number(v[field]) + ": " + what +
+                                                      " must be within -1e9 and 1e9");
       }
     }
     const Vec3 axis{v[kAxisX], v[kAxisY], v[kAxisZ]};

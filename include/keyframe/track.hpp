@@ -14,7 +14,8 @@ namespace keyframe {
 
 enum class AngleUnit { degrees, radians };
 
-// The largest |t| (seconds) and |x|, |y|, |z| (scene units) a track may have.
+// The largest |t| (seconds), |x|, |y|, |z| (scene units) and |theta| (degrees, or
+// radians) a track may have.
 constexpr double kMaxMagnitude = 1e9;
 // With spins, the most whole turns between two keys about one axis.
 constexpr int kMaxSpinTurns = 1000;

@@ -52,3 +52,7 @@ kf_bad_test(ease-scope-unknown 2 "keyframe: error: --ease-scope: all not in \\{s
             --ease-scope all ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(speed-unknown 2 "keyframe: error: --speed: fast not in \\{keys,constant\\}"
             --speed fast ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(max-frames-zero 2 "keyframe: error: --max-frames: expected a whole number from 1 to 9007199254740992, got '0'"
+            --max-frames 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(extra-argument 2 "keyframe: error: unexpected argument 'extra': expected only INFILE and OUTPREFIX"
+            ${KF_EXAMPLE} @OUT@/a_ extra)

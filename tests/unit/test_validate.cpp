@@ -33,29 +33,36 @@ TEST(Validate, NoKeys) {
 }
 
 TEST(Validate, TimesAndCoordinatesWithinABillion) {
-  EXPECT_TRUE(build("-1e9, 1e9,-1e9,1e9, 0,1,0, 0\n1e9, 0,0,0, 1e300,0,0, 1e300\n").track);
-  const Built b = build("0, 1e9,-1.5e9,0, 0,1,0, 0\n2e9, 0,0,0, 0,1,0, 0\n");
+  EXPECT_TRUE(build("-1e9, 1e9,-1e9,1e9, 0,1,0, -1e9\n1e9, 0,0,0, 1e300,0,0, 1e9\n").track);
+  const Built b = build("0, 1e9,-1.5e9,0, 0,1,0, 0\n2e9, 0,0,0, 0,1,0, 1e300\n");
   EXPECT_FALSE(b.track);
-  ASSERT_EQ(b.diagnostics.error_count(), 2u);
+  ASSERT_EQ(b.diagnostics.error_count(), 3u);
   EXPECT_EQ(b.diagnostics.format(b.diagnostics.items()[0]),
             "anim.key:1:8: error: y is -1500000000: coordinates must be within -1e9 and 1e9");
   EXPECT_EQ(b.diagnostics.format(b.diagnostics.items()[1]),
             "anim.key:2:1: error: t is 2000000000: times must be within -1e9 and 1e9");
+  EXPECT_EQ(b.diagnostics.format(b.diagnostics.items()[2]),
+            "anim.key:2:20: error: theta is 1e+300: angles must be within -1e9 and 1e9");
+  // In radians too: 1e308 radians once overflowed the turn in a warning (found by the
+  // fuzzer).
+  TrackOptions radians;
+  radians.angle_unit = AngleUnit::radians;
+  EXPECT_FALSE(build("0, 0,0,0, 0,0,1, 1e308\n1, 0,0,0, 0,0,1, -20\n", radians).track);
 }
 
 TEST(Validate, SpinsTurnAThousandTimesAtMost) {
   TrackOptions spins;
   spins.spins = true;
   EXPECT_TRUE(build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 360000\n", spins).track);
-  const Built b = build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 360000.5\n2, 0,0,0, 0,1,0, 1e300\n",
+  const Built b = build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 360000.5\n2, 0,0,0, 0,1,0, 1e9\n",
                         spins);
   EXPECT_FALSE(b.track);
   ASSERT_EQ(b.diagnostics.error_count(), 2u);
   EXPECT_EQ(b.first_error(),
             "anim.key:2:18: error: the keys on lines 1 and 2 are 1000.001389 turns apart: with "
             "--spins, at most 1000 turns between two keys");
-  // Without --spins the same keys are only orientations: no limit.
-  EXPECT_TRUE(build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 1e300\n").track);
+  // Without --spins the same keys are only orientations: no limit but kMaxMagnitude.
+  EXPECT_TRUE(build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 1e9\n").track);
 }
 
 TEST(Validate, TimesMustIncreaseAndTheMessageNamesBothLines) {
