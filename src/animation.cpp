@@ -1,5 +1,6 @@
 #include "keyframe/animation.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <ostream>
 #include <regex>
@@ -100,6 +101,23 @@ void warn_about_close_keys(const RawKeyframes& raw, const Track& track, double f
   }
 }
 
+// The last key between two frames: the animation ends on the frame before it, so the
+// last pose is never shown as written (the count rounds down, sampler.hpp).
+void warn_about_last_key(const RawKeyframes& raw, const Track& track, double fps,
+                         Diagnostics& diagnostics) {
+  if (track.size() < 2) return;
+  const double steps = std::floor((track.end_time() - track.start_time()) * fps + kFrameCountSlack);
+  const double last_frame = track.start_time() + steps / fps;
+  const double short_by = track.end_time() - last_frame;
+  if (!(short_by * fps > kFrameCountSlack)) return;
+  diagnostics.warning(raw.keys.back().position_of(kTime),
+                      "the last key (t = " + format_number(track.end_time()) +
+                          " s) falls between two frames at " + format_number(fps) +
+                          " fps: the last frame is at " + format_number(last_frame) + " s, " +
+                          format_number(short_by) +
+                          " s before it, so the last pose is not shown exactly");
+}
+
 // Prints the diagnostics: warnings left out with --quiet, and turned into errors
 // with --werror. True when there is an error (after --werror).
 bool report(const Diagnostics& diagnostics, const AnimationOptions& options,
@@ -137,7 +155,10 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   std::optional<Track> track;
   // Validating what failed to parse would only add confusing follow-on errors.
   if (!diagnostics.has_errors()) track = build_track(raw, options.track, diagnostics);
-  if (track) warn_about_close_keys(raw, *track, options.fps, diagnostics);
+  if (track) {
+    warn_about_close_keys(raw, *track, options.fps, diagnostics);
+    warn_about_last_key(raw, *track, options.fps, diagnostics);
+  }
   if (report(diagnostics, options, messages) || !track) return kExitInputError;
 
   const std::string template_text = read_template(options.template_path);

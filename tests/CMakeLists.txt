@@ -94,6 +94,11 @@ set_tests_properties(cli.check-writes-nothing-verify PROPERTIES
 kf_cli_test(close-keys-warning 0
             "close-keys.key:3:1: warning: the key on line 3 is 0.01 s after the key on line 2, less than one frame \\(0.0333333333 s at 30 fps\\): one of their poses may never be shown\nkeyframe: 31 frames"
             ${CMAKE_CURRENT_SOURCE_DIR}/cli/close-keys.key @OUT@/a_)
+kf_cli_test(last-key-warning 0
+            "last-key-between-frames.key:3:1: warning: the last key \\(t = 2.51 s\\) falls between two frames at 30 fps: the last frame is at 2.5 s, 0.01 s before it, so the last pose is not shown exactly\nkeyframe: 76 frames"
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli/last-key-between-frames.key @OUT@/a_)
+kf_cli_test(last-key-exact 0 "^keyframe: 252 frames"
+            --fps 100 ${CMAKE_CURRENT_SOURCE_DIR}/cli/last-key-between-frames.key @OUT@/a_)
 kf_cli_test(quiet 0 "^keyframe: 31 frames"
             --quiet ${CMAKE_CURRENT_SOURCE_DIR}/cli/close-keys.key @OUT@/a_)
 kf_cli_test(werror 1 "close-keys.key:3:1: error: the key on line 3 is 0.01 s after [^\n]* \\[--werror\\]"
