@@ -1,5 +1,6 @@
 #include "keyframe/animation.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <ostream>
@@ -100,6 +101,37 @@ void warn_about_close_keys(const RawKeyframes& raw, const Track& track, double f
                             " fps): one of their poses may never be shown");
   }
 }
+
+// A one-line counter on a terminal for runs long enough to wonder about: redrawn in
+// place at most five times a second, first after a quarter of a second (so short runs
+// never show it), and erased before the summary.
+class Progress {
+ public:
+  Progress(bool enabled, std::uint64_t total, std::ostream& out)
+      : enabled_(enabled), total_(total), out_(out), start_(Clock::now()), next_(start_ + kFirst) {}
+  void frame_done(std::uint64_t done) {
+    // The clock is read once every 1024 frames: a frame takes a few microseconds.
+    if (!enabled_ || (done & 1023) != 0) return;
+    const Clock::time_point now = Clock::now();
+    if (now < next_) return;
+    next_ = now + kEvery;
+    out_ << "\rkeyframe: writing frame " << done << " of " << total_ << " ("
+         << done * 100 / total_ << "%)" << std::flush;
+    shown_ = true;
+  }
+  ~Progress() {
+    if (shown_) out_ << "\r\033[K" << std::flush;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static constexpr std::chrono::milliseconds kFirst{250}, kEvery{200};
+  bool enabled_;
+  std::uint64_t total_;
+  std::ostream& out_;
+  Clock::time_point start_, next_;
+  bool shown_ = false;
+};
 
 // The last key between two frames: the animation ends on the frame before it, so the
 // last pose is never shown as written (the count rounds down, sampler.hpp).
@@ -204,6 +236,8 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   Sampler sampler(interpolator);
   std::string buffer;
   std::uint64_t written = 0;
+  std::optional<Progress> progress;
+  progress.emplace(options.progress, timing->count, messages);
   for (std::uint64_t i = 0; i < timing->count; ++i) {
     FrameState frame;
     frame.index = i;
@@ -214,7 +248,9 @@ int run(const AnimationOptions& options, std::ostream& messages) {
         WriteResult::written) {
       ++written;
     }
+    progress->frame_done(i + 1);
   }
+  progress.reset();  // erase the line before the summary
 
   // Only after every frame is in place: an interrupted run removes nothing.
   const std::size_t removed = remove_stale_frames(options.output_prefix, timing->count, digits);

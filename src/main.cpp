@@ -1,6 +1,7 @@
 // Command line: options -> AnimationOptions -> run_animation().
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -236,6 +237,7 @@ int main(int argc, char** argv) {
     std::cerr << "keyframe: error: OUTPREFIX is required\n" << kUsageLine;
     return keyframe::kExitUsageError;
   }
+  options.progress = ::isatty(STDERR_FILENO) == 1;
   options.track.spins = options.interpolation.spins;
   options.track.angle_unit = radians ? keyframe::AngleUnit::radians : keyframe::AngleUnit::degrees;
   return keyframe::run_animation(options, std::cerr);

@@ -47,6 +47,11 @@ Sampler::Place Sampler::locate(double t) {
   }
   const double t0 = track.time(segment), t1 = track.time(segment + 1);
   double u = (t - t0) / (t1 - t0);
+  // An overshoot past either end goes on along the end segment's curve, by at most one
+  // segment's parameter (as a per-segment ease may: easing.hpp). Without the bound a
+  // short end segment would turn a small overshoot in time into a huge u (1e308 for a
+  // segment 1e-308 s long, found by the fuzzer), and the curve would leave to infinity.
+  u = std::clamp(u, kEaseLowestY, kEaseHighestY);
   if (options.ease_scope == EaseScope::segment && u >= 0 && u <= 1) u = options.ease(u);
   return {segment, u, t};
 }

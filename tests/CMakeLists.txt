@@ -142,6 +142,16 @@ add_test(NAME cli.write-errors
                  $<TARGET_FILE:fail_close> ${KF_EXAMPLE} ${KF_WORK}/write-errors)
 set_tests_properties(cli.write-errors PROPERTIES PASS_REGULAR_EXPRESSION "write errors caught" LABELS cli)
 
+# A progress line on a terminal (script(1) gives the run one), none when standard
+# error is a pipe or file.
+add_test(NAME cli.progress-terminal COMMAND bash -c
+         "rm -rf '${KF_WORK}/progress-tty' && script -qec \"'$<TARGET_FILE:keyframe>' --fps 10000 '${KF_EXAMPLE}' '${KF_WORK}/progress-tty/a_'\" /dev/null")
+set_tests_properties(cli.progress-terminal PROPERTIES PASS_REGULAR_EXPRESSION
+  "\rkeyframe: writing frame [0-9]+ of 40001 \\([0-9]+%\\)[^\n]*keyframe: 40001 frames" LABELS cli)
+add_test(NAME cli.progress-pipe COMMAND bash -c
+         "rm -rf '${KF_WORK}/progress-pipe' && '$<TARGET_FILE:keyframe>' --fps 10000 '${KF_EXAMPLE}' '${KF_WORK}/progress-pipe/a_' 2>&1 | grep -c 'writing frame' || true")
+set_tests_properties(cli.progress-pipe PROPERTIES PASS_REGULAR_EXPRESSION "^0\n$" LABELS cli)
+
 # The installed binary finds the installed template.
 add_test(NAME cli.install COMMAND bash -c
          "rm -rf '${KF_WORK}/install' && cmake --install '${CMAKE_BINARY_DIR}' --prefix '${KF_WORK}/install' >/dev/null && '${KF_WORK}/install/bin/keyframe' --help && test -f '${KF_WORK}/install/share/keyframe/templates/default.inc'")

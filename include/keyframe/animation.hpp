@@ -29,6 +29,7 @@ struct AnimationOptions {
   bool check = false;                  // validate everything, write nothing
   bool quiet = false;                  // leave warnings out
   bool werror = false;                 // treat warnings as errors
+  bool progress = false;               // show a progress line (standard error is a terminal)
   CameraSettings camera;
 };
 

@@ -50,7 +50,8 @@ double unlimited_frame_count(double start, double end, double fps);
 //    (i, u), or with SpeedMode::constant the point at distance L (t - t_first) / T
 //    along it (t from step 2, so a whole-animation ease is the distance-time curve).
 // An overshooting timing curve takes steps 3 and 4 past the ends of a segment, where
-// the curves go on.
+// the curves go on; past the first or last key, by at most one segment's parameter
+// (u stays in [-1, 2]).
 class Sampler {
  public:
   explicit Sampler(const Interpolator& interpolator) : interpolator_(interpolator) {}

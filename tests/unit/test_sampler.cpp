@@ -183,5 +183,27 @@ TEST(SamplerEase, OvershootingCurvesRunPastTheKeyAndBack) {
   EXPECT_TRUE(near_vec(sampler.pose(1).position, {1, 0, 0}, 0));
 }
 
+TEST(SamplerEase, AnOvershootPastTheEndsGoesOnByOneSegmentAtMost) {
+  // The first segment lasts 1e-300 s: without the bound, an overshoot of 1 s before
+  // the first key would be u = -1e300 on it.
+  const Track track = make_track("0, 0,0,0, 0,1,0, 0\n1e-300, 1,0,0, 0,1,0, 10\n2, 5,0,0, 0,1,0, 20\n");
+  InterpolationOptions options;
+  options.ease = Ease::monotone_table({0, 0.3, 0.6, 1}, {0, -1, 2, 1});  // y from -1 to 2
+  options.ease_scope = EaseScope::whole;
+  const Interpolator interpolator(track, options);
+  Sampler sampler(interpolator);
+  double lowest = 0, highest = 0;
+  for (int i = 0; i <= 200; ++i) {
+    const Pose pose = sampler.pose(i / 100.0);
+    ASSERT_TRUE(std::isfinite(pose.position.x)) << i;
+    ASSERT_NEAR(length(pose.orientation), 1.0, 1e-12) << i;
+    lowest = std::fmin(lowest, pose.position.x);
+    highest = std::fmax(highest, pose.position.x);
+  }
+  // Back by one first segment (x from 0 to -1), on by one last segment (to 5 + 4).
+  EXPECT_NEAR(lowest, -1, 1e-9);
+  EXPECT_NEAR(highest, 9, 1e-9);
+}
+
 }  // namespace
 }  // namespace keyframe
