@@ -39,6 +39,7 @@ add_library(keyframe_core STATIC
   src/parse.cpp
   src/validate.cpp
   src/quaternion.cpp
+  src/slerp.cpp
   src/interpolate.cpp
   src/translation_curve.cpp
   src/rotation_curve.cpp
@@ -66,6 +67,11 @@ if(KEYFRAME_FUZZ)
   add_executable(keyframe_fuzz tests/fuzz/fuzz_keyframes.cpp)
   target_link_libraries(keyframe_fuzz PRIVATE keyframe_core)
   target_link_options(keyframe_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
+
+option(KEYFRAME_BENCH "Build the benchmarks in bench/ (make bench)" OFF)
+if(KEYFRAME_BENCH)
+  add_subdirectory(bench)
 endif()
 
 include(CTest)

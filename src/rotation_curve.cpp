@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "keyframe/interpolate.hpp"
+#include "keyframe/slerp.hpp"
 
 namespace keyframe {
 
@@ -70,7 +70,15 @@ RotationCurve::RotationCurve(const Track& track, RotationMode mode, bool spins) 
     keys_.push_back(track.orientation(i + 1));
   }
   first_piece_.push_back(keys_.size() - 1);
-  if (mode == RotationMode::slerp || keys_.size() < 2) return;
+  if (mode == RotationMode::slerp) {
+    // Each sample of a piece is then one sincos (interpolate.hpp).
+    arcs_.reserve(keys_.size());
+    for (std::size_t i = 0; i + 1 < keys_.size(); ++i) {
+      arcs_.emplace_back(keys_[i], nearer_sign(keys_[i], keys_[i + 1]));
+    }
+    return;
+  }
+  if (keys_.size() < 2) return;
 
   // One hemisphere, in order: the curves below are built on these signs, and slerp
   // inside them never flips, so they do not jump where a dot product changes sign.
@@ -107,7 +115,7 @@ Quat RotationCurve::piece(std::size_t p, double v) const {
   const Quat q0 = keys_[p], q1 = keys_[p + 1];
   switch (mode_) {
     case RotationMode::slerp:
-      return slerp_shortest(q0, q1, v);
+      return arcs_[p].at(v);
     case RotationMode::bezier: {
       // De Casteljau on the sphere: three levels of slerp.
       const Quat p01 = slerp(q0, a_[p], v), p12 = slerp(a_[p], b_[p + 1], v),

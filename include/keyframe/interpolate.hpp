@@ -12,6 +12,7 @@
 #include "keyframe/easing.hpp"
 #include "keyframe/math.hpp"
 #include "keyframe/rotation_curve.hpp"
+#include "keyframe/slerp.hpp"
 #include "keyframe/track.hpp"
 #include "keyframe/translation_curve.hpp"
 
@@ -21,26 +22,6 @@ struct Pose {
   Vec3 position;
   Quat orientation;  // unit
 };
-
-// Spherical linear interpolation on the great arc from unit q1 (u = 0) to unit q2
-// (u = 1), at constant angular speed. This is the plain formula: when q1.q2 < 0 it
-// takes the long way round; slerp_shortest() is what animates a rotation.
-Quat slerp(Quat q1, Quat q2, double u);
-
-// |q1.q2| at or below this is a tie: the rotations are 180 degrees apart to within
-// 2e-12 radians (1.2e-10 degrees), and either way round is as short.
-constexpr double kHalfTurnTie = 1e-12;
-
-// q or -q (the same rotation), whichever is reached from `from` by the shorter turn.
-// A tie (|from.q| <= kHalfTurnTie, keys 180 degrees apart) keeps q as given, so the
-// turn is conj(from) * q as converted from axis/angle: for two keys about one axis
-// whose angles differ by exactly +-180 degrees, the way the angle was written. Without
-// the tie rule, rounding (cos 90 degrees = 6e-17) would pick the way.
-Quat nearer_sign(Quat from, Quat q);
-
-// slerp on the shortest arc between the rotations q1 and q2: slerp(q1,
-// nearer_sign(q1, q2), u). Turns by at most 180 degrees.
-Quat slerp_shortest(Quat q1, Quat q2, double u);
 
 enum class EaseScope {
   segment,  // the timing curve maps u inside every key segment

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "keyframe/math.hpp"
+#include "keyframe/slerp.hpp"
 #include "keyframe/track.hpp"
 
 namespace keyframe {
@@ -42,6 +43,7 @@ class RotationCurve {
 
   RotationMode mode_;
   std::vector<Quat> keys_;                // piece ends
+  std::vector<SlerpArc> arcs_;            // slerp mode: each piece's arc, on the shorter side
   std::vector<std::size_t> first_piece_;  // track segment i -> its first piece
   std::vector<Quat> a_, b_;               // bezier control points, one each per key
   std::vector<Quat> s_;                   // squad's inner quadrangle points
