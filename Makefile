@@ -28,11 +28,12 @@ SANITIZE_BUILD ?= build-sanitize
 SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=86 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=87
 
+BENCH_BUILD  ?= build-bench
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_JOBS    ?= $(CORES)
 
-.PHONY: all build test sanitize fuzz render golden install clean distclean deps-build deps-test deps-render deps-fuzz
+.PHONY: all build test sanitize fuzz bench render golden install clean distclean deps-build deps-test deps-render deps-fuzz deps-bench
 
 all: build
 
@@ -44,6 +45,8 @@ deps-render:
 	@$(ENSURE) render
 deps-fuzz:
 	@$(ENSURE) fuzz
+deps-bench:
+	@$(ENSURE) bench
 
 # CMake decides what to rebuild; this target always asks it.
 build: deps-build
@@ -66,6 +69,12 @@ fuzz: deps-fuzz
 	@cmake --build $(FUZZ_BUILD) -j $(CORES) --target keyframe_fuzz
 	@tools/run-fuzzer $(FUZZ_BUILD)/keyframe_fuzz $(FUZZ_BUILD)/corpus $(FUZZ_SECONDS) $(FUZZ_JOBS)
 
+# Every figure of docs/benchmarks.md, each beside its baseline in the same run.
+bench: deps-bench
+	@cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DKEYFRAME_BENCH=ON >/dev/null
+	@cmake --build $(BENCH_BUILD) -j $(CORES)
+	@tools/bench $(BENCH_BUILD)
+
 render: deps-render build
 	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) "$(KEYS)" "$(OUT)/$(NAME)_"
 	@tools/render-frames "$(OUT)" "$(NAME)_" $(WIDTH) $(HEIGHT) $(JOBS)
@@ -78,7 +87,7 @@ install: build
 	@cmake --install $(BUILD) --prefix "$(PREFIX)"
 
 clean:
-	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD) $(BENCH_BUILD)
 
 distclean: clean
 	rm -rf out

@@ -253,3 +253,11 @@ add_test(NAME render.render-frames
                  ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/render-frames)
 set_tests_properties(render.render-frames PROPERTIES
   SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "broken template stopped cleanly" LABELS "render;povray")
+
+# Editing one key re-renders only the frames whose scene changed.
+add_test(NAME render.incremental
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/incremental-render $<TARGET_FILE:keyframe>
+                 ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/incremental)
+set_tests_properties(render.incremental PROPERTIES
+  SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "edited one key: [1-9][0-9]* of [0-9]+ frames rewritten and re-rendered"
+  LABELS "render;povray")
