@@ -236,6 +236,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   Sampler sampler(interpolator);
   std::string buffer;
   std::uint64_t written = 0;
+  FrameWriter frames(options.output_prefix, timing->count, digits);
   std::optional<Progress> progress;
   progress.emplace(options.progress, timing->count, messages);
   for (std::uint64_t i = 0; i < timing->count; ++i) {
@@ -244,8 +245,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     frame.time = timing->time(i);
     frame.pose = sampler.pose(frame.time);
     write_scene(buffer, scene, frame);
-    if (write_file_if_changed(frame_path(options.output_prefix, i, digits), buffer) ==
-        WriteResult::written) {
+    if (frames.write(i, buffer) == WriteResult::written) {
       ++written;
     }
     progress->frame_done(i + 1);

@@ -1,6 +1,7 @@
 // File stage: names, reading the input, and writing frames atomically.
 #include "keyframe/output_files.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,6 +9,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <stdexcept>
 #include <vector>
@@ -15,6 +17,9 @@
 namespace keyframe {
 
 namespace {
+
+constexpr std::string_view kTemporaryMark = ".tmp.";
+constexpr std::size_t kTemporarySuffix = 6;  // the XXXXXX of PREFIX0042.pov.tmp.XXXXXX
 
 std::runtime_error system_error(const std::string& what, const std::string& path) {
   return std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
@@ -46,30 +51,134 @@ bool write_all(int fd, std::string_view data) {
   return true;
 }
 
-// True when `path` is a regular file holding exactly `content`.
-bool holds_exactly(const std::string& path, std::string_view content) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return false;
-  struct stat info;
-  bool same = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) &&
-              static_cast<std::size_t>(info.st_size) == content.size();
-  if (same) {
-    std::string existing;
-    existing.reserve(content.size());
-    same = read_all(fd, existing) && existing == content;
+// True when `name` in `directory_fd` holds exactly `content`. One read of one byte
+// more than `content`: a read from a regular file returns less than asked only at its
+// end (keyframe handles no signals, so no read is interrupted), so a file that is
+// longer, shorter or different shows in that one call, with no fstat.
+// O_NONBLOCK: a FIFO of that name must not hang the run (it reads as different).
+bool holds_exactly(int directory_fd, const char* name, std::string_view content,
+                   std::string& scratch) {
+  // O_NOATIME where allowed (our own files): comparing should not dirty every inode.
+  static int no_atime = O_NOATIME;
+  int fd = ::openat(directory_fd, name, O_RDONLY | O_CLOEXEC | O_NONBLOCK | no_atime);
+  if (fd < 0 && errno == EPERM && no_atime != 0) {
+    no_atime = 0;
+    fd = ::openat(directory_fd, name, O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   }
+  if (fd < 0) return false;
+  scratch.resize(content.size() + 1);
+  ssize_t n;
+  do {
+    n = ::read(fd, scratch.data(), scratch.size());
+  } while (n < 0 && errno == EINTR);
   ::close(fd);
-  return same;
+  return n == static_cast<ssize_t>(content.size()) &&
+         std::memcmp(scratch.data(), content.data(), content.size()) == 0;
 }
 
-// mkstemp makes files 0600; a frame should get the mode any new file would.
-mode_t new_file_mode() {
-  static const mode_t mode = [] {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    return static_cast<mode_t>(0666 & ~mask);
-  }();
-  return mode;
+// The XXXXXX of a temporary name: random enough that two runs never collide twice.
+std::string temporary_suffix() {
+  static std::uint64_t state = static_cast<std::uint64_t>(::getpid()) * 0x9E3779B97F4A7C15ull ^
+                               static_cast<std::uint64_t>(::time(nullptr));
+  static const char kChars[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+  state = state * 6364136223846793005ull + 1442695040888963407ull;  // an LCG step
+  std::uint64_t bits = state >> 16;
+  std::string suffix(kTemporarySuffix, 'X');
+  for (char& c : suffix) {
+    c = kChars[bits % 62];
+    bits /= 62;
+  }
+  return suffix;
+}
+
+// Writes `content` to `name` in `directory_fd` through a temporary file in the same
+// directory, renamed into place: `name` is at every moment the old file or the whole
+// new one. The temporary is created with mode 0666 less the umask, as any new file
+// is. Messages name the path `head` + `name` (head: the directory as the user gave it).
+void write_atomically(int directory_fd, const std::string& name, std::string_view content,
+                      std::string_view head) {
+  const auto shown = [&] { return std::string(head) + name; };
+  std::string temporary;
+  int fd = -1;
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    // remove_stale_frames() knows this name: a run killed here leaves it for the next.
+    temporary = name + std::string(kTemporaryMark) + temporary_suffix();
+    fd = ::openat(directory_fd, temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) break;
+  }
+  if (fd < 0) throw system_error("cannot create a file beside", shown());
+  const bool ok = write_all(fd, content);
+  int saved = errno;
+  // close() can report a failed write (a full disk on some filesystems).
+  const bool closed = ::close(fd) == 0;
+  if (ok && !closed) saved = errno;
+  if (!ok || !closed) {
+    ::unlinkat(directory_fd, temporary.c_str(), 0);
+    errno = saved;
+    throw system_error("cannot write", shown());
+  }
+  if (::renameat(directory_fd, temporary.c_str(), directory_fd, name.c_str()) != 0) {
+    saved = errno;
+    ::unlinkat(directory_fd, temporary.c_str(), 0);
+    errno = saved;
+    throw system_error("cannot replace", shown());
+  }
+}
+
+// Writes a file that does not exist yet: into an unnamed file in the directory
+// (O_TMPFILE), linked under `name` once complete, so the name appears whole or not at
+// all, and a killed run leaves nothing behind. One directory entry is made, where a
+// temporary name and a rename make two and remove one. Returns false, having written
+// nothing visible, where the filesystem has no O_TMPFILE or /proc is missing, or
+// `name` turned out to exist: then write_atomically() is the way.
+bool write_new_file(int directory_fd, const std::string& name, std::string_view content,
+                    std::string_view head) {
+  const auto shown = [&] { return std::string(head) + name; };
+  const int fd = ::openat(directory_fd, ".", O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    if (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL) return false;
+    throw system_error("cannot create a file beside", shown());
+  }
+  if (!write_all(fd, content)) {
+    const int saved = errno;
+    ::close(fd);
+    errno = saved;
+    throw system_error("cannot write", shown());
+  }
+  // linkat(fd, "", AT_EMPTY_PATH) needs CAP_DAC_READ_SEARCH; the /proc link does not,
+  // but costs a walk through /proc. The first that fails with ENOENT is not tried again.
+  static bool empty_path_works = true;
+  int linked = -1;
+  if (empty_path_works) {
+    linked = ::linkat(fd, "", directory_fd, name.c_str(), AT_EMPTY_PATH);
+    if (linked != 0 && errno == ENOENT) empty_path_works = false;
+  }
+  if (linked != 0 && !empty_path_works) {
+    const std::string self = "/proc/self/fd/" + std::to_string(fd);
+    linked = ::linkat(AT_FDCWD, self.c_str(), directory_fd, name.c_str(), AT_SYMLINK_FOLLOW);
+  }
+  if (linked != 0) {
+    const int saved = errno;
+    ::close(fd);
+    if (saved == EEXIST || saved == ENOENT) return false;  // appeared meanwhile; no /proc
+    errno = saved;
+    throw system_error("cannot write", shown());
+  }
+  // close() can report a failed write (NFS, a full disk): the name is new, so taking
+  // it away again leaves the directory as it was.
+  if (::close(fd) != 0) {
+    const int saved = errno;
+    ::unlinkat(directory_fd, name.c_str(), 0);
+    errno = saved;
+    throw system_error("cannot write", shown());
+  }
+  return true;
+}
+
+int open_directory(const std::string& directory) {
+  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw system_error("cannot open the directory", directory);
+  return fd;
 }
 
 }  // namespace
@@ -99,9 +208,6 @@ std::string prefix_directory(std::string_view prefix) {
 }
 
 namespace {
-
-constexpr std::string_view kTemporaryMark = ".tmp.";
-constexpr std::size_t kTemporarySuffix = 6;  // mkstemp's XXXXXX
 
 bool all_digits(std::string_view s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
@@ -194,28 +300,68 @@ std::string read_input(const std::string& path) {
 }
 
 WriteResult write_file_if_changed(const std::string& path, std::string_view content) {
-  if (holds_exactly(path, content)) return WriteResult::unchanged;
-  // Same directory as the target, so the rename below cannot cross filesystems.
-  // remove_stale_frames() knows this name: a run killed here leaves it for the next to remove.
-  std::string temporary = path + std::string(kTemporaryMark) + std::string(kTemporarySuffix, 'X');
-  const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) throw system_error("cannot create a file beside", path);
-  const bool ok = ::fchmod(fd, new_file_mode()) == 0 && write_all(fd, content);
-  int saved = errno;
-  // close() can report a failed write (a full disk on some filesystems).
-  const bool closed = ::close(fd) == 0;
-  if (ok && !closed) saved = errno;
-  if (!ok || !closed) {
-    ::unlink(temporary.c_str());
-    errno = saved;
-    throw system_error("cannot write", path);
+  const std::size_t slash = path.rfind('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string_view head = std::string_view(path).substr(0, path.size() - name.size());
+  const int directory_fd = open_directory(prefix_directory(path));
+  std::string scratch;
+  try {
+    if (holds_exactly(directory_fd, name.c_str(), content, scratch)) {
+      ::close(directory_fd);
+      return WriteResult::unchanged;
+    }
+    write_atomically(directory_fd, name, content, head);
+  } catch (...) {
+    ::close(directory_fd);
+    throw;
   }
-  if (::rename(temporary.c_str(), path.c_str()) != 0) {
-    saved = errno;
-    ::unlink(temporary.c_str());
-    errno = saved;
-    throw system_error("cannot replace", path);
+  ::close(directory_fd);
+  return WriteResult::written;
+}
+
+FrameWriter::FrameWriter(const std::string& prefix, std::uint64_t frame_count, int digits)
+    : prefix_(prefix), digits_(digits), present_(frame_count, false) {
+  const std::size_t slash = prefix.rfind('/');
+  stem_ = slash == std::string::npos ? prefix : prefix.substr(slash + 1);
+  directory_fd_ = open_directory(prefix_directory(prefix));
+  // Which frames exist already, from one listing: a frame that does not cannot be
+  // unchanged, so writing it needs no attempt to read it first.
+  const int listing_fd = ::dup(directory_fd_);
+  DIR* listing = listing_fd < 0 ? nullptr : ::fdopendir(listing_fd);
+  if (listing == nullptr) {
+    if (listing_fd >= 0) ::close(listing_fd);
+    ::close(directory_fd_);
+    throw system_error("cannot list", prefix_directory(prefix));
   }
+  while (const dirent* entry = ::readdir(listing)) {
+    const std::string_view name = entry->d_name;
+    if (name.size() != stem_.size() + static_cast<std::size_t>(digits) + 4 ||
+        name.substr(0, stem_.size()) != stem_ || name.substr(name.size() - 4) != ".pov") {
+      continue;
+    }
+    const std::string_view number = name.substr(stem_.size(), static_cast<std::size_t>(digits));
+    if (!all_digits(number)) continue;
+    std::uint64_t index = 0;
+    for (const char c : number) index = index * 10 + static_cast<std::uint64_t>(c - '0');
+    if (index < frame_count) present_[index] = true;
+  }
+  ::closedir(listing);
+}
+
+FrameWriter::~FrameWriter() { ::close(directory_fd_); }
+
+WriteResult FrameWriter::write(std::uint64_t index, std::string_view content) {
+  name_ = frame_path(stem_, index, digits_);
+  if (present_[index]) {
+    if (holds_exactly(directory_fd_, name_.c_str(), content, scratch_)) {
+      return WriteResult::unchanged;
+    }
+  } else if (link_new_files_) {
+    if (write_new_file(directory_fd_, name_, content, head())) return WriteResult::written;
+    // No O_TMPFILE here (or the frame appeared meanwhile): rename for the rest.
+    link_new_files_ = false;
+  }
+  write_atomically(directory_fd_, name_, content, head());
   return WriteResult::written;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace keyframe {
 
@@ -25,6 +26,36 @@ enum class WriteResult { written, unchanged };
 // is at every moment either the old file or the whole new one.
 // Throws std::runtime_error with a message naming the path on any failure.
 WriteResult write_file_if_changed(const std::string& path, std::string_view content);
+
+// Writes the frames of one run, each as write_file_if_changed() would, but faster
+// for many: the directory is opened once and listed once, so a frame that did not
+// exist is written without trying to read it, and names resolve from the directory.
+// A new frame is written into an unnamed file (O_TMPFILE) and linked into place when
+// whole, which costs one directory entry instead of a temporary name's two and a
+// rename; a changed one goes through a temporary name and a rename as before.
+class FrameWriter {
+ public:
+  // Throws std::runtime_error when the prefix's directory cannot be opened or listed.
+  FrameWriter(const std::string& prefix, std::uint64_t frame_count, int digits);
+  ~FrameWriter();
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  // Frame `index` (below frame_count) with `content`; throws as write_file_if_changed.
+  WriteResult write(std::uint64_t index, std::string_view content);
+
+ private:
+  // The prefix's directory part as given ("out/" for "out/f_"), for messages.
+  std::string_view head() const {
+    return std::string_view(prefix_).substr(0, prefix_.size() - stem_.size());
+  }
+  std::string prefix_, stem_;
+  int digits_;
+  int directory_fd_ = -1;
+  std::vector<bool> present_;  // frames that existed when the writer was made
+  bool link_new_files_ = true;  // O_TMPFILE works here (until shown otherwise)
+  std::string name_, scratch_;
+};
 
 // Removes what an earlier run with the same prefix left beyond this run's frames:
 // files named PREFIX + digits + ".pov" or ".png" that are not one of this run's

@@ -1,7 +1,9 @@
-// LD_PRELOAD shim: makes close() of a keyframe temporary frame fail, as close() may on
-// NFS or a full disk when the data is written back late. KF_FAIL_CLOSE_AT=N fails the
-// Nth such close (counting from 1) with EIO, after really closing the descriptor.
+// LD_PRELOAD shim: makes close() of a frame being written fail, as close() may on NFS
+// or a full disk when the data is written back late. KF_FAIL_CLOSE_AT=N fails the Nth
+// close (counting from 1) of a file descriptor open for writing a frame, with EIO,
+// after really closing it.
 #include <dlfcn.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -20,7 +22,11 @@ extern "C" int close(int fd) {
   bool temporary = false;
   if (n > 0) {
     path[n] = '\0';
-    temporary = std::strstr(path, ".pov.tmp.") != nullptr;
+    const int flags = fcntl(fd, F_GETFL);
+    // Frames go through a temporary name or an unnamed O_TMPFILE ("/dir/#123 (deleted)");
+    // the template copy (".inc") and standard streams (not paths) are left alone.
+    temporary = flags >= 0 && (flags & O_ACCMODE) != O_RDONLY && path[0] == '/' &&
+                std::strstr(path, ".inc") == nullptr;
   }
   const int result = real_close(fd);
   const char* at = std::getenv("KF_FAIL_CLOSE_AT");

@@ -87,6 +87,38 @@ TEST_F(WriteFile, ReportsAnUnwritableDirectory) {
   EXPECT_THROW(write_file_if_changed(path("missing/a.pov"), "x"), std::runtime_error);
 }
 
+TEST_F(WriteFile, LongerAndShorterFilesAreNotUnchanged) {
+  write_file_if_changed(path("a.pov"), "same");
+  EXPECT_EQ(write_file_if_changed(path("a.pov"), "sam"), WriteResult::written);
+  EXPECT_EQ(write_file_if_changed(path("a.pov"), "same"), WriteResult::written);
+  EXPECT_EQ(write_file_if_changed(path("a.pov"), ""), WriteResult::written);
+  EXPECT_EQ(write_file_if_changed(path("a.pov"), ""), WriteResult::unchanged);
+}
+
+TEST_F(WriteFile, FrameWriterWritesNewKeepsUnchangedAndReplacesChanged) {
+  const std::string prefix = path("f_");
+  write_file_if_changed(path("f_0001.pov"), "one");
+  write_file_if_changed(path("f_0002.pov"), "old two");
+  const auto old_time = fs::last_write_time(path("f_0001.pov")) - std::chrono::hours(1);
+  fs::last_write_time(path("f_0001.pov"), old_time);
+  FrameWriter writer(prefix, 4, 4);
+  // A frame that appears after the listing is still replaced, never left stale.
+  write_file_if_changed(path("f_0003.pov"), "appeared");
+  EXPECT_EQ(writer.write(0, "zero"), WriteResult::written);
+  EXPECT_EQ(writer.write(1, "one"), WriteResult::unchanged);
+  EXPECT_EQ(writer.write(2, "two"), WriteResult::written);
+  EXPECT_EQ(writer.write(3, "three"), WriteResult::written);
+  EXPECT_EQ(contents(path("f_0000.pov")), "zero");
+  EXPECT_EQ(fs::last_write_time(path("f_0001.pov")), old_time);
+  EXPECT_EQ(contents(path("f_0002.pov")), "two");
+  EXPECT_EQ(contents(path("f_0003.pov")), "three");
+  EXPECT_EQ(files_in_dir(), 4u);  // no temporary left
+}
+
+TEST_F(WriteFile, FrameWriterReportsAMissingDirectory) {
+  EXPECT_THROW(FrameWriter(path("missing/f_"), 2, 4), std::runtime_error);
+}
+
 TEST_F(WriteFile, ReadInputRefusesADirectory) {
   try {
     read_input(dir_.string());
