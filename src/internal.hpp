@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 
 #include "keyframe/diagnostics.hpp"
@@ -45,11 +46,20 @@ void for_each_line(std::string_view text, Visit visit) {
   std::size_t start = 0;
   while (start < text.size()) {
     ++line_number;
-    std::size_t end = text.find_first_of("\r\n", start);
-    if (end == std::string_view::npos) end = text.size();
-    if (!visit(text.substr(start, end - start), line_number)) return;
-    const bool crlf = end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n';
-    start = end + (crlf ? 2 : 1);
+    // memchr for '\n', then for a '\r' before it: two vectorised scans, where
+    // find_first_of("\r\n") tests each byte against each of the two.
+    const char* begin = text.data() + start;
+    const std::size_t rest = text.size() - start;
+    const void* newline = std::memchr(begin, '\n', rest);
+    std::size_t length = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - begin) : rest;
+    std::size_t next = start + length + 1;
+    if (const void* cr = std::memchr(begin, '\r', length)) {
+      const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(cr) - begin);
+      next = at + 1 == length ? next : start + at + 1;  // CRLF, or a lone CR ends the line
+      length = at;
+    }
+    if (!visit(text.substr(start, length), line_number)) return;
+    start = next;
   }
 }
 

@@ -1,5 +1,6 @@
 // Parsing stage: text -> RawKeyframes. Knows the syntax only; what the numbers must
 // satisfy is validate.cpp's business.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -78,21 +79,31 @@ std::string hex_byte(unsigned char c) {
   return std::string("0x") + kDigits[c >> 4] + kDigits[c & 15];
 }
 
-// Bytes no text file holds, checked over the whole line, comments included: a number
-// cannot be trusted in a line that is not text.
-bool check_line_bytes(std::string_view line, std::uint32_t line_number,
+// A line longer than any keyframe line could be: reported before anything else.
+bool check_line_length(std::string_view line, std::uint32_t line_number,
+                       Diagnostics& diagnostics) {
+  if (line.size() <= kMaxLineBytes) return true;
+  diagnostics.error({line_number, 1}, "line " + std::to_string(line_number) + " is " +
+                                          std::to_string(line.size()) +
+                                          " bytes long, more than the limit of " +
+                                          std::to_string(kMaxLineBytes) +
+                                          ": this does not look like a text file of numbers");
+  return false;
+}
+
+// Bytes no text file holds, from `from` to the end of the line: a number cannot be
+// trusted in a line that is not text. LineParser calls it on the whole line before it
+// reports any error of its own, and on the comment of a line it read, so every byte of
+// every line is checked (the numbers and separators it read are ASCII by then).
+bool check_text_bytes(std::string_view line, std::size_t from, std::uint32_t line_number,
                       Diagnostics& diagnostics) {
   const auto column = [](std::size_t offset) { return 1 + static_cast<std::uint32_t>(offset); };
-  if (line.size() > kMaxLineBytes) {
-    diagnostics.error({line_number, 1}, "line " + std::to_string(line_number) + " is " +
-                                            std::to_string(line.size()) +
-                                            " bytes long, more than the limit of " +
-                                            std::to_string(kMaxLineBytes) +
-                                            ": this does not look like a text file of numbers");
-    return false;
-  }
-  for (std::size_t i = 0; i < line.size();) {
+  for (std::size_t i = from; i < line.size();) {
     const unsigned char c = static_cast<unsigned char>(line[i]);
+    if (c - 1u < 0x7Fu) {  // 0x01..0x7F: ASCII other than NUL, the common case
+      ++i;
+      continue;
+    }
     if (c == 0) {
       diagnostics.error({line_number, column(i)},
                         "NUL byte (0x00): expected text; is this a binary file?");
@@ -131,6 +142,7 @@ class LineParser {
     bool after_comma = false;  // the last thing seen was a comma
     std::size_t comma_at = 0;
     std::size_t content_end = 0;  // one past the last non-space byte before any comment
+    std::size_t comment_at = line_.size();
     std::size_t i = 0;
     while (i < line_.size()) {
       const char c = line_[i];
@@ -138,7 +150,10 @@ class LineParser {
         ++i;
         continue;
       }
-      if (c == '#') break;
+      if (c == '#') {
+        comment_at = i;
+        break;
+      }
       if (c == ',') {
         // A second comma after the last field: there is no next field to name.
         if (fields == count && after_comma) {
@@ -157,10 +172,10 @@ class LineParser {
       }
       std::size_t end = i;
       while (end < line_.size() && !ends_token(line_[end])) ++end;
-      const std::string token(line_.substr(i, end - i));
+      const std::string_view token = line_.substr(i, end - i);
       if (fields == count) {
         error(i, std::string("too many fields: ") + format_.record + " is " + format_.form +
-                     ", and " + quote_token(token) + " is a " + ordinal(count + 1));
+                     ", and " + quote_token(std::string(token)) + " is a " + ordinal(count + 1));
         return false;
       }
       if (!number(token, i, fields, values[fields])) return false;
@@ -169,6 +184,8 @@ class LineParser {
       after_comma = false;
       i = content_end = end;
     }
+    // What was read is ASCII; the comment is not read, so check it here.
+    if (!check_text_bytes(line_, comment_at, line_number_, diagnostics_)) return false;
     if (fields == 0) return false;  // blank or comment
     if (fields < count) {
       error(content_end, "too few fields: found " + std::to_string(fields) + " numbers, expected " +
@@ -186,12 +203,17 @@ class LineParser {
  private:
   const char* name(int field) const { return format_.field_names[field]; }
   std::uint32_t column(std::size_t offset) const { return 1 + static_cast<std::uint32_t>(offset); }
+  // A line that is not text gets that message instead of the one about its numbers.
   void error(std::size_t offset, std::string message) {
+    if (!check_text_bytes(line_, 0, line_number_, diagnostics_)) return;
     diagnostics_.error({line_number_, column(offset)}, std::move(message));
   }
 
-  bool number(const std::string& token, std::size_t offset, int field, double& value) {
-    switch (parse_number(token, value)) {
+  bool number(std::string_view token_view, std::size_t offset, int field, double& value) {
+    const NumberStatus status = parse_number(token_view, value);
+    if (status == NumberStatus::ok) return true;
+    const std::string token(token_view);  // only for the message
+    switch (status) {
       case NumberStatus::ok:
         return true;
       case NumberStatus::not_a_number:
@@ -231,7 +253,7 @@ bool check_encoding(std::string_view text, Diagnostics& diagnostics) {
 
 bool parse_record(std::string_view line, std::uint32_t line_number, const LineFormat& format,
                   double* values, std::uint32_t* columns, Diagnostics& diagnostics) {
-  if (!check_line_bytes(line, line_number, diagnostics)) return false;
+  if (!check_line_length(line, line_number, diagnostics)) return false;
   return LineParser(line, line_number, format, diagnostics).parse(values, columns);
 }
 
@@ -242,13 +264,16 @@ RawKeyframes parse_keyframes(std::string_view text, Diagnostics& diagnostics) {
                                             "t, x, y, z, xa, ya, za, theta", "a keyframe"};
   RawKeyframes raw;
   if (!internal::check_encoding(text, diagnostics)) return raw;
+  // One key a line at most: a million-key file grows its vector once, not twenty times.
+  raw.keys.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   internal::for_each_line(text, [&](std::string_view line, std::uint32_t line_number) {
     raw.line_count = line_number;
-    RawKey key;
+    // Parsed in place, and taken back for a blank, comment or bad line: no copy.
+    RawKey& key = raw.keys.emplace_back();
     key.line = line_number;
-    if (internal::parse_record(line, line_number, kFormat, key.value.data(), key.column.data(),
-                               diagnostics)) {
-      raw.keys.push_back(key);
+    if (!internal::parse_record(line, line_number, kFormat, key.value.data(), key.column.data(),
+                                diagnostics)) {
+      raw.keys.pop_back();
     }
     if (diagnostics.error_count() >= internal::kMaxErrors) {
       diagnostics.error({line_number, 1}, "too many errors; stopping here");

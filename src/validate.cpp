@@ -23,8 +23,11 @@ Vec3 unit_axis(Vec3 a) {
 // theta as radians in (-4 pi, 4 pi). The quaternion has period 720 degrees, so
 // reducing first changes nothing but keeps sin/cos exact for huge angles (fmod is exact).
 double reduced_radians(double theta, AngleUnit unit) {
-  if (unit == AngleUnit::degrees) return degrees_to_radians(std::fmod(theta, 720.0));
-  return std::fmod(theta, 4 * kPi);
+  // fmod only where it changes something: it is the slowest step of a key.
+  if (unit == AngleUnit::degrees) {
+    return degrees_to_radians(std::fabs(theta) < 720 ? theta : std::fmod(theta, 720.0));
+  }
+  return std::fabs(theta) < 4 * kPi ? theta : std::fmod(theta, 4 * kPi);
 }
 
 double as_radians(double theta, AngleUnit unit) {
