@@ -335,12 +335,11 @@ FrameWriter::FrameWriter(const std::string& prefix, std::uint64_t frame_count, i
   }
   while (const dirent* entry = ::readdir(listing)) {
     const std::string_view name = entry->d_name;
-    if (name.size() != stem_.size() + static_cast<std::size_t>(digits) + 4 ||
-        name.substr(0, stem_.size()) != stem_ || name.substr(name.size() - 4) != ".pov") {
+    std::string_view number;
+    if (classify(name, stem_, number) != EntryKind::frame ||
+        number.size() != static_cast<std::size_t>(digits) || name.substr(name.size() - 4) != ".pov") {
       continue;
     }
-    const std::string_view number = name.substr(stem_.size(), static_cast<std::size_t>(digits));
-    if (!all_digits(number)) continue;
     std::uint64_t index = 0;
     for (const char c : number) index = index * 10 + static_cast<std::uint64_t>(c - '0');
     if (index < frame_count) present_[index] = true;
