@@ -1,7 +1,6 @@
 #include "keyframe/animation.hpp"
 
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <ostream>
 #include <regex>
@@ -108,7 +107,7 @@ void warn_about_close_keys(const RawKeyframes& raw, const Track& track, double f
 class Progress {
  public:
   Progress(bool enabled, std::uint64_t total, std::ostream& out)
-      : enabled_(enabled), total_(total), out_(out), start_(Clock::now()), next_(start_ + kFirst) {}
+      : enabled_(enabled), total_(total), out_(out), next_(Clock::now() + kFirst) {}
   void frame_done(std::uint64_t done) {
     // The clock is read once every 1024 frames: a frame takes a few microseconds.
     if (!enabled_ || (done & 1023) != 0) return;
@@ -129,7 +128,7 @@ class Progress {
   bool enabled_;
   std::uint64_t total_;
   std::ostream& out_;
-  Clock::time_point start_, next_;
+  Clock::time_point next_;
   bool shown_ = false;
 };
 
@@ -138,7 +137,7 @@ class Progress {
 void warn_about_last_key(const RawKeyframes& raw, const Track& track, double fps,
                          Diagnostics& diagnostics) {
   if (track.size() < 2) return;
-  const double steps = std::floor((track.end_time() - track.start_time()) * fps + kFrameCountSlack);
+  const double steps = unlimited_frame_count(track.start_time(), track.end_time(), fps) - 1;
   const double last_frame = track.start_time() + steps / fps;
   const double short_by = track.end_time() - last_frame;
   if (!(short_by * fps > kFrameCountSlack)) return;
