@@ -35,6 +35,7 @@ find_package(CLI11 REQUIRED)
 set(KEYFRAME_WARNINGS -Wall -Wextra -Werror -Wshadow -Wconversion -Wno-sign-conversion)
 
 add_library(keyframe_core STATIC
+  src/number_format.cpp
   src/diagnostics.cpp
   src/parse.cpp
   src/validate.cpp
@@ -49,6 +50,9 @@ add_library(keyframe_core STATIC
   src/camera.cpp
   src/scene_writer.cpp
   src/output_files.cpp
+  src/timing_warnings.cpp
+  src/progress.cpp
+  src/report.cpp
   src/animation.cpp)
 target_include_directories(keyframe_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(keyframe_core PRIVATE ${KEYFRAME_WARNINGS})

@@ -1,15 +1,17 @@
 #include "keyframe/animation.hpp"
 
-#include <chrono>
 #include <filesystem>
 #include <ostream>
 #include <regex>
 #include <stdexcept>
 
 #include "keyframe/output_files.hpp"
+#include "keyframe/progress.hpp"
 #include "keyframe/raw_keyframes.hpp"
+#include "keyframe/report.hpp"
 #include "keyframe/sampler.hpp"
 #include "keyframe/scene_writer.hpp"
+#include "keyframe/timing_warnings.hpp"
 
 namespace keyframe {
 
@@ -84,90 +86,6 @@ PathBounds sample_path_bounds(const Interpolator& interpolator, const FrameTimin
   return builder.bounds();
 }
 
-// Keys closer together than one frame: between them there is no frame, so one of
-// the two poses may never be shown.
-void warn_about_close_keys(const RawKeyframes& raw, const Track& track, double fps,
-                           Diagnostics& diagnostics) {
-  const double frame = 1 / fps;
-  for (std::size_t i = 1; i < track.size(); ++i) {
-    const double gap = track.time(i) - track.time(i - 1);
-    if (gap >= frame) continue;
-    diagnostics.warning(raw.keys[i].position_of(kTime),
-                        "the key on line " + std::to_string(raw.keys[i].line) + " is " +
-                            format_number(gap) + " s after the key on line " +
-                            std::to_string(raw.keys[i - 1].line) + ", less than one frame (" +
-                            format_number(frame) + " s at " + format_number(fps) +
-                            " fps): one of their poses may never be shown");
-  }
-}
-
-// A one-line counter on a terminal for runs long enough to wonder about: redrawn in
-// place at most five times a second, first after a quarter of a second (so short runs
-// never show it), and erased before the summary.
-class Progress {
- public:
-  Progress(bool enabled, std::uint64_t total, std::ostream& out)
-      : enabled_(enabled), total_(total), out_(out), next_(Clock::now() + kFirst) {}
-  void frame_done(std::uint64_t done) {
-    // The clock is read once every 1024 frames: a frame takes a few microseconds.
-    if (!enabled_ || (done & 1023) != 0) return;
-    const Clock::time_point now = Clock::now();
-    if (now < next_) return;
-    next_ = now + kEvery;
-    out_ << "\rkeyframe: writing frame " << done << " of " << total_ << " ("
-         << done * 100 / total_ << "%)" << std::flush;
-    shown_ = true;
-  }
-  ~Progress() {
-    if (shown_) out_ << "\r\033[K" << std::flush;
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  static constexpr std::chrono::milliseconds kFirst{250}, kEvery{200};
-  bool enabled_;
-  std::uint64_t total_;
-  std::ostream& out_;
-  Clock::time_point next_;
-  bool shown_ = false;
-};
-
-// The last key between two frames: the animation ends on the frame before it, so the
-// last pose is never shown as written (the count rounds down, sampler.hpp).
-void warn_about_last_key(const RawKeyframes& raw, const Track& track, double fps,
-                         Diagnostics& diagnostics) {
-  if (track.size() < 2) return;
-  const double steps = unlimited_frame_count(track.start_time(), track.end_time(), fps) - 1;
-  const double last_frame = track.start_time() + steps / fps;
-  const double short_by = track.end_time() - last_frame;
-  if (!(short_by * fps > kFrameCountSlack)) return;
-  diagnostics.warning(raw.keys.back().position_of(kTime),
-                      "the last key (t = " + format_number(track.end_time()) +
-                          " s) falls between two frames at " + format_number(fps) +
-                          " fps: the last frame is at " + format_number(last_frame) + " s, " +
-                          format_number(short_by) +
-                          " s before it, so the last pose is not shown exactly");
-}
-
-// Prints the diagnostics: warnings left out with --quiet, and turned into errors
-// with --werror. True when there is an error (after --werror).
-bool report(const Diagnostics& diagnostics, const AnimationOptions& options,
-            std::ostream& messages) {
-  bool failed = diagnostics.has_errors();
-  for (const Diagnostic& d : diagnostics.items()) {
-    if (d.severity == Severity::warning && options.werror) {
-      Diagnostic as_error = d;
-      as_error.severity = Severity::error;
-      as_error.message += " [--werror]";
-      messages << diagnostics.format(as_error) << '\n';
-      failed = true;
-    } else if (d.severity == Severity::error || !options.quiet) {
-      messages << diagnostics.format(d) << '\n';
-    }
-  }
-  return failed;
-}
-
 int run(const AnimationOptions& options, std::ostream& messages) {
   InterpolationOptions interpolation = options.interpolation;
   const std::optional<Ease> ease = resolve_ease(options.ease_spec, messages);
@@ -190,7 +108,8 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     warn_about_close_keys(raw, *track, options.fps, diagnostics);
     warn_about_last_key(raw, *track, options.fps, diagnostics);
   }
-  if (report(diagnostics, options, messages) || !track) return kExitInputError;
+  if (report(diagnostics, {options.quiet, options.werror}, messages) || !track)
+    return kExitInputError;
 
   const std::string template_text = read_template(options.template_path);
   const std::string include_name = template_include_name(options.template_path);

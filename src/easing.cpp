@@ -6,7 +6,7 @@
 #include <string>
 
 #include "internal.hpp"
-#include "keyframe/scene_writer.hpp"
+#include "keyframe/number_format.hpp"
 
 namespace keyframe {
 

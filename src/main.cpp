@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "keyframe/animation.hpp"
-#include "keyframe/scene_writer.hpp"
+#include "keyframe/number_format.hpp"
 
 namespace {
 

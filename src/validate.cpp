@@ -2,7 +2,7 @@
 #include <cmath>
 #include <string>
 
-#include "keyframe/scene_writer.hpp"
+#include "keyframe/number_format.hpp"
 #include "keyframe/track.hpp"
 
 namespace keyframe {

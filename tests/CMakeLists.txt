@@ -13,6 +13,7 @@ add_executable(keyframe_unit_tests
   unit/test_parse.cpp
   unit/test_validate.cpp
   unit/test_camera.cpp
+  unit/test_number_format.cpp
   unit/test_scene_writer.cpp
   unit/test_output_files.cpp
   unit/test_translation_curve.cpp

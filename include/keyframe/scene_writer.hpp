@@ -6,19 +6,9 @@
 
 #include "keyframe/camera.hpp"
 #include "keyframe/interpolate.hpp"
+#include "keyframe/number_format.hpp"
 
 namespace keyframe {
-
-// Digits after the decimal point of every number written to a scene. Matrix entries
-// are in [-1, 1], so this keeps them within 5e-11 of the computed value.
-constexpr int kSceneDecimals = 10;
-
-// The one way a number is written to a scene: fixed-point with kSceneDecimals
-// decimals, trailing zeros dropped ("0.5", "2", "-0.125"), -0 written as 0.
-// A value that is not finite is a bug upstream: it throws std::logic_error rather
-// than write a scene POV-Ray would misread.
-void append_number(std::string& out, double value);
-std::string format_number(double value);
 
 // What stays the same in every frame of an animation.
 struct SceneSettings {
