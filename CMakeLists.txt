@@ -47,6 +47,12 @@ add_library(keyframe_core STATIC
   src/easing.cpp
   src/arc_length.cpp
   src/sampler.cpp
+  src/framing.cpp
+  src/path_smoothing.cpp
+  src/camera_follow.cpp
+  src/camera_chase.cpp
+  src/camera_sky.cpp
+  src/camera_path.cpp
   src/camera.cpp
   src/scene_writer.cpp
   src/output_files.cpp

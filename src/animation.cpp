@@ -73,17 +73,26 @@ std::string template_include_name(const std::string& path) {
   return name;
 }
 
-PathBounds sample_path_bounds(const Interpolator& interpolator, const FrameTiming& timing) {
-  // Two passes over the positions only: the box gives the centre, then the radius is
-  // the farthest sampled position from it (tighter than the box's half diagonal).
-  PathBoundsBuilder builder;
-  Sampler sampler(interpolator);
-  for (std::uint64_t i = 0; i < timing.count; ++i)
-    builder.add_to_box(sampler.position(timing.time(i)));
-  builder.finish_box();
-  for (std::uint64_t i = 0; i < timing.count; ++i)
-    builder.add_to_radius(sampler.position(timing.time(i)));
-  return builder.bounds();
+// --camera path:FILE: read, parsed and checked like the keyframes, and against the
+// object's path (no key inside the object).
+std::optional<CameraPath> load_camera_path(const AnimationOptions& options,
+                                           const Interpolator& object, std::ostream& messages) {
+  std::string text;
+  try {
+    text = read_input(options.camera_path);
+  } catch (const std::runtime_error& e) {
+    throw RunError(std::string("--camera path: ") + e.what());
+  }
+  Diagnostics diagnostics(options.camera_path);
+  const RawKeyframes raw = parse_camera_keys(text, diagnostics);
+  // Validating what failed to parse would only add confusing follow-on errors.
+  std::optional<CameraPath> path =
+      diagnostics.has_errors()
+          ? std::nullopt
+          : build_camera_path(raw, options.interpolation.translation, diagnostics);
+  if (path) check_camera_keys_clear(raw, *path, object, options.camera.object_radius, diagnostics);
+  if (report(diagnostics, {options.quiet, options.werror}, messages)) return std::nullopt;
+  return path;
 }
 
 int run(const AnimationOptions& options, std::ostream& messages) {
@@ -125,6 +134,29 @@ int run(const AnimationOptions& options, std::ostream& messages) {
         std::to_string(options.max_frames) + "; raise it with --max-frames if that is meant");
   }
 
+  const Interpolator interpolator(*track, interpolation);
+  const std::optional<CameraPath> keyed_camera =
+      options.camera.mode == CameraMode::path ? load_camera_path(options, interpolator, messages)
+                                              : std::nullopt;
+  if (options.camera.mode == CameraMode::path && !keyed_camera) return kExitInputError;
+  SceneSettings scene;
+  scene.template_include = include_name;
+  scene.aspect = options.camera.aspect();
+  scene.object_radius = options.camera.object_radius;
+  scene.frame_count = timing->count;
+  scene.path = sample_path_bounds(interpolator, *timing);
+  const auto plan_camera = [&] {
+    try {
+      return CameraPlanner(interpolator, *timing, options.camera, scene.path,
+                           keyed_camera ? &*keyed_camera : nullptr);
+    } catch (const CameraError& e) {
+      throw RunError("--camera path:" + options.camera_path + ": " + e.what());
+    }
+  };
+  CameraPlanner camera = plan_camera();
+  scene.camera_min = camera.location_min();
+  scene.camera_max = camera.location_max();
+
   if (options.check) {
     messages << "keyframe: " << diagnostics.source_name() << ": " << track->size()
              << (track->size() == 1 ? " key, " : " keys, ") << timing->count
@@ -132,14 +164,6 @@ int run(const AnimationOptions& options, std::ostream& messages) {
              << " fps; nothing written (--check)\n";
     return kExitSuccess;
   }
-
-  const Interpolator interpolator(*track, interpolation);
-  SceneSettings scene;
-  scene.template_include = include_name;
-  scene.camera_settings = options.camera;
-  scene.frame_count = timing->count;
-  scene.path = sample_path_bounds(interpolator, *timing);
-  scene.camera = place_camera(scene.path, options.camera);
 
   // Everything is known to be good: only now is anything written.
   const std::string directory = prefix_directory(options.output_prefix);
@@ -162,6 +186,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     frame.index = i;
     frame.time = timing->time(i);
     frame.pose = sampler.pose(frame.time);
+    frame.camera = camera.view(frame.time, frame.pose.position);
     write_scene(buffer, scene, frame);
     if (frames.write(i, buffer) == WriteResult::written) {
       ++written;

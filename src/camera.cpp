@@ -1,74 +1,148 @@
-// Camera stage: one location for the whole animation, a look-at per frame.
+// Camera stage: the plan for the clip, then each frame's location, aim, lens and sky.
 #include "keyframe/camera.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "keyframe/framing.hpp"
+#include "keyframe/number_format.hpp"
 
 namespace keyframe {
 
 namespace {
 
-// Room around the grown bounding sphere, so the object never touches the frame edge
-// (and antialiasing at the edge never clips it).
-constexpr double kFramingMargin = 1.15;
-// Below this sine of the angle between view direction and sky, POV-Ray's camera
-// frame (built from their cross product) is ill-defined.
-constexpr double kParallelSkySine = 1e-6;
+// Room around the grown bounding sphere of `fixed`, so the object never touches the
+// frame edge (and antialiasing at the edge never clips it).
+constexpr double kFixedMargin = 1.15;
+// No lens is wider: past it the object would be framed only in the middle of a
+// smear, and POV-Ray refuses 180.
+constexpr double kWidestAngleDegrees = 179;
 
 Vec3 unit(Vec3 v) { return v * (1.0 / length(v)); }
 
+double nominal_vertical_fov() { return degrees_to_radians(kNominalVerticalFovDegrees); }
+
+// The distance at which the nominal lens frames the object (frame and chase).
+double framing_distance(const CameraSettings& settings) {
+  return distance_for_framing(settings.object_radius, nominal_vertical_fov(),
+                              height_fraction(settings.framing, settings.aspect()));
+}
+
 }  // namespace
 
-void PathBoundsBuilder::add_to_box(Vec3 p) {
-  if (empty_) {
-    bounds_.min = bounds_.max = p;
-    empty_ = false;
-    return;
+PathBounds sample_path_bounds(const Interpolator& interpolator, const FrameTiming& timing) {
+  PathBounds bounds;
+  Sampler sampler(interpolator);
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    const Vec3 p = sampler.position(timing.time(i));
+    bounds.min = i == 0 ? p : component_min(bounds.min, p);
+    bounds.max = i == 0 ? p : component_max(bounds.max, p);
   }
-  bounds_.min = component_min(bounds_.min, p);
-  bounds_.max = component_max(bounds_.max, p);
+  bounds.center = (bounds.min + bounds.max) * 0.5;
+  Vec3 previous;
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    const Vec3 p = sampler.position(timing.time(i));
+    bounds.radius = std::max(bounds.radius, length(p - bounds.center));
+    if (i > 0) bounds.largest_step = std::max(bounds.largest_step, length(p - previous));
+    previous = p;
+  }
+  return bounds;
 }
 
-void PathBoundsBuilder::finish_box() {
-  bounds_.center = (bounds_.min + bounds_.max) * 0.5;
-  bounds_.radius = 0;
-}
-
-void PathBoundsBuilder::add_to_radius(Vec3 p) {
-  bounds_.radius = std::max(bounds_.radius, length(p - bounds_.center));
-}
-
-Vec3 camera_offset_direction() { return unit({0.45, 0.3, -1.0}); }
-
-CameraRig place_camera(const PathBounds& path, const CameraSettings& settings) {
-  CameraRig rig;
-  rig.aspect = static_cast<double>(settings.width) / settings.height;
-  const double half_vertical = degrees_to_radians(settings.vertical_fov_degrees) / 2;
-  const double half_horizontal = std::atan(std::tan(half_vertical) * rig.aspect);
-  rig.horizontal_fov_degrees = 2 * half_horizontal * (180.0 / kPi);
+Vec3 fixed_camera_location(const PathBounds& path, const CameraSettings& settings) {
+  const double half_vertical = nominal_vertical_fov() / 2;
+  const double half_horizontal = horizontal_fov(nominal_vertical_fov(), settings.aspect()) / 2;
   // The cone inscribed in the image frustum has the smaller half angle: a tall image
   // is limited by its width.
   const double half_cone = std::min(half_vertical, half_horizontal);
   // object_radius > 0 (checked with the options), so a one-point path still gets a
   // camera at a positive distance.
   const double reach = path.radius + settings.object_radius;
-  const double distance = kFramingMargin * reach / std::sin(half_cone);
-  rig.location = path.center + camera_offset_direction() * distance;
-  return rig;
+  return path.center + unit(settings.direction) * (kFixedMargin * reach / std::sin(half_cone));
 }
 
-Vec3 camera_look_at(const CameraSettings& settings, const PathBounds& path, Vec3 object_position) {
-  return settings.mode == CameraMode::track ? object_position : path.center;
+std::optional<double> framing_angle_degrees(Vec3 location, Vec3 object,
+                                            const CameraSettings& settings) {
+  const double distance = length(object - location);
+  if (!(distance > settings.object_radius)) return std::nullopt;
+  const double vertical = vertical_fov_for_framing(
+      settings.object_radius, distance, height_fraction(settings.framing, settings.aspect()));
+  const double degrees = horizontal_fov(vertical, settings.aspect()) * (180 / kPi);
+  if (!(degrees < kWidestAngleDegrees)) return std::nullopt;
+  return degrees;
 }
 
-Vec3 camera_sky(Vec3 location, Vec3 look_at) {
-  const Vec3 up{0, 1, 0};
-  const Vec3 view = look_at - location;
-  const double view_length = length(view);
-  if (view_length == 0 || length(cross(view, up)) < kParallelSkySine * view_length) {
-    return {0, 0, 1};
+CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming& timing,
+                             const CameraSettings& settings, const PathBounds& path,
+                             const CameraPath* keyed)
+    : settings_(settings), path_(path), keyed_(keyed) {
+  fixed_location_ = fixed_camera_location(path, settings);
+  switch (settings.mode) {
+    case CameraMode::frame:
+      follow_.emplace(interpolator, framing_distance(settings), unit(settings.direction),
+                      settings.smooth_seconds);
+      break;
+    case CameraMode::chase:
+      chase_.emplace(interpolator, framing_distance(settings), settings.smooth_seconds,
+                     1 / timing.fps);
+      break;
+    default:
+      break;
   }
-  return up;
+  // One pass over the frames for the box of camera locations, and to check that a
+  // keyed camera keeps out of the object (the planned modes keep out by construction).
+  Sampler sampler(interpolator);
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    const double t = timing.time(i);
+    const Vec3 object = sampler.position(t);
+    const Vec3 at = location(t, object);
+    if (settings.mode == CameraMode::path && !framing_angle_degrees(at, object, settings)) {
+      const double distance = length(object - at);
+      throw CameraError("the camera comes too close to the object at t = " + format_number(t) +
+                        " s (frame " + std::to_string(i) + "): " + format_number(distance) +
+                        " from its origin, " +
+                        (distance <= settings.object_radius ? "inside" : "too near to frame") +
+                        " its bounding sphere of radius " + format_number(settings.object_radius) +
+                        " (--object-radius); move the camera keys farther from the object's path");
+    }
+    location_min_ = i == 0 ? at : component_min(location_min_, at);
+    location_max_ = i == 0 ? at : component_max(location_max_, at);
+  }
+}
+
+Vec3 CameraPlanner::location(double t, Vec3 object_position) const {
+  switch (settings_.mode) {
+    case CameraMode::frame:
+      return follow_->location(t, object_position);
+    case CameraMode::chase:
+      return chase_->location(t, object_position);
+    case CameraMode::path:
+      return keyed_->position(t);
+    case CameraMode::track:
+    case CameraMode::fixed:
+      break;
+  }
+  return fixed_location_;
+}
+
+CameraView CameraPlanner::view(double t, Vec3 object_position) {
+  CameraView view;
+  view.location = location(t, object_position);
+  if (settings_.mode == CameraMode::fixed) {
+    view.look_at = path_.center;
+    view.angle_degrees = horizontal_fov(nominal_vertical_fov(), settings_.aspect()) * (180 / kPi);
+  } else {
+    view.look_at = object_position;
+    // Every planned mode keeps the camera well outside the object, and the pass over
+    // the frames has checked a keyed one.
+    const std::optional<double> angle =
+        framing_angle_degrees(view.location, object_position, settings_);
+    if (!angle) throw std::logic_error("internal error: the camera came inside the object");
+    view.angle_degrees = *angle;
+  }
+  view.sky = sky_.next(t, view.location, view.look_at);
+  return view;
 }
 
 }  // namespace keyframe

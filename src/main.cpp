@@ -1,7 +1,8 @@
 // Command line: options -> AnimationOptions -> run_animation().
 
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -33,21 +34,70 @@ std::string default_template_path() {
   return KEYFRAME_SOURCE_TEMPLATE_DIR "/default.inc";
 }
 
-// CLI11's own number checks let "nan" through (every comparison with NaN is false).
-// The upper bounds keep every product downstream finite: with times and
-// coordinates within 1e9 (validate.cpp), frame counts stay below 2e15 and camera
-// distances below 1e19.
-CLI::Validator positive_up_to(double highest) {
+// A number option's check: `accepts` decides, `expected` says what it wants. CLI11's
+// own number checks let "nan" through (every comparison with NaN is false): each
+// `accepts` below is written so that NaN fails.
+template <typename Accepts>
+CLI::Validator number_in(Accepts accepts, const std::string& expected) {
   return CLI::Validator(
-      [highest](std::string& text) -> std::string {
+      [accepts, expected](std::string& text) -> std::string {
         double value = 0;
-        if (!CLI::detail::lexical_cast(text, value) || !(value > 0) || !(value <= highest)) {
-          return "expected a number greater than 0 and at most " +
-                 keyframe::format_number(highest) + ", got '" + text + "'";
+        if (!CLI::detail::lexical_cast(text, value) || !accepts(value)) {
+          return "expected " + expected + ", got '" + text + "'";
         }
         return {};
       },
       "");
+}
+
+// The upper bounds keep every product downstream finite: with times and
+// coordinates within 1e9 (validate.cpp), frame counts stay below 2e15 and camera
+// distances below 1e19.
+CLI::Validator positive_up_to(double highest) {
+  return number_in([highest](double v) { return v > 0 && v <= highest; },
+                   "a number greater than 0 and at most " + keyframe::format_number(highest));
+}
+
+CLI::Validator open_unit_interval() {
+  return number_in([](double v) { return v > 0 && v < 1; },
+                   "a number greater than 0 and less than 1");
+}
+
+CLI::Validator zero_up_to(double highest) {
+  return number_in([highest](double v) { return v >= 0 && v <= highest; },
+                   "a number from 0 to " + keyframe::format_number(highest));
+}
+
+// "X,Y,Z" (spaces allowed): three finite numbers, not all zero.
+bool parse_direction(const std::string& text, keyframe::Vec3& out, std::string& error) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    std::string field = text.substr(start, comma - start);
+    field.erase(0, field.find_first_not_of(" \t"));
+    field.erase(field.find_last_not_of(" \t") + 1);
+    double value = 0;
+    if (!CLI::detail::lexical_cast(field, value) || !std::isfinite(value) ||
+        std::fabs(value) > 1e9) {
+      error = "expected three numbers X,Y,Z, got '" + text + "'";
+      return false;
+    }
+    values.push_back(value);
+    start = comma + 1;
+  }
+  if (values.size() != 3) {
+    error = "expected three numbers X,Y,Z, got '" + text + "'";
+    return false;
+  }
+  out = {values[0], values[1], values[2]};
+  if (out.x == 0 && out.y == 0 && out.z == 0) {
+    error =
+        "the direction 0,0,0 points nowhere: give where the camera is seen from the object, "
+        "e.g. 0.45,0.3,-1";
+    return false;
+  }
+  return true;
 }
 
 template <typename Whole>
@@ -163,15 +213,74 @@ int main(int argc, char** argv) {
       ->type_name("FILE")
       ->capture_default_str();
   app.add_option("--object-radius", options.camera.object_radius,
-                 "Radius of a sphere about the template's origin that holds its KF_Object "
-                 "(for camera placement)")
+                 "Radius of a sphere about the template's origin that holds its KF_Object: the "
+                 "camera frames it (the default glider is scaled to fill it)")
       ->type_name("R")
       ->capture_default_str()
       ->check(positive_up_to(1e9));
   app.add_flag("--radians", radians, "theta is in radians (default: degrees)");
-  add_choice(app, "--camera", options.camera.mode,
-             {{"track", keyframe::CameraMode::track}, {"fixed", keyframe::CameraMode::fixed}},
-             "track: look at the object in every frame; fixed: look at the path's centre");
+  std::string camera_word = "frame";
+  CLI::Option* camera_option =
+      app.add_option("--camera", camera_word,
+                     "frame: travel with the object, framed from --camera-direction, smoothed "
+                     "over the clip; chase: behind and above its direction of travel; track: "
+                     "from one place, turning and zooming; fixed: the whole path from one "
+                     "place; path:FILE: along your camera keys (t, x, y, z), looking at the "
+                     "object")
+          ->type_name("frame|chase|track|fixed|path:FILE")
+          ->capture_default_str()
+          ->check(CLI::Validator(
+              [&options](std::string& typed) -> std::string {
+                std::string word = typed;
+                std::transform(word.begin(), word.end(), word.begin(),
+                               [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+                using keyframe::CameraMode;
+                const std::pair<const char*, CameraMode> modes[] = {{"frame", CameraMode::frame},
+                                                                    {"chase", CameraMode::chase},
+                                                                    {"track", CameraMode::track},
+                                                                    {"fixed", CameraMode::fixed}};
+                for (const auto& [name, mode] : modes) {
+                  if (word == name) {
+                    options.camera.mode = mode;
+                    return {};
+                  }
+                }
+                if (word.compare(0, 5, "path:") == 0) {
+                  if (typed.size() == 5) return "path: needs a file, e.g. path:camera.txt";
+                  options.camera.mode = CameraMode::path;
+                  options.camera_path = typed.substr(5);
+                  return {};
+                }
+                return "'" + typed + "' is not one of frame, chase, track, fixed, path:FILE";
+              },
+              ""));
+  CLI::Option* framing_option =
+      app.add_option("--framing", options.camera.framing,
+                     "Share of the image height the object's bounding sphere fills (of the "
+                     "width, for an image taller than wide); every mode but fixed")
+          ->type_name("F")
+          ->capture_default_str()
+          ->check(open_unit_interval());
+  CLI::Option* direction_option =
+      app.add_option_function<std::string>(
+             "--camera-direction",
+             [&options](const std::string& text) {
+               std::string error;
+               if (!parse_direction(text, options.camera.direction, error)) {
+                 throw CLI::ValidationError("--camera-direction", error);
+               }
+             },
+             "Where the camera is seen from the object (frame) or the path's centre (track, "
+             "fixed)")
+          ->type_name("X,Y,Z")
+          ->default_str("0.45,0.3,-1");
+  CLI::Option* smooth_option =
+      app.add_option("--camera-smooth", options.camera.smooth_seconds,
+                     "How calmly the camera moves (frame) or turns (chase): the smoothing's "
+                     "standard deviation in seconds; 0 for none")
+          ->type_name("SECONDS")
+          ->capture_default_str()
+          ->check(zero_up_to(1e6));
   add_choice(app, "--translation", options.interpolation.translation,
              {{"linear", keyframe::TranslationMode::linear},
               {"catmull-rom", keyframe::TranslationMode::catmull_rom},
@@ -233,6 +342,23 @@ int main(int argc, char** argv) {
     std::cerr << "keyframe: error: " << message << '\n' << kUsageLine;
     return keyframe::kExitUsageError;
   }
+  // An option that would do nothing in the chosen mode is a mistake worth hearing of.
+  using keyframe::CameraMode;
+  const CameraMode mode = options.camera.mode;
+  std::string misplaced;
+  if (framing_option->count() > 0 && mode == CameraMode::fixed) {
+    misplaced = "--framing applies to every --camera mode but fixed, which shows the whole path";
+  } else if (direction_option->count() > 0 && mode != CameraMode::frame &&
+             mode != CameraMode::track && mode != CameraMode::fixed) {
+    misplaced = "--camera-direction applies to --camera frame, track and fixed, not " + camera_word;
+  } else if (smooth_option->count() > 0 && mode != CameraMode::frame && mode != CameraMode::chase) {
+    misplaced = "--camera-smooth applies to --camera frame and chase, not " + camera_word;
+  }
+  if (!misplaced.empty()) {
+    std::cerr << "keyframe: error: " << misplaced << '\n' << kUsageLine;
+    return keyframe::kExitUsageError;
+  }
+  (void)camera_option;
   if (options.output_prefix.empty() && !options.check) {
     std::cerr << "keyframe: error: OUTPREFIX is required\n" << kUsageLine;
     return keyframe::kExitUsageError;

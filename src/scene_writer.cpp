@@ -39,9 +39,7 @@ void append_declare(std::string& out, const char* name, Value value) {
 
 void write_scene(std::string& out, const SceneSettings& settings, const FrameState& frame) {
   out.clear();
-  const CameraSettings& camera = settings.camera_settings;
-  const Vec3 look_at = camera_look_at(camera, settings.path, frame.pose.position);
-  const Vec3 sky = camera_sky(settings.camera.location, look_at);
+  const CameraView& camera = frame.camera;
   const Quat& q = frame.pose.orientation;
 
   out += "// Frame ";
@@ -66,14 +64,18 @@ void write_scene(std::string& out, const SceneSettings& settings, const FrameSta
     append_number(out, m.v[i]);
   }
   out += "> }\n";
-  append_declare(out, "KF_Camera_Location", settings.camera.location);
-  append_declare(out, "KF_Camera_Look_At", look_at);
-  append_declare(out, "KF_Camera_Sky", sky);
-  append_declare(out, "KF_Object_Radius", camera.object_radius);
+  append_declare(out, "KF_Camera_Location", camera.location);
+  append_declare(out, "KF_Camera_Look_At", camera.look_at);
+  append_declare(out, "KF_Camera_Sky", camera.sky);
+  append_declare(out, "KF_Camera_Angle", camera.angle_degrees);
+  append_declare(out, "KF_Camera_Min", settings.camera_min);
+  append_declare(out, "KF_Camera_Max", settings.camera_max);
+  append_declare(out, "KF_Object_Radius", settings.object_radius);
   append_declare(out, "KF_Path_Min", settings.path.min);
   append_declare(out, "KF_Path_Max", settings.path.max);
   append_declare(out, "KF_Path_Center", settings.path.center);
   append_declare(out, "KF_Path_Radius", settings.path.radius);
+  append_declare(out, "KF_Path_Step", settings.path.largest_step);
 
   out += "\n#include \"";
   out += settings.template_include;
@@ -84,10 +86,8 @@ void write_scene(std::string& out, const SceneSettings& settings, const FrameSta
 
   out += "camera {\n  perspective\n  location KF_Camera_Location\n  sky KF_Camera_Sky\n";
   out += "  up y\n  right x * ";
-  append_number(out, settings.camera.aspect);
-  out += "\n  angle ";
-  append_number(out, settings.camera.horizontal_fov_degrees);
-  out += "\n  look_at KF_Camera_Look_At\n}\n\n";
+  append_number(out, settings.aspect);
+  out += "\n  angle KF_Camera_Angle\n  look_at KF_Camera_Look_At\n}\n\n";
   out += "object { KF_Object transform { KF_Transform } }\n";
 }
 

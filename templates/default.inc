@@ -2,11 +2,13 @@
 //
 // A template declares KF_Object, the animated object about its own origin, and adds
 // the rest of the scene. The frame file declares the KF_ names before including it
-// (see docs/templates.md) and then places KF_Object with KF_Transform.
+// (see docs/povray.md) and then places KF_Object with KF_Transform.
 //
 // The glider points along +x (red nose), its fin points up along +y (white with a
-// red tip) and its wings lie along z: green on +z, blue on -z. It fits in a sphere
-// of radius 1 about its origin, the default --object-radius.
+// red tip) and its wings lie along z: green on +z, blue on -z. It is scaled to fill
+// the sphere of --object-radius about its origin (at the default radius 1, the nose
+// is at 0.95 and the wing tips 0.87 from it), so a path of millimetres works with
+// --object-radius 1e-4 as well as one of kilometres with the default.
 //
 // KF_Scenery = false leaves out ground, sky and lights (the render test uses it to
 // see the object alone).
@@ -34,19 +36,62 @@ global_settings { assumed_gamma 1.0 }
   box { <-0.80, 0.34, -0.02>, <-0.58, 0.45, 0.02> texture { KF_Glider_Red } }
   // tailplane
   box { <-0.80, -0.015, -0.30>, <-0.62, 0.015, 0.30> texture { KF_Glider_White } }
+  scale KF_Object_Radius
 }
 
 #if (KF_Scenery)
-  // Scenery sized from the whole path, so that it is the same in every frame.
-  #local KF_Reach = KF_Path_Radius + KF_Object_Radius;
-  #local KF_Checker = max(1.5 * KF_Object_Radius, KF_Reach / 5);
+  // The camera may travel with the object, so the scenery is sized from the object
+  // and the camera, not from the whole path: a ground pattern scaled to a path of
+  // 1e5 would fill a close view with one square, and motion would not show.
+  #local KF_R = KF_Object_Radius;
 
-  // The ground stays just below the lowest point the object reaches.
-  #local KF_Ground_Y = KF_Path_Min.y - 1.05 * KF_Object_Radius;
+  // The ground stays just below the lowest point the object reaches, and below every
+  // place the camera goes (a camera under the ground would see nothing).
+  #local KF_Ground_Y = min(KF_Path_Min.y - 1.05 * KF_R, KF_Camera_Min.y - 0.1 * KF_R);
+  // The camera's height above it, and how far it looks: the squares and the fog
+  // scale with these, not with the path.
+  #local KF_Height = max(KF_Camera_Location.y - KF_Ground_Y, KF_R);
+  #local KF_View = vlength(KF_Camera_Look_At - KF_Camera_Location);
+  // What the lens makes of distance: a telephoto (a far `track` camera zooming in)
+  // shows a far square as large as the default lens shows a near one.
+  #local KF_Zoom = 2 * tan(radians(KF_Camera_Angle) / 2);
+
+  // A checker at every scale, each used at the distance where it reads best: squares
+  // about an eighth of their distance from the camera (through the default lens), so
+  // they always span some 40 pixels of a 480-line image, near the object and far
+  // below a high flight alike. Level L has squares 4^L times the finest. The finest
+  // squares are half the object, or twice the farthest it moves in a frame, if that
+  // is more: ground that passes by more than half a square a frame only flickers.
+  #local KF_Finest = max(KF_R / 2, 2 * KF_Path_Step);
+  #local KF_Levels = max(1, ceil(ln(60 * max(KF_Height, KF_View) * KF_Zoom / KF_Finest) / ln(4)));
+  #local KF_CX = KF_Camera_Location.x;
+  #local KF_CY = KF_Camera_Location.y;
+  #local KF_CZ = KF_Camera_Location.z;
   plane {
     y, KF_Ground_Y
     texture {
-      pigment { checker rgb <0.82, 0.84, 0.80>, rgb <0.36, 0.42, 0.38> scale KF_Checker }
+      pigment {
+        function {
+          min(1, ln(max(1, KF_Zoom * sqrt((x - KF_CX) * (x - KF_CX) + (y - KF_CY) * (y - KF_CY) + (z - KF_CZ) * (z - KF_CZ))
+                           / (8 * KF_Finest))) / ln(4) / KF_Levels)
+        }
+        pigment_map {
+          #local KF_L = 0;
+          #while (KF_L <= KF_Levels)
+            // Each level alone over most of its distances, blending into the next only
+            // over the last third: a crisp checker, with no visible seam.
+            #local KF_Checker = pigment {
+              checker rgb <0.82, 0.84, 0.80>, rgb <0.36, 0.42, 0.38>
+              // Half a square up: the plane cuts the pattern mid-cell, not on a
+              // boundary where rounding would speckle it.
+              translate 0.5 * y scale KF_Finest * pow(4, KF_L) translate KF_Ground_Y * y
+            }
+            [KF_L / KF_Levels KF_Checker]
+            [(KF_L + 0.65) / KF_Levels KF_Checker]
+            #local KF_L = KF_L + 1;
+          #end
+        }
+      }
       finish { diffuse 0.8 ambient 0.05 }
     }
   }
@@ -58,15 +103,23 @@ global_settings { assumed_gamma 1.0 }
     }
   }
 
-  // Haze hides the far checkers, which would only alias into noise.
-  // Ground fog thins with height, so the sky above stays clear.
+  // Haze towards the horizon, where even the scaled squares are foreshortened into
+  // noise; ground fog thins with height, so the sky above and the object stay clear.
   fog {
-    fog_type 2 distance 10 * KF_Reach rgb <0.75, 0.84, 0.96>
-    fog_offset KF_Ground_Y fog_alt 0.5 * KF_Reach
+    fog_type 2 distance 20 * max(KF_Height, KF_View / 2) rgb <0.75, 0.84, 0.96>
+    fog_offset KF_Ground_Y fog_alt max(KF_Height, KF_View / 2)
   }
 
-  // Sun: high, behind the camera's left shoulder, so shadows fall on the ground in view.
-  light_source { KF_Path_Center + <-0.7, 1.6, -1.0> * 8 * KF_Reach rgb <1.0, 0.97, 0.9> * 1.1 }
+  // Sun: high, behind the camera's left shoulder, so shadows fall on the ground in
+  // view; parallel, so it lights every part of a long path from the same side.
+  #local KF_Reach = KF_Path_Radius + KF_R + vlength(KF_Camera_Max - KF_Camera_Min);
+  light_source {
+    KF_Path_Center + <-0.7, 1.6, -1.0> * 8 * KF_Reach rgb <1.0, 0.97, 0.9> * 1.1
+    parallel point_at KF_Path_Center
+  }
   // Fill from the other side without shadows, so no face goes black.
-  light_source { KF_Path_Center + <1.0, 0.6, -0.5> * 8 * KF_Reach rgb 0.35 shadowless }
+  light_source {
+    KF_Path_Center + <1.0, 0.6, -0.5> * 8 * KF_Reach rgb 0.35 shadowless
+    parallel point_at KF_Path_Center
+  }
 #end

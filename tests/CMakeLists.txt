@@ -12,6 +12,12 @@ add_executable(keyframe_unit_tests
   unit/test_sampler.cpp
   unit/test_parse.cpp
   unit/test_validate.cpp
+  unit/test_framing.cpp
+  unit/test_path_smoothing.cpp
+  unit/test_camera_follow.cpp
+  unit/test_camera_chase.cpp
+  unit/test_camera_sky.cpp
+  unit/test_camera_path.cpp
   unit/test_camera.cpp
   unit/test_number_format.cpp
   unit/test_scene_writer.cpp
@@ -38,10 +44,10 @@ add_test(NAME fuzz.regressions
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set_tests_properties(fuzz.regressions PROPERTIES PASS_REGULAR_EXPRESSION "[1-9][0-9]* inputs replayed" LABELS unit)
 
-add_executable(golden_compare tools/golden_compare.cpp)
-add_executable(mask_check tools/mask_check.cpp)
-target_compile_options(golden_compare PRIVATE ${KF_TEST_WARNINGS})
-target_compile_options(mask_check PRIVATE ${KF_TEST_WARNINGS})
+foreach(tool golden_compare mask_check framing_check scenery_check camera_check)
+  add_executable(${tool} tools/${tool}.cpp)
+  target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS})
+endforeach()
 
 # A regex here must not contain ';': CMake would split it into a list of regexes,
 # any one of which passes the test.
@@ -63,6 +69,7 @@ function(kf_bad_test name status regex)
 endfunction()
 
 set(KF_EXAMPLE ${PROJECT_SOURCE_DIR}/examples/fly-by.key)
+set(KF_CAMERA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/camera)
 
 kf_cli_test(help 0 "Usage: keyframe \\[OPTIONS\\] INFILE \\[OUTPREFIX\\]" --help)
 kf_cli_test(version 0 "^keyframe ${PROJECT_VERSION}\n" --version)
@@ -86,6 +93,11 @@ kf_cli_test(check-good 0 "^keyframe: [^ ]*fly-by.key: 4 keys, 121 frames at 30 f
             --check ${KF_EXAMPLE})
 kf_cli_test(check-bad 1 "too-few-fields.key:1:20: error: too few fields"
             --check ${CMAKE_CURRENT_SOURCE_DIR}/bad/too-few-fields.key @OUT@/a_)
+# --check plans the camera too: a keyed camera that comes into the object is found.
+kf_cli_test(check-camera-path 1 "error: --camera path:[^ ]*comes-too-close.txt: the camera comes too close to the object at t = 0.8 s"
+            --check --camera path:${CMAKE_CURRENT_SOURCE_DIR}/bad/camera/comes-too-close.txt ${KF_EXAMPLE})
+kf_cli_test(check-camera-path-good 0 "4 keys, 121 frames at 30 fps. nothing written"
+            --check --camera path:${KF_CAMERA_DIR}/over-the-top.txt ${KF_EXAMPLE})
 kf_cli_test(check-writes-nothing 0 "nothing written"
             --check ${KF_EXAMPLE} @OUT@/a_)
 set_tests_properties(cli.check-writes-nothing PROPERTIES FIXTURES_SETUP check-writes-nothing)
@@ -169,6 +181,16 @@ foreach(bad ${KF_BAD_INPUTS})
   string(STRIP "${expected}" expected)
   kf_bad_test(${name} 1 "${expected}" ${bad} @OUT@/a_)
 endforeach()
+# Every bad camera path in bad/camera/: NAME.txt with --camera path:NAME.txt gives the
+# message in NAME.expect, status 1, no output.
+file(GLOB KF_BAD_CAMERA_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/bad/camera/*.txt)
+foreach(bad ${KF_BAD_CAMERA_PATHS})
+  get_filename_component(name ${bad} NAME_WE)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/bad/camera/${name}.expect expected)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/camera/${name}.expect)
+  string(STRIP "${expected}" expected)
+  kf_bad_test(camera-path-${name} 1 "${expected}" --camera path:${bad} ${KF_EXAMPLE} @OUT@/a_)
+endforeach()
 include(bad/options.cmake)
 
 # Bad inputs too big or too odd to keep in the repository, made at configure time.
@@ -220,7 +242,12 @@ set(KF_GOLDEN_CASES
   "ease-table|eased-stop|--ease table:${KF_EXAMPLES_DIR}/slow-start.txt"
   "speed-constant|zigzag|--translation catmull-rom --speed constant"
   "speed-eased|fly-by|--translation centripetal --speed constant --ease ease-in-out --ease-scope whole"
-  "camera-fixed|fly-by|--camera fixed")
+  "camera-fixed|fly-by|--camera fixed"
+  "camera-track|fly-by|--camera track"
+  "camera-chase|zigzag|--camera chase"
+  "camera-rigid|zigzag|--camera-smooth 0"
+  "camera-direction|fly-by|--camera-direction 0,1,-0.5 --framing 0.6"
+  "camera-path|fly-by|--camera path:${KF_CAMERA_DIR}/over-the-top.txt")
 set(KF_GOLDEN_UPDATE)
 foreach(case ${KF_GOLDEN_CASES})
   string(REPLACE "|" ";" fields "${case}")
@@ -242,6 +269,65 @@ endforeach()
 
 # `make golden`: regenerate tests/golden/ on purpose (then read the diff).
 add_custom_target(golden ${KF_GOLDEN_UPDATE} DEPENDS keyframe golden_compare VERBATIM)
+
+# The camera's motion and aim, read back from the written scenes at 30 fps and checked
+# against each mode's definition (tests/tools/camera_check.cpp, tests/cli/camera-motion).
+# kf_camera_test(NAME KEYS "OPTIONS" CHECK...)
+function(kf_camera_test name keys options)
+  add_test(NAME camera.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/camera-motion $<TARGET_FILE:keyframe>
+                   $<TARGET_FILE:camera_check> ${KF_WORK}/camera/${name} ${keys} "${options}" ${ARGN})
+  set_tests_properties(camera.${name} PROPERTIES LABELS camera)
+endfunction()
+set(KF_ZIGZAG ${PROJECT_SOURCE_DIR}/examples/zigzag.key)
+# frame: at a linear corner the camera's second difference is at most half the object's.
+kf_camera_test(frame-zigzag ${KF_ZIGZAG} "" aim smoother 0.5 turn 3 level framing 0.4)
+kf_camera_test(frame-fly-by ${KF_EXAMPLE} "--framing 0.6" aim smoother 0.5 turn 3 framing 0.6)
+# On a path of 1e5 units the object outruns any smoothing: the view still turns slowly.
+kf_camera_test(frame-far ${KF_CAMERA_DIR}/far-path.key "" aim turn 3 framing 0.4)
+kf_camera_test(frame-rigid ${KF_ZIGZAG} "--camera-smooth 0" aim turn 0.000001 framing 0.4)
+kf_camera_test(chase-zigzag ${KF_ZIGZAG} "--camera chase" aim turn 3 level behind 0.8)
+kf_camera_test(chase-u-turn ${KF_CAMERA_DIR}/u-turn.key "--camera chase --translation catmull-rom"
+               aim turn 3 level behind 0.8)
+kf_camera_test(chase-far ${KF_CAMERA_DIR}/far-path.key "--camera chase" aim turn 3 behind 0.8)
+kf_camera_test(track-zigzag ${KF_ZIGZAG} "--camera track" aim framing 0.4)
+kf_camera_test(fixed-zigzag ${KF_ZIGZAG} "--camera fixed" fixed-aim turn 0)
+kf_camera_test(path-keys ${KF_EXAMPLE} "--camera path:${KF_CAMERA_DIR}/over-the-top.txt"
+               aim keys ${KF_CAMERA_DIR}/over-the-top.txt framing 0.4 sky 4)
+
+# The camera frames the object on paths of a millimetre to 1e5 units, in every mode
+# that follows it: rendered balls measured in pixels (tests/render/framing-check).
+foreach(scale_case "mm|1e-3|2e-4" "unit|1|0.1" "hundred|100|1" "far|1e5|1")
+  string(REPLACE "|" ";" fields "${scale_case}")
+  list(GET fields 0 scale_name)
+  list(GET fields 1 scale)
+  list(GET fields 2 radius)
+  foreach(mode frame chase track path)
+    add_test(NAME render.framing-${mode}-${scale_name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/framing-check $<TARGET_FILE:keyframe>
+                     $<TARGET_FILE:framing_check> $<TARGET_FILE:camera_check> ${mode} ${scale} ${radius}
+                     ${KF_WORK}/framing/${mode}-${scale_name})
+    set_tests_properties(render.framing-${mode}-${scale_name} PROPERTIES
+      SKIP_RETURN_CODE 77 LABELS "render;povray")
+  endforeach()
+endforeach()
+
+# The default scenery shows motion from a close camera at every scale: near the ground
+# at the start of the path, and high in the middle of the longest one.
+foreach(scenery_case "mm|1e-3|2e-4|0003|0006" "unit|1|0.1|0003|0006" "hundred|100|1|0003|0006"
+                     "far-low|1e5|1|0003|0006" "far-high|1e5|1|0075|0078")
+  string(REPLACE "|" ";" fields "${scenery_case}")
+  list(GET fields 0 case_name)
+  list(GET fields 1 scale)
+  list(GET fields 2 radius)
+  list(GET fields 3 first)
+  list(GET fields 4 second)
+  add_test(NAME render.scenery-${case_name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/scenery-check $<TARGET_FILE:keyframe>
+                   $<TARGET_FILE:scenery_check> ${scale} ${radius} ${first} ${second}
+                   ${KF_WORK}/scenery/${case_name})
+  set_tests_properties(render.scenery-${case_name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;povray")
+endforeach()
 
 add_test(NAME povray.key-transforms
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pov/key-transforms $<TARGET_FILE:keyframe>

@@ -31,6 +31,7 @@ struct AnimationOptions {
   bool werror = false;                 // treat warnings as errors
   bool progress = false;               // show a progress line (standard error is a terminal)
   CameraSettings camera;
+  std::string camera_path;  // --camera path:FILE: the FILE
 };
 
 // Exit statuses of the command.

@@ -1,69 +1,122 @@
-// Where the camera stands and what it looks at.
+// The camera stage: where the camera stands in every frame, what it looks at, and the
+// lens that keeps the object at its size on screen. docs/camera.md has each mode's
+// definition and guarantees.
 //
-// The camera stands still for the whole animation, at one location chosen from the
-// sampled path: the path's bounding sphere, grown by the object's radius, fits
-// inside the view cone (the cone inscribed in the image's frustum) with a margin.
-// `track` then looks at the object in every frame; `fixed` looks at the path's
-// centre. Either way the object is wholly in view in every frame:
-// - fixed: the grown sphere is inside the cone, and the object is inside it;
-// - track: the object is at the image centre, at distance >= D - R_path from the
-//   camera, where D = (R_path + r) / sin(a) and a is the cone's half angle, so it
-//   subtends at most asin(r / (D - R_path)) <= a.
+// In every mode but `fixed` the camera looks at the object's origin, so the object
+// is at the centre of every frame, and `angle` is chosen from the actual distance so
+// that the object's bounding sphere (--object-radius) fills --framing of the image
+// height (framing.hpp: the exact size, not the small-angle one).
+// - frame: travels with the object, seen from --camera-direction at the distance the
+//   nominal 40-degree lens needs; its own path is the object's smoothed over the clip
+//   (camera_follow.hpp), so it does not shake at corners.
+// - chase: behind and above the object's direction of travel, world up, no roll;
+//   the heading is smoothed over the clip and turns at a bounded rate
+//   (camera_chase.hpp).
+// - track: stands at one place for the whole clip (the fixed location below) and
+//   turns and zooms to keep the object framed.
+// - fixed: the same place, looking at the path's centre with the nominal lens: the
+//   whole path in view, a locked-off shot. The path's bounding sphere, grown by the
+//   object's radius, lies inside the cone inscribed in the image, with a margin.
+// - path: a camera path keyed by the user (camera_path.hpp), looking at the object.
+// The sky never flips between frames (camera_sky.hpp).
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
 
+#include "keyframe/camera_chase.hpp"
+#include "keyframe/camera_follow.hpp"
+#include "keyframe/camera_path.hpp"
+#include "keyframe/camera_sky.hpp"
+#include "keyframe/interpolate.hpp"
 #include "keyframe/math.hpp"
+#include "keyframe/sampler.hpp"
 
 namespace keyframe {
 
-enum class CameraMode { track, fixed };
+enum class CameraMode { frame, chase, track, fixed, path };
 
 struct CameraSettings {
-  CameraMode mode = CameraMode::track;
-  int width = 640;                     // pixels: only the aspect ratio matters here
-  int height = 480;                    // pixels
-  double object_radius = 1.0;          // bounding radius of the template's object
-  double vertical_fov_degrees = 40.0;  // full angle
+  CameraMode mode = CameraMode::frame;
+  int width = 640;             // pixels: only the aspect ratio matters here
+  int height = 480;            // pixels
+  double object_radius = 1.0;  // bounding radius of the template's object
+  double framing = 0.4;        // share of the image height the object's sphere fills
+  // Where the camera is seen from the object (frame), or from the path's centre
+  // (track, fixed): in front (-z), a little to the right and above, so that motion in
+  // x, y and z all show. Any length but zero.
+  Vec3 direction{0.45, 0.3, -1.0};
+  double smooth_seconds = 0.5;  // frame, chase: the smoothing's standard deviation, s
+
+  double aspect() const { return static_cast<double>(width) / height; }
 };
 
-// The sampled path: bounding box, and the bounding sphere about the box centre.
+// The object's path as sampled at the frame times.
 struct PathBounds {
-  Vec3 min, max;
-  Vec3 center;
-  double radius = 0;
+  Vec3 min, max;            // its bounding box
+  Vec3 center;              // the box's centre
+  double radius = 0;        // the farthest sampled position from the centre
+  double largest_step = 0;  // the farthest the object moves from one frame to the next
 };
 
-// Accumulates PathBounds from sampled positions, in two passes (box, then radius).
-class PathBoundsBuilder {
+// Two passes over the positions at the frame times: the box for the centre, then the
+// radius (tighter than the box's half diagonal) and the largest step.
+PathBounds sample_path_bounds(const Interpolator& interpolator, const FrameTiming& timing);
+
+// What one frame's camera block says.
+struct CameraView {
+  Vec3 location;
+  Vec3 look_at;
+  Vec3 sky;
+  double angle_degrees = 0;  // POV-Ray's `angle`: the horizontal field of view
+};
+
+// `track` and `fixed` stand here: the path's centre plus the unit direction times
+// D = 1.15 (R_path + r) / sin(c), c the half angle of the cone inscribed in the
+// nominal lens's image. Seen from there with that lens, the object is wholly in view
+// anywhere on its path.
+Vec3 fixed_camera_location(const PathBounds& path, const CameraSettings& settings);
+
+// The lens for a camera at `location` looking at the object's origin at `object`:
+// the horizontal angle (degrees) at which the object's sphere fills the framing.
+// Nothing when the camera is inside the sphere, or so near it that no lens of less
+// than 179 degrees frames it.
+std::optional<double> framing_angle_degrees(Vec3 location, Vec3 object,
+                                            const CameraSettings& settings);
+
+// A camera too close to the object (a keyed path): the run stops with this message.
+struct CameraError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Plans the camera over the whole clip once, then gives each frame's view. Views are
+// asked for in increasing time: the sky carries over from one frame to the next.
+class CameraPlanner {
  public:
-  void add_to_box(Vec3 p);
-  void finish_box();
-  void add_to_radius(Vec3 p);
-  PathBounds bounds() const { return bounds_; }
+  // `keyed` is the camera path of CameraMode::path (and must then be given). Throws
+  // CameraError when a keyed camera comes within the object's radius at some frame.
+  CameraPlanner(const Interpolator& interpolator, const FrameTiming& timing,
+                const CameraSettings& settings, const PathBounds& path, const CameraPath* keyed);
+
+  CameraView view(double t, Vec3 object_position);
+
+  // The box of the camera's locations over all frames (KF_Camera_Min, KF_Camera_Max).
+  Vec3 location_min() const { return location_min_; }
+  Vec3 location_max() const { return location_max_; }
 
  private:
-  PathBounds bounds_;
-  bool empty_ = true;
+  Vec3 location(double t, Vec3 object_position) const;
+
+  CameraSettings settings_;
+  PathBounds path_;
+  const CameraPath* keyed_;
+  Vec3 fixed_location_;
+  std::optional<FollowPlan> follow_;
+  std::optional<ChasePlan> chase_;
+  SkyKeeper sky_;
+  Vec3 location_min_, location_max_;
 };
-
-struct CameraRig {
-  Vec3 location;
-  double horizontal_fov_degrees = 0;  // POV-Ray's `angle`
-  double aspect = 4.0 / 3.0;          // width / height, POV-Ray's `right`
-};
-
-// The view direction from the path centre towards the camera: in front (-z), a
-// little to the right and above, so that motion in x, y and z all show.
-Vec3 camera_offset_direction();
-
-CameraRig place_camera(const PathBounds& path, const CameraSettings& settings);
-
-// What the camera looks at in a frame whose object is at `object_position`.
-Vec3 camera_look_at(const CameraSettings& settings, const PathBounds& path, Vec3 object_position);
-
-// A sky vector usable with this view: +y, unless the view is (nearly) vertical,
-// where POV-Ray could not build a camera frame from it; then +z.
-Vec3 camera_sky(Vec3 location, Vec3 look_at);
 
 }  // namespace keyframe

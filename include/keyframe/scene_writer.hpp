@@ -13,9 +13,10 @@ namespace keyframe {
 // What stays the same in every frame of an animation.
 struct SceneSettings {
   std::string template_include;  // as written in #include "...", relative to the frame
-  CameraRig camera;
-  CameraSettings camera_settings;
+  double aspect = 4.0 / 3.0;     // width / height: POV-Ray's `right`
+  double object_radius = 1;
   PathBounds path;
+  Vec3 camera_min, camera_max;  // the box of the camera's locations over the clip
   std::uint64_t frame_count = 1;
 };
 
@@ -23,6 +24,7 @@ struct FrameState {
   std::uint64_t index = 0;
   double time = 0;  // s
   Pose pose;
+  CameraView camera;
 };
 
 // The whole scene file of one frame, replacing the contents of `out`.

@@ -18,8 +18,32 @@ kf_bad_test(width-zero 2 "keyframe: error: --width: expected a whole number from
 kf_bad_test(width-fraction 2 "keyframe: error: --width: expected a whole number from 1 to 100000, got '10.5'"
             --width 10.5 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(no-arguments 2 "keyframe: error: INFILE is required\nusage: keyframe \\[options\\] INFILE OUTPREFIX")
-kf_bad_test(camera-unknown 2 "keyframe: error: --camera: sideways not in \\{track,fixed\\}"
+kf_bad_test(camera-unknown 2 "keyframe: error: --camera: 'sideways' is not one of frame, chase, track, fixed, path:FILE"
             --camera sideways ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-path-no-file 2 "keyframe: error: --camera: path: needs a file, e.g. path:camera.txt"
+            --camera path: ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-path-missing 1 "keyframe: error: --camera path: cannot open '[^']*no-such.txt': No such file or directory"
+            --camera path:${CMAKE_CURRENT_SOURCE_DIR}/no-such.txt ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(framing-one 2 "keyframe: error: --framing: expected a number greater than 0 and less than 1, got '1'"
+            --framing 1 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(framing-zero 2 "keyframe: error: --framing: expected a number greater than 0 and less than 1, got '0'"
+            --framing 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(framing-nan 2 "keyframe: error: --framing: expected a number greater than 0 and less than 1, got 'nan'"
+            --framing nan ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(framing-with-fixed 2 "keyframe: error: --framing applies to every --camera mode but fixed, which shows the whole path"
+            --camera fixed --framing 0.5 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-direction-zero 2 "keyframe: error: --camera-direction: the direction 0,0,0 points nowhere"
+            --camera-direction 0,0,0 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-direction-two-numbers 2 "keyframe: error: --camera-direction: expected three numbers X,Y,Z, got '1,2'"
+            --camera-direction 1,2 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-direction-not-numbers 2 "keyframe: error: --camera-direction: expected three numbers X,Y,Z, got 'up'"
+            --camera-direction up ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-direction-with-chase 2 "keyframe: error: --camera-direction applies to --camera frame, track and fixed, not chase"
+            --camera chase --camera-direction 1,0,0 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-smooth-negative 2 "keyframe: error: --camera-smooth: expected a number from 0 to 1000000, got '-1'"
+            --camera-smooth=-1 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-smooth-with-track 2 "keyframe: error: --camera-smooth applies to --camera frame and chase, not track"
+            --camera track --camera-smooth 1 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(object-radius-zero 2 "keyframe: error: --object-radius: expected a number greater than 0 and at most 1000000000, got '0'"
             --object-radius 0 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(missing-input 1 "keyframe: error: cannot open '[^']*no-such.key': No such file or directory"

@@ -1,6 +1,7 @@
 // Fuzz entry point for parsing and validation, and for everything a valid track
 // then goes through: interpolation in every mode, sampling, the camera and the scene
-// writer. The same bytes are also read as a timing table and as an --ease value.
+// writer. The same bytes are also read as a timing table, as an --ease value and as
+// a camera path.
 //
 // A crash is any of: a sanitizer report, an uncaught exception (write_scene throws
 // on a non-finite number), or a broken invariant checked below (__builtin_trap).
@@ -58,6 +59,23 @@ void fuzz_ease(std::string_view text) {
   }
 }
 
+// The same bytes as a camera path (--camera path:FILE).
+void fuzz_camera_path(std::string_view text) {
+  Diagnostics diagnostics("camera");
+  const RawKeyframes raw = parse_camera_keys(text, diagnostics);
+  check_diagnostics(diagnostics);
+  if (diagnostics.has_errors()) return;
+  const std::optional<CameraPath> path =
+      build_camera_path(raw, TranslationMode::catmull_rom, diagnostics);
+  check_diagnostics(diagnostics);
+  require(path.has_value() != diagnostics.has_errors());
+  if (!path) return;
+  for (std::size_t k = 0; k < path->keys().size() && k < 64; ++k) {
+    const Vec3 p = path->position(path->keys().time(k));
+    require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+  }
+}
+
 void fuzz_track(const Track& track, std::uint32_t h) {
   InterpolationOptions options;
   options.translation = static_cast<TranslationMode>((h >> 2) % 4);
@@ -83,17 +101,18 @@ void fuzz_track(const Track& track, std::uint32_t h) {
   require(timing.has_value() && timing->count >= 1 && timing->count <= 64);
 
   Sampler sampler(interpolator);
-  PathBoundsBuilder builder;
-  for (std::uint64_t i = 0; i < timing->count; ++i) builder.add_to_box(sampler.position(timing->time(i)));
-  builder.finish_box();
-  for (std::uint64_t i = 0; i < timing->count; ++i) builder.add_to_radius(sampler.position(timing->time(i)));
-
+  CameraSettings camera;
+  // frame, chase, track, fixed; the keyed path is fuzzed through its parser below.
+  camera.mode = static_cast<CameraMode>((h >> 10) % 4);
+  camera.smooth_seconds = (h >> 12) & 1 ? 0.5 : 0;
+  camera.framing = (h >> 13) & 1 ? 0.4 : 0.95;
   SceneSettings scene;
   scene.template_include = "default.inc";
-  scene.camera_settings.mode = (h >> 10) & 1 ? CameraMode::fixed : CameraMode::track;
   scene.frame_count = timing->count;
-  scene.path = builder.bounds();
-  scene.camera = place_camera(scene.path, scene.camera_settings);
+  scene.path = sample_path_bounds(interpolator, *timing);
+  CameraPlanner planner(interpolator, *timing, camera, scene.path, nullptr);
+  scene.camera_min = planner.location_min();
+  scene.camera_max = planner.location_max();
   std::string text;
   for (std::uint64_t i = 0; i < timing->count; ++i) {
     FrameState frame;
@@ -101,6 +120,11 @@ void fuzz_track(const Track& track, std::uint32_t h) {
     frame.time = timing->time(i);
     frame.pose = sampler.pose(frame.time);
     require(std::fabs(length(frame.pose.orientation) - 1) < 1e-9);
+    frame.camera = planner.view(frame.time, frame.pose.position);
+    // The camera stays outside the object, with a lens POV-Ray takes.
+    require(camera.mode == CameraMode::fixed ||
+            length(frame.camera.location - frame.pose.position) > camera.object_radius);
+    require(frame.camera.angle_degrees > 0 && frame.camera.angle_degrees < 180);
     write_scene(text, scene, frame);  // throws on anything not finite
   }
   // Both ends and around every key, as the tests do.
@@ -120,6 +144,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const std::uint32_t h = fnv1a(text);
   fuzz_ease(text);
+  fuzz_camera_path(text);
 
   Diagnostics diagnostics("fuzz.key");
   const RawKeyframes raw = parse_keyframes(text, diagnostics);

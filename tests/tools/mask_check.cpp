@@ -5,12 +5,11 @@
 // there are none or if any lies on the image border (the object would be cut off).
 // With a reference image, also fails if more than MAX_DIFFERENT_FRACTION of the object's
 // pixels differ between the two masks.
-#include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <string>
 #include <vector>
+
+#include "ppm.hpp"
 
 namespace {
 
@@ -19,44 +18,16 @@ struct Mask {
   std::vector<bool> object;
 };
 
-// The next header field, skipping white space and "# ..." comment lines.
-template <typename T>
-void read_field(std::istream& in, T& value) {
-  in >> std::ws;
-  while (in.peek() == '#') {
-    std::string comment;
-    std::getline(in, comment);
-    in >> std::ws;
-  }
-  in >> value;
-}
-
+// The object's pixels: any channel below half.
 bool read_mask(const char* path, Mask& mask) {
-  std::ifstream in(path, std::ios::binary);
-  std::string magic;
-  int max_value = 0;
-  read_field(in, magic);
-  read_field(in, mask.width);
-  read_field(in, mask.height);
-  read_field(in, max_value);
-  in.get();  // the one white space byte before the pixels
-  if (!in || magic != "P6" || max_value <= 0 || max_value > 65535) {
-    std::cerr << path << ": not a binary PPM\n";
-    return false;
-  }
-  const int bytes = max_value > 255 ? 2 : 1;
-  std::vector<unsigned char> data(static_cast<std::size_t>(mask.width) * mask.height * 3 * bytes);
-  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
-  if (!in) {
-    std::cerr << path << ": truncated\n";
-    return false;
-  }
-  mask.object.assign(static_cast<std::size_t>(mask.width) * mask.height, false);
-  for (std::size_t p = 0; p < mask.object.size(); ++p) {
+  keyframe::test::Image image;
+  if (!keyframe::test::read_ppm(path, image)) return false;
+  mask.width = image.width;
+  mask.height = image.height;
+  mask.object.assign(image.pixels(), false);
+  for (std::size_t p = 0; p < image.pixels(); ++p) {
     for (int c = 0; c < 3; ++c) {
-      const std::size_t at = (p * 3 + c) * bytes;
-      const int v = bytes == 2 ? data[at] << 8 | data[at + 1] : data[at];
-      if (2 * v < max_value) mask.object[p] = true;
+      if (image.channel(p, c) < 0.5) mask.object[p] = true;
     }
   }
   return true;

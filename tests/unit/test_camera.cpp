@@ -1,5 +1,8 @@
-// Camera placement: the object is wholly in view in every frame, in both modes.
+// The camera stage: every mode aims where its definition says, frames the object at
+// its size, and keeps it in view; expectations computed here, not by the camera code.
 #include <algorithm>
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "keyframe/camera.hpp"
@@ -8,98 +11,233 @@
 namespace keyframe {
 namespace {
 
-PathBounds bounds_of(const std::vector<Vec3>& path) {
-  PathBoundsBuilder builder;
-  for (Vec3 p : path) builder.add_to_box(p);
-  builder.finish_box();
-  for (Vec3 p : path) builder.add_to_radius(p);
-  return builder.bounds();
-}
+using test::near_vec;
+using test::track_from;
+
+// Shares of the image height.
+constexpr double kShareTolerance = 1e-9;
 
 double angle_between(Vec3 a, Vec3 b) { return std::atan2(length(cross(a, b)), dot(a, b)); }
 
-// The half angle of the cone inscribed in the image frustum.
-double half_cone(const CameraRig& rig, const CameraSettings& settings) {
-  const double half_vertical = degrees_to_radians(settings.vertical_fov_degrees) / 2;
-  const double half_horizontal = degrees_to_radians(rig.horizontal_fov_degrees) / 2;
-  return std::min(half_vertical, half_horizontal);
+// The nominal lens, written out: a vertical field of view of 40 degrees, and POV-Ray's
+// horizontal `angle` for it at width / height = aspect.
+double nominal_horizontal_degrees(double aspect) {
+  return 2 * std::atan(std::tan(degrees_to_radians(20)) * aspect) * 180 / kPi;
 }
 
-// Largest angle from the view axis at which any part of an object of radius r at p is seen.
-double object_extent_angle(const CameraRig& rig, Vec3 look_at, Vec3 p, double r) {
-  const Vec3 to_object = p - rig.location;
-  return angle_between(look_at - rig.location, to_object) + std::asin(r / length(to_object));
+struct CameraRun {
+  std::vector<double> times;
+  std::vector<Vec3> objects;
+  std::vector<CameraView> views;
+};
+
+CameraRun run_camera(const std::string& keys, const CameraSettings& settings, double fps = 30,
+                     const CameraPath* keyed = nullptr) {
+  const Track track = track_from(keys);
+  const Interpolator interpolator(track, {});
+  const FrameTiming timing = *frame_timing(track.start_time(), track.end_time(), fps, 100000);
+  const PathBounds bounds = sample_path_bounds(interpolator, timing);
+  CameraPlanner planner(interpolator, timing, settings, bounds, keyed);
+  Sampler sampler(interpolator);
+  CameraRun run;
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    const double t = timing.time(i);
+    run.times.push_back(t);
+    run.objects.push_back(sampler.position(t));
+    run.views.push_back(planner.view(t, run.objects.back()));
+    // The box of camera locations holds every frame's.
+    const Vec3 c = run.views.back().location;
+    EXPECT_TRUE(c.x >= planner.location_min().x && c.y >= planner.location_min().y &&
+                c.z >= planner.location_min().z && c.x <= planner.location_max().x &&
+                c.y <= planner.location_max().y && c.z <= planner.location_max().z);
+  }
+  return run;
 }
 
-void expect_object_always_in_view(const std::vector<Vec3>& path, CameraSettings settings) {
-  const PathBounds bounds = bounds_of(path);
-  const CameraRig rig = place_camera(bounds, settings);
-  const double limit = half_cone(rig, settings);
-  for (Vec3 p : path) {
-    const Vec3 look_at = camera_look_at(settings, bounds, p);
-    EXPECT_LT(object_extent_angle(rig, look_at, p, settings.object_radius), limit)
-        << "object at <" << p.x << ", " << p.y << ", " << p.z << ">";
+const char* const kFlyBy =
+    "0.0, -2.5,0,1.5, 0,1,0,0\n1.5, -0.8,0.8,0, 1,0,0,35\n3.0, 1.2,1.2,0, 0,1,0,90\n"
+    "4.0, 2.5,0.7,1.5, 0,1,0,180\n";
+
+// A path of hundreds of units, fast for a radius-1 object.
+const char* const kFarPath =
+    "0, 0,0,0, 0,1,0,0\n1.5, 150,20,100, 0,1,0,0\n3, 300,0,-50, 0,1,0,0\n4.5, 200,60,-250, "
+    "0,1,0,0\n"
+    "6, 400,10,-300, 0,1,0,0\n";
+
+TEST(Camera, EveryTrackingModeAimsAtTheObjectAndFramesIt) {
+  for (CameraMode mode : {CameraMode::frame, CameraMode::chase, CameraMode::track}) {
+    for (const char* keys : {kFlyBy, kFarPath}) {
+      for (double framing : {0.1, 0.4, 0.9}) {
+        CameraSettings settings;
+        settings.mode = mode;
+        settings.framing = framing;
+        const CameraRun run = run_camera(keys, settings);
+        const double aspect = 640.0 / 480.0;
+        for (std::size_t i = 0; i < run.views.size(); ++i) {
+          const CameraView& v = run.views[i];
+          EXPECT_TRUE(near_vec(v.look_at, run.objects[i], 0));
+          // POV-Ray's vertical half angle from its horizontal `angle` and `right`.
+          const double tan_half_vertical =
+              std::tan(degrees_to_radians(v.angle_degrees) / 2) / aspect;
+          const double distance = length(run.objects[i] - v.location);
+          EXPECT_NEAR(test::projected_height_share(1, distance, tan_half_vertical), framing,
+                      kShareTolerance)
+              << "mode " << static_cast<int>(mode) << " frame " << i;
+        }
+      }
+    }
   }
 }
 
-TEST(Camera, KeepsTheObjectInViewForRandomPaths) {
+TEST(Camera, TallImagesFrameTheObjectByTheirWidth) {
+  CameraSettings settings;
+  settings.width = 300;
+  settings.height = 900;
+  settings.framing = 0.6;
+  const CameraRun run = run_camera(kFlyBy, settings);
+  const CameraView& v = run.views[40];
+  // The sphere's width share: the horizontal half angle is POV-Ray's angle / 2.
+  const double distance = length(run.objects[40] - v.location);
+  EXPECT_NEAR(
+      test::projected_height_share(1, distance, std::tan(degrees_to_radians(v.angle_degrees) / 2)),
+      0.6, kShareTolerance);
+}
+
+TEST(Camera, FrameTravelsWithTheObjectFromItsDirection) {
+  CameraSettings settings;
+  settings.direction = {0, 1, -1};
+  const CameraRun run = run_camera(kFlyBy, settings);
+  for (std::size_t i = 0; i < run.views.size(); ++i) {
+    const Vec3 from_object = run.views[i].location - run.objects[i];
+    // Within the reach of the steady direction (camera_follow.hpp)
+    EXPECT_LT(angle_between(from_object, settings.direction), std::asin(kFollowReach) * 1.05) << i;
+  }
+  // and exactly on it at the first and last frame.
+  EXPECT_LT(angle_between(run.views.front().location - run.objects.front(), settings.direction),
+            1e-9);
+  EXPECT_LT(angle_between(run.views.back().location - run.objects.back(), settings.direction),
+            1e-9);
+}
+
+TEST(Camera, TrackStandsStillAndFixedLooksAtThePathCentre) {
+  CameraSettings settings;
+  settings.mode = CameraMode::track;
+  const CameraRun track = run_camera(kFlyBy, settings);
+  settings.mode = CameraMode::fixed;
+  const CameraRun fixed = run_camera(kFlyBy, settings);
+  // The path's centre, from its bounding box: x in [-2.5, 2.5], y in [0, 1.2], z in [0, 1.5].
+  const Vec3 centre{0, 0.6, 0.75};
+  for (std::size_t i = 0; i < fixed.views.size(); ++i) {
+    EXPECT_TRUE(near_vec(track.views[i].location, track.views[0].location, 0));
+    EXPECT_TRUE(near_vec(fixed.views[i].location, track.views[0].location, 0));
+    EXPECT_TRUE(near_vec(fixed.views[i].look_at, centre, 1e-12));
+    EXPECT_NEAR(fixed.views[i].angle_degrees, nominal_horizontal_degrees(640.0 / 480.0), 1e-9);
+  }
+}
+
+// fixed: the whole path in view. The largest angle from the view axis at which any
+// part of the object is seen stays inside the cone inscribed in the image, whose half
+// angle is the smaller of the two half fields of view (computed here from 40 degrees).
+TEST(Camera, FixedKeepsTheWholePathInViewForRandomPaths) {
   test::Random random;
-  for (int n = 0; n < 50; ++n) {
-    std::vector<Vec3> path;
+  for (int n = 0; n < 30; ++n) {
+    std::string keys;
     const double scale = std::pow(10.0, random.uniform(-3, 4));
-    for (int i = 0; i < 40; ++i) {
-      path.push_back(Vec3{random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)} *
-                     scale);
+    for (int k = 0; k < 12; ++k) {
+      char line[200];
+      std::snprintf(line, sizeof line, "%d, %.17g,%.17g,%.17g, 0,1,0,0\n", k,
+                    scale * random.uniform(-1, 1), scale * random.uniform(-1, 1),
+                    scale * random.uniform(-1, 1));
+      keys += line;
     }
-    for (CameraMode mode : {CameraMode::track, CameraMode::fixed}) {
+    CameraSettings settings;
+    settings.mode = CameraMode::fixed;
+    settings.object_radius = random.uniform(0.01, 3) * scale;
+    settings.width = n % 2 ? 640 : 300;  // wide and tall images
+    settings.height = n % 2 ? 480 : 900;
+    const double aspect = static_cast<double>(settings.width) / settings.height;
+    const double half_vertical = degrees_to_radians(20);
+    const double half_horizontal = std::atan(std::tan(half_vertical) * aspect);
+    const double limit = std::min(half_vertical, half_horizontal);
+    const CameraRun run = run_camera(keys, settings, 4);
+    for (std::size_t i = 0; i < run.views.size(); ++i) {
+      const Vec3 to_object = run.objects[i] - run.views[i].location;
+      const double extent = angle_between(run.views[i].look_at - run.views[i].location, to_object) +
+                            std::asin(settings.object_radius / length(to_object));
+      EXPECT_LT(extent, limit) << "path " << n << " frame " << i;
+    }
+  }
+}
+
+TEST(Camera, ViewsTurnSlowlyAndTheSkyNeverFlips) {
+  for (CameraMode mode : {CameraMode::frame, CameraMode::chase, CameraMode::track}) {
+    for (const char* keys : {kFlyBy, kFarPath}) {
       CameraSettings settings;
       settings.mode = mode;
-      settings.object_radius = random.uniform(0.01, 3) * scale;
-      settings.width = n % 2 ? 640 : 300;  // wide and tall images
-      settings.height = n % 2 ? 480 : 900;
-      expect_object_always_in_view(path, settings);
+      const CameraRun run = run_camera(keys, settings);
+      for (std::size_t i = 1; i < run.views.size(); ++i) {
+        const CameraView &a = run.views[i - 1], &b = run.views[i];
+        EXPECT_LT(angle_between(a.look_at - a.location, b.look_at - b.location),
+                  degrees_to_radians(mode == CameraMode::track ? 10 : 3))
+            << static_cast<int>(mode) << " frame " << i;
+        EXPECT_TRUE(near_vec(b.sky, {0, 1, 0}, 0));
+      }
     }
   }
 }
 
-TEST(Camera, TallImagesAreLimitedByTheirWidth) {
+TEST(Camera, AKeyedCameraIsAtItsKeysAndLooksAtTheObject) {
+  Diagnostics diagnostics("cam.txt");
+  const RawKeyframes raw = parse_camera_keys("0, 0,2,-8\n2, 6,3,-6\n4, 0,1,8\n", diagnostics);
+  const auto path = build_camera_path(raw, TranslationMode::catmull_rom, diagnostics);
+  ASSERT_TRUE(path.has_value());
   CameraSettings settings;
-  settings.width = 200;
-  settings.height = 800;
-  const CameraRig rig = place_camera(bounds_of({{0, 0, 0}}), settings);
-  EXPECT_LT(rig.horizontal_fov_degrees, settings.vertical_fov_degrees);
-  EXPECT_DOUBLE_EQ(rig.aspect, 0.25);
+  settings.mode = CameraMode::path;
+  const CameraRun run = run_camera(kFlyBy, settings, 30, &*path);
+  EXPECT_TRUE(near_vec(run.views[0].location, {0, 2, -8}, 1e-12));
+  EXPECT_TRUE(near_vec(run.views[60].location, {6, 3, -6}, 1e-12));
+  EXPECT_TRUE(near_vec(run.views[120].location, {0, 1, 8}, 1e-12));
+  for (std::size_t i = 0; i < run.views.size(); ++i) {
+    EXPECT_TRUE(near_vec(run.views[i].look_at, run.objects[i], 0));
+  }
 }
 
-TEST(Camera, OnePointPathGetsACameraAtADistance) {
+TEST(Camera, AKeyedCameraThatComesIntoTheObjectStopsTheRun) {
+  Diagnostics diagnostics("cam.txt");
+  // The object passes (0, 1, 0.75) near t = 1.75; the camera goes through it.
+  const RawKeyframes raw = parse_camera_keys("0, -4,1,0.75\n4, 4,1,0.75\n", diagnostics);
+  const auto path = build_camera_path(raw, TranslationMode::linear, diagnostics);
+  ASSERT_TRUE(path.has_value());
   CameraSettings settings;
-  const PathBounds bounds = bounds_of({{1, 2, 3}});
-  EXPECT_EQ(bounds.radius, 0);
-  const CameraRig rig = place_camera(bounds, settings);
-  EXPECT_GT(length(rig.location - Vec3{1, 2, 3}), settings.object_radius);
-  expect_object_always_in_view({{1, 2, 3}}, settings);
+  settings.mode = CameraMode::path;
+  try {
+    run_camera(kFlyBy, settings, 30, &*path);
+    FAIL() << "no error";
+  } catch (const CameraError& e) {
+    EXPECT_NE(std::string(e.what()).find("the camera comes too close to the object at t = "),
+              std::string::npos)
+        << e.what();
+  }
 }
 
-TEST(Camera, FixedLooksAtThePathCentreTrackAtTheObject) {
-  const PathBounds bounds = bounds_of({{0, 0, 0}, {4, 2, 0}});
-  CameraSettings settings;
-  settings.mode = CameraMode::fixed;
-  EXPECT_TRUE(test::near_vec(camera_look_at(settings, bounds, {4, 2, 0}), {2, 1, 0}, 0));
-  settings.mode = CameraMode::track;
-  EXPECT_TRUE(test::near_vec(camera_look_at(settings, bounds, {4, 2, 0}), {4, 2, 0}, 0));
-}
-
-TEST(Camera, SkyIsUpUnlessTheViewIsVertical) {
-  EXPECT_TRUE(test::near_vec(camera_sky({0, 5, -5}, {0, 0, 0}), {0, 1, 0}, 0));
-  EXPECT_TRUE(test::near_vec(camera_sky({0, 5, 0}, {0, 0, 0}), {0, 0, 1}, 0));
-  EXPECT_TRUE(test::near_vec(camera_sky({1e-9, -5, 0}, {0, 0, 0}), {0, 0, 1}, 0));
-  EXPECT_TRUE(test::near_vec(camera_sky({1, 1, 1}, {1, 1, 1}), {0, 0, 1}, 0));
+TEST(Camera, AStillGetsACameraOutsideTheObjectInEveryMode) {
+  for (CameraMode mode :
+       {CameraMode::frame, CameraMode::chase, CameraMode::track, CameraMode::fixed}) {
+    CameraSettings settings;
+    settings.mode = mode;
+    const CameraRun run = run_camera("0, 1,2,3, 0,1,0,20\n", settings);
+    ASSERT_EQ(run.views.size(), 1u);
+    EXPECT_GT(length(run.views[0].location - Vec3{1, 2, 3}), 2 * settings.object_radius);
+  }
 }
 
 TEST(Camera, BoundsUseTheFarthestSampledPoint) {
-  const PathBounds b = bounds_of({{-1, 0, 0}, {1, 0, 0}, {0, 0.5, 0}});
-  EXPECT_TRUE(test::near_vec(b.center, {0, 0.25, 0}, 0));
+  const Track track = track_from("0, -1,0,0, 0,1,0,0\n1, 1,0,0, 0,1,0,0\n2, 0,0.5,0, 0,1,0,0\n");
+  const Interpolator interpolator(track, {});
+  const PathBounds b = sample_path_bounds(interpolator, *frame_timing(0, 2, 1, 10));
+  EXPECT_TRUE(near_vec(b.center, {0, 0.25, 0}, 0));
   EXPECT_DOUBLE_EQ(b.radius, std::sqrt(1 + 0.0625));
+  EXPECT_DOUBLE_EQ(b.largest_step, 2);  // from (-1, 0, 0) to (1, 0, 0)
 }
 
 }  // namespace

@@ -39,17 +39,24 @@ TEST(WriteScene, DeclaresEveryNameOnceAndPlacesTheObject) {
   SceneSettings settings;
   settings.template_include = "default.inc";
   settings.frame_count = 10;
-  settings.camera.location = {0, 2, -10};
-  settings.camera.aspect = 4.0 / 3.0;
-  settings.camera.horizontal_fov_degrees = 50;
+  settings.aspect = 4.0 / 3.0;
+  settings.camera_min = {-1, 2, -10};
+  settings.camera_max = {1, 2, -9};
   FrameState frame;
+  frame.camera.location = {0, 2, -10};
+  frame.camera.look_at = {1, 0, 2};
+  frame.camera.sky = {0, 1, 0};
+  frame.camera.angle_degrees = 50.25;
   frame.index = 3;
   frame.time = 0.1;
   frame.pose.position = {1, -0.0, 2};
   std::string scene;
   write_scene(scene, settings, frame);
-  for (const char* name : {"KF_Frame", "KF_Frame_Count", "KF_Time", "KF_Position", "KF_Orientation",
-                           "KF_Transform", "KF_Camera_Location", "KF_Camera_Look_At"}) {
+  for (const char* name :
+       {"KF_Frame", "KF_Frame_Count", "KF_Time", "KF_Position", "KF_Orientation", "KF_Transform",
+        "KF_Camera_Location", "KF_Camera_Look_At", "KF_Camera_Sky", "KF_Camera_Angle",
+        "KF_Camera_Min", "KF_Camera_Max", "KF_Object_Radius", "KF_Path_Min", "KF_Path_Max",
+        "KF_Path_Center", "KF_Path_Radius", "KF_Path_Step"}) {
     const std::regex declare(std::string("#declare ") + name + " = ");
     const auto n = std::distance(std::sregex_iterator(scene.begin(), scene.end(), declare),
                                  std::sregex_iterator());
@@ -63,6 +70,12 @@ TEST(WriteScene, DeclaresEveryNameOnceAndPlacesTheObject) {
   EXPECT_NE(scene.find("#declare KF_Orientation = <1, 0, 0, 0>;"), std::string::npos);
   EXPECT_NE(scene.find("#include \"default.inc\""), std::string::npos);
   EXPECT_NE(scene.find("look_at KF_Camera_Look_At"), std::string::npos);
+  // The frame's own camera, and the lens by name, so a template can read it.
+  EXPECT_NE(scene.find("#declare KF_Camera_Location = <0, 2, -10>;"), std::string::npos);
+  EXPECT_NE(scene.find("#declare KF_Camera_Look_At = <1, 0, 2>;"), std::string::npos);
+  EXPECT_NE(scene.find("#declare KF_Camera_Angle = 50.25;"), std::string::npos);
+  EXPECT_NE(scene.find("#declare KF_Camera_Max = <1, 2, -9>;"), std::string::npos);
+  EXPECT_NE(scene.find("  angle KF_Camera_Angle\n"), std::string::npos);
   EXPECT_NE(scene.find("right x * 1.3333333333"), std::string::npos);
   EXPECT_NE(scene.find("object { KF_Object transform { KF_Transform } }"), std::string::npos);
   EXPECT_EQ(scene.find("-0,"), std::string::npos);

@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "keyframe/math.hpp"
+#include "keyframe/track.hpp"
 
 namespace keyframe::test {
 
@@ -58,5 +60,33 @@ struct Random {
   }
   Quat rotation() { return quat_from_axis_angle(unit_vector(), uniform(-2 * kPi, 2 * kPi)); }
 };
+
+// A track from keyframe text that must be valid.
+inline Track track_from(const std::string& text) {
+  Diagnostics diagnostics("test");
+  std::optional<Track> track = build_track(parse_keyframes(text, diagnostics), {}, diagnostics);
+  EXPECT_TRUE(track.has_value()) << text;
+  return *track;
+}
+
+// The share of the image height filled by a sphere of radius r whose centre lies on
+// the view axis at distance d > r, for a lens whose vertical half angle has tangent
+// `tan_half_vertical`, found by brute force rather than by formula: the largest
+// image height y / z of a point of the sphere's great circle through the axis,
+// (r sin phi) / (d + r cos phi), searched over phi, as a share of the image's half
+// height tan_half_vertical.
+inline double projected_height_share(double r, double d, double tan_half_vertical) {
+  auto image_y = [&](double phi) { return r * std::sin(phi) / (d + r * std::cos(phi)); };
+  double lo = 0, hi = 3.14159265358979323846;  // image_y is unimodal on [0, pi]
+  for (int i = 0; i < 200; ++i) {
+    const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+    if (image_y(m1) < image_y(m2)) {
+      lo = m1;
+    } else {
+      hi = m2;
+    }
+  }
+  return image_y((lo + hi) / 2) / tan_half_vertical;
+}
 
 }  // namespace keyframe::test

@@ -7,14 +7,18 @@
 #declare KF_Position = <0, 0.875, 0>;
 #declare KF_Orientation = <0.0585410102, 0.2701308639, 0.9565603519, -0.0927068477>;
 #declare KF_Transform = transform { matrix <-0.847204533, 0.5059386435, -0.1620819804,  0.5276472535, 0.8368695135, -0.1457319225,  0.0619100569, -0.2089868571, -0.975956781,  0, 0.875, 0> }
-#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Location = <2.7474253945, 2.6079887494, -6.1053897656>;
 #declare KF_Camera_Look_At = <0, 0.875, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.9425361133;
+#declare KF_Camera_Min = <2.7474253945, 1.8316169297, -6.1053897656>;
+#declare KF_Camera_Max = <2.7474253945, 2.6324476497, -6.1053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <0, 0, 0>;
 #declare KF_Path_Max = <0, 1, 0>;
 #declare KF_Path_Center = <0, 0.5, 0>;
 #declare KF_Path_Radius = 0.5;
+#declare KF_Path_Step = 0.125;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

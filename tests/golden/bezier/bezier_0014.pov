@@ -7,14 +7,18 @@
 #declare KF_Position = <0, 0.25, 0>;
 #declare KF_Orientation = <0.8597196813, 0.4191527769, 0.2884729417, -0.0444565082>;
 #declare KF_Transform = transform { matrix <0.8296139615, 0.1653881991, -0.5332798687,  0.3182687393, 0.6446691369, 0.6950587842,  0.4587435933, -0.746356783, 0.482188623,  0, 0.25, 0> }
-#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Location = <2.7474253945, 2.0814441988, -6.1053897656>;
 #declare KF_Camera_Look_At = <0, 0.25, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.774310581;
+#declare KF_Camera_Min = <2.7474253945, 1.8316169297, -6.1053897656>;
+#declare KF_Camera_Max = <2.7474253945, 2.6324476497, -6.1053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <0, 0, 0>;
 #declare KF_Path_Max = <0, 1, 0>;
 #declare KF_Path_Center = <0, 0.5, 0>;
 #declare KF_Path_Radius = 0.5;
+#declare KF_Path_Step = 0.125;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <-1.403019448, 0.5615368843, 0.3843235632>;
 #declare KF_Orientation = <0.9793406218, 0.2022175723, 0, 0>;
 #declare KF_Transform = transform { matrix <1, 0, 0,  0, 0.9182161069, 0.396079766,  0, -0.396079766, 0.9182161069,  -1.403019448, 0.5615368843, 0.3843235632> }
-#declare KF_Camera_Location = <4.9298469162, 3.8865646108, -10.2933652679>;
+#declare KF_Camera_Location = <1.3673227947, 2.3743529501, -5.6423775228>;
 #declare KF_Camera_Look_At = <-1.403019448, 0.5615368843, 0.3843235632>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.2071594121;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.193238699>;
+#declare KF_Camera_Max = <5.2474253945, 2.9422243912, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, -0.1762997973>;
 #declare KF_Path_Max = <2.5, 1.2, 1.5>;
 #declare KF_Path_Center = <0, 0.6, 0.6618501013>;
 #declare KF_Path_Radius = 2.7041625788;
+#declare KF_Path_Step = 0.5497447426;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <0.9024556278, 1.1890565778, -0.1019056525>;
 #declare KF_Orientation = <0.7894654542, 0.056201664, 0.6112165489, 0>;
 #declare KF_Transform = transform { matrix <0.2528286607, 0.0687027742, -0.9650687007,  0.0687027742, 0.9936827459, 0.0887385443,  0.9650687007, -0.0887385443, 0.2465114067,  0.9024556278, 1.1890565778, -0.1019056525> }
-#declare KF_Camera_Location = <4.9298469162, 3.8865646108, -10.2933652679>;
+#declare KF_Camera_Location = <3.6370971953, 2.9422243912, -6.0631302462>;
 #declare KF_Camera_Look_At = <0.9024556278, 1.1890565778, -0.1019056525>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.8013055393;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.193238699>;
+#declare KF_Camera_Max = <5.2474253945, 2.9422243912, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, -0.1762997973>;
 #declare KF_Path_Max = <2.5, 1.2, 1.5>;
 #declare KF_Path_Center = <0, 0.6, 0.6618501013>;
 #declare KF_Path_Radius = 2.7041625788;
+#declare KF_Path_Step = 0.5497447426;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

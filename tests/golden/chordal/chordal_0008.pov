@@ -7,14 +7,18 @@
 #declare KF_Position = <-0.1452090751, 0.985490776, -0.1417865778>;
 #declare KF_Orientation = <0.9410617012, 0.2141747107, 0.261786302, 0>;
 #declare KF_Transform = transform { matrix <0.8629358642, 0.112136011, -0.4927141254,  0.112136011, 0.9082583866, 0.4031032351,  0.4927141254, -0.4031032351, 0.7711942508,  -0.1452090751, 0.985490776, -0.1417865778> }
-#declare KF_Camera_Location = <4.9277808349, 3.8851872233, -10.2837517818>;
+#declare KF_Camera_Location = <2.619793423, 2.7947415972, -6.16951797>;
 #declare KF_Camera_Look_At = <-0.1452090751, 0.985490776, -0.1417865778>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.2218648438;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.1868479409>;
+#declare KF_Camera_Max = <5.2474253945, 2.940648261, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, -0.1662554084>;
 #declare KF_Path_Max = <2.5, 1.2, 1.5>;
 #declare KF_Path_Center = <0, 0.6, 0.6668722958>;
 #declare KF_Path_Radius = 2.7026101775;
+#declare KF_Path_Step = 0.5497140671;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <0.2119609815, 1.0720263816, -0.1662554084>;
 #declare KF_Orientation = <0.9075729975, 0.1643235574, 0.386405257, 0>;
 #declare KF_Transform = transform { matrix <0.7013819547, 0.1269909729, -0.7013819547,  0.1269909729, 0.945995537, 0.2982712471,  0.7013819547, -0.2982712471, 0.6473774917,  0.2119609815, 1.0720263816, -0.1662554084> }
-#declare KF_Camera_Location = <4.9277808349, 3.8851872233, -10.2837517818>;
+#declare KF_Camera_Location = <2.9578842951, 2.867445621, -6.1868479409>;
 #declare KF_Camera_Look_At = <0.2119609815, 1.0720263816, -0.1662554084>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.3402572878;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.1868479409>;
+#declare KF_Camera_Max = <5.2474253945, 2.940648261, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, -0.1662554084>;
 #declare KF_Path_Max = <2.5, 1.2, 1.5>;
 #declare KF_Path_Center = <0, 0.6, 0.6668722958>;
 #declare KF_Path_Radius = 2.7026101775;
+#declare KF_Path_Step = 0.5497140671;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <0.9014463129, 1.1881804993, -0.0998591251>;
 #declare KF_Orientation = <0.7894654542, 0.056201664, 0.6112165489, 0>;
 #declare KF_Transform = transform { matrix <0.2528286607, 0.0687027742, -0.9650687007,  0.0687027742, 0.9936827459, 0.0887385443,  0.9650687007, -0.0887385443, 0.2465114067,  0.9014463129, 1.1881804993, -0.0998591251> }
-#declare KF_Camera_Location = <4.9277808349, 3.8851872233, -10.2837517818>;
+#declare KF_Camera_Location = <3.6349918883, 2.940648261, -6.0594453257>;
 #declare KF_Camera_Look_At = <0.9014463129, 1.1881804993, -0.0998591251>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.8154711673;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.1868479409>;
+#declare KF_Camera_Max = <5.2474253945, 2.940648261, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, -0.1662554084>;
 #declare KF_Path_Max = <2.5, 1.2, 1.5>;
 #declare KF_Path_Center = <0, 0.6, 0.6668722958>;
 #declare KF_Path_Radius = 2.7026101775;
+#declare KF_Path_Step = 0.5497140671;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <1.5748142269, 1.1384963412, 0.2693417846>;
 #declare KF_Orientation = <0.555570233, 0, 0.8314696123, 0>;
 #declare KF_Transform = transform { matrix <-0.3826834324, 0, -0.9238795325,  0, 1, 0,  0.9238795325, 0, -0.3826834324,  1.5748142269, 1.1384963412, 0.2693417846> }
-#declare KF_Camera_Location = <4.9277808349, 3.8851872233, -10.2837517818>;
+#declare KF_Camera_Location = <4.2964713792, 2.8715539009, -5.6545836251>;
 #declare KF_Camera_Look_At = <1.5748142269, 1.1384963412, 0.2693417846>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 53.0995223059;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.1868479409>;
+#declare KF_Camera_Max = <5.2474253945, 2.940648261, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, -0.1662554084>;
 #declare KF_Path_Max = <2.5, 1.2, 1.5>;
 #declare KF_Path_Center = <0, 0.6, 0.6668722958>;
 #declare KF_Path_Radius = 2.7026101775;
+#declare KF_Path_Step = 0.5497140671;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

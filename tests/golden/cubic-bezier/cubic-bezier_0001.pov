@@ -7,14 +7,18 @@
 #declare KF_Position = <-3.2895157012, 0.6289515701, 0>;
 #declare KF_Orientation = <0.9956953355, 0, 0.010118523, 0.0921325908>;
 #declare KF_Transform = transform { matrix <0.9828184024, 0.1834719818, -0.0201499324,  -0.1834719818, 0.9830231714, 0.0018644915,  0.0201499324, 0.0018644915, 0.999795231,  -3.2895157012, 0.6289515701, 0> }
-#declare KF_Camera_Location = <4.5568749469, 3.7229175782, -11.2423335445>;
+#declare KF_Camera_Location = <0.025806875, 2.4037787816, -6.1053897656>;
 #declare KF_Camera_Look_At = <-3.2895157012, 0.6289515701, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 50.295437843;
+#declare KF_Camera_Min = <-0.2525746055, 1.9316169297, -6.1053897656>;
+#declare KF_Camera_Max = <4.7474253945, 2.4316169297, -6.1053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3.2895157012, 0.0714834595, 0>;
 #declare KF_Path_Max = <2.285165405, 0.6289515701, 0>;
 #declare KF_Path_Center = <-0.5021751481, 0.3502175148, 0>;
 #declare KF_Path_Radius = 2.8012425872;
+#declare KF_Path_Step = 1.0791385193;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

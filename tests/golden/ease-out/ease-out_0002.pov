@@ -7,14 +7,18 @@
 #declare KF_Position = <-1.4581696666, 0.4458169667, 0>;
 #declare KF_Orientation = <0.9967155058, 0, -0.0538553973, 0.0604797206>;
 #declare KF_Transform = transform { matrix <0.9868835991, 0.1205621507, 0.1073570191,  -0.1205621507, 0.9926844068, -0.0065143188,  -0.1073570191, -0.0065143188, 0.9941991924,  -1.4581696666, 0.4458169667, 0> }
-#declare KF_Camera_Location = <4.1747229994, 3.4664819996, -10.3882733321>;
+#declare KF_Camera_Location = <1.1910652538, 2.2872529437, -6.1053897656>;
 #declare KF_Camera_Look_At = <-1.4581696666, 0.4458169667, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.0112024592;
+#declare KF_Camera_Min = <-0.2525746055, 1.9316169297, -6.1053897656>;
+#declare KF_Camera_Max = <4.7474253945, 2.4316169297, -6.1053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.1, 0>;
 #declare KF_Path_Max = <2, 0.6, 0>;
 #declare KF_Path_Center = <-0.5, 0.35, 0>;
 #declare KF_Path_Radius = 2.5124689053;
+#declare KF_Path_Step = 0.8068650892;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

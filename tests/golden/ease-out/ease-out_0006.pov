@@ -7,14 +7,18 @@
 #declare KF_Position = <0.9256953062, 0.2074304694, 0>;
 #declare KF_Orientation = <0.9904374289, 0, -0.1366702397, 0.0188399823>;
 #declare KF_Transform = transform { matrix <0.9619326013, 0.0373196473, 0.2707266416,  -0.0373196473, 0.9992901101, -0.0051497298,  -0.2707266416, -0.0051497298, 0.9626424912,  0.9256953062, 0.2074304694, 0> }
-#declare KF_Camera_Location = <4.1747229994, 3.4664819996, -10.3882733321>;
+#declare KF_Camera_Location = <3.5167688982, 2.0546825793, -6.1053897656>;
 #declare KF_Camera_Look_At = <0.9256953062, 0.2074304694, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.1487750665;
+#declare KF_Camera_Min = <-0.2525746055, 1.9316169297, -6.1053897656>;
+#declare KF_Camera_Max = <4.7474253945, 2.4316169297, -6.1053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.1, 0>;
 #declare KF_Path_Max = <2, 0.6, 0>;
 #declare KF_Path_Center = <-0.5, 0.35, 0>;
 #declare KF_Path_Radius = 2.5124689053;
+#declare KF_Path_Step = 0.8068650892;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

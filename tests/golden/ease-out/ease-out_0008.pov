@@ -7,14 +7,18 @@
 #declare KF_Position = <1.6885899993, 0.1311410001, 0>;
 #declare KF_Orientation = <0.9866179133, 0, -0.1629578253, 0.0054626313>;
 #declare KF_Transform = transform { matrix <0.9468298137, 0.0107790598, 0.321554219,  -0.0107790598, 0.9999403193, -0.001780357,  -0.321554219, -0.001780357, 0.9468894944,  1.6885899993, 0.1311410001, 0> }
-#declare KF_Camera_Location = <4.1747229994, 3.4664819996, -10.3882733321>;
+#declare KF_Camera_Location = <4.2550535298, 1.9808541161, -6.1053897656>;
 #declare KF_Camera_Look_At = <1.6885899993, 0.1311410001, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.2063114387;
+#declare KF_Camera_Min = <-0.2525746055, 1.9316169297, -6.1053897656>;
+#declare KF_Camera_Max = <4.7474253945, 2.4316169297, -6.1053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.1, 0>;
 #declare KF_Path_Max = <2, 0.6, 0>;
 #declare KF_Path_Center = <-0.5, 0.35, 0>;
 #declare KF_Path_Radius = 2.5124689053;
+#declare KF_Path_Step = 0.8068650892;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

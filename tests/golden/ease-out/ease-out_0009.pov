@@ -7,14 +7,18 @@
 #declare KF_Position = <1.9148669517, 0.1085133048, 0>;
 #declare KF_Orientation = <0.9853170426, 0, -0.1707281325, 0.0014934043>;
 #declare KF_Transform = transform { matrix <0.9416993491, 0.0029429534, 0.3364426771,  -0.0029429534, 0.9999955395, -0.0005099322,  -0.3364426771, -0.0005099322, 0.9417038096,  1.9148669517, 0.1085133048, 0> }
-#declare KF_Camera_Location = <4.1747229994, 3.4664819996, -10.3882733321>;
+#declare KF_Camera_Location = <4.5204342557, 1.9543160436, -6.1053897656>;
 #declare KF_Camera_Look_At = <1.9148669517, 0.1085133048, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.1147006633;
+#declare KF_Camera_Min = <-0.2525746055, 1.9316169297, -6.1053897656>;
+#declare KF_Camera_Max = <4.7474253945, 2.4316169297, -6.1053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.1, 0>;
 #declare KF_Path_Max = <2, 0.6, 0>;
 #declare KF_Path_Center = <-0.5, 0.35, 0>;
 #declare KF_Path_Radius = 2.5124689053;
+#declare KF_Path_Step = 0.8068650892;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

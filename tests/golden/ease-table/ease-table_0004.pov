@@ -7,14 +7,18 @@
 #declare KF_Position = <-2.1606016378, 0.5160601638, 0>;
 #declare KF_Orientation = <0.9969249247, 0, -0.0293322123, 0.0726657814>;
 #declare KF_Transform = transform { matrix <0.9877186111, 0.1448846573, 0.0584840272,  -0.1448846573, 0.9894393684, -0.0042628963,  -0.0584840272, -0.0042628963, 0.9982792426,  -2.1606016378, 0.5160601638, 0> }
-#declare KF_Camera_Location = <4.1747229994, 3.4664819996, -10.3882733321>;
+#declare KF_Camera_Location = <0.8200131842, 2.3243581507, -6.1053897656>;
 #declare KF_Camera_Look_At = <-2.1606016378, 0.5160601638, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.1874988273;
+#declare KF_Camera_Min = <-0.2525746055, 1.9316169297, -6.1053897656>;
+#declare KF_Camera_Max = <4.7474253945, 2.4316169297, -6.1053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.1, 0>;
 #declare KF_Path_Max = <2, 0.6, 0>;
 #declare KF_Path_Center = <-0.5, 0.35, 0>;
 #declare KF_Path_Radius = 2.5124689053;
+#declare KF_Path_Step = 0.851559461;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <0.4357042039, 1.0471408408, 0>;
 #declare KF_Orientation = <0.8733590213, 0.1271164247, 0.4701972293, 0>;
 #declare KF_Transform = transform { matrix <0.557829131, 0.1195395814, -0.8213019841,  0.1195395814, 0.9676828291, 0.2220365526,  0.8213019841, -0.2220365526, 0.5255119602,  0.4357042039, 1.0471408408, 0> }
-#declare KF_Camera_Location = <4.8885515847, 3.8362232952, -10.113447966>;
+#declare KF_Camera_Location = <3.1334072408, 2.7909609921, -5.9309001351>;
 #declare KF_Camera_Look_At = <0.4357042039, 1.0471408408, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 53.104522243;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -5.9309001351>;
+#declare KF_Camera_Max = <5.2474253945, 2.8298481211, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, 0>;
 #declare KF_Path_Max = <2.5, 1.1543778108, 1.5>;
 #declare KF_Path_Center = <0, 0.5771889054, 0.75>;
 #declare KF_Path_Radius = 2.6731343087;
+#declare KF_Path_Step = 0.6090144414;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <1.8283579586, 0.9583238621, 0.7250284137>;
 #declare KF_Orientation = <0.3947301871, 0, 0.9187970828, 0>;
 #declare KF_Transform = transform { matrix <-0.6883761587, 0, -0.7253538889,  0, 1, 0,  0.7253538889, 0, -0.6883761587,  1.8283579586, 0.9583238621, 0.7250284137> }
-#declare KF_Camera_Location = <4.8885515847, 3.8362232952, -10.113447966>;
+#declare KF_Camera_Location = <4.4126612422, 2.7744120142, -5.4136429643>;
 #declare KF_Camera_Look_At = <1.8283579586, 0.9583238621, 0.7250284137>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.0233121338;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -5.9309001351>;
+#declare KF_Camera_Max = <5.2474253945, 2.8298481211, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, 0>;
 #declare KF_Path_Max = <2.5, 1.1543778108, 1.5>;
 #declare KF_Path_Center = <0, 0.5771889054, 0.75>;
 #declare KF_Path_Radius = 2.6731343087;
+#declare KF_Path_Step = 0.6090144414;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <2.4605488308, 0.7151735266, 1.4544794201>;
 #declare KF_Orientation = <0.0238322633, 0, 0.9997159713, 0>;
 #declare KF_Transform = transform { matrix <-0.9988640465, 0, -0.0476509885,  0, 1, 0,  0.0476509885, 0, -0.9988640465,  2.4605488308, 0.7151735266, 1.4544794201> }
-#declare KF_Camera_Location = <4.8885515847, 3.8362232952, -10.113447966>;
+#declare KF_Camera_Location = <5.1090625897, 2.5825283564, -4.7604897413>;
 #declare KF_Camera_Look_At = <2.4605488308, 0.7151735266, 1.4544794201>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.3274145315;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -5.9309001351>;
+#declare KF_Camera_Max = <5.2474253945, 2.8298481211, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, 0>;
 #declare KF_Path_Max = <2.5, 1.1543778108, 1.5>;
 #declare KF_Path_Center = <0, 0.5771889054, 0.75>;
 #declare KF_Path_Radius = 2.6731343087;
+#declare KF_Path_Step = 0.6090144414;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <2.5, 0.7, 1.5>;
 #declare KF_Orientation = <0, 0, 1, 0>;
 #declare KF_Transform = transform { matrix <-1, 0, 0,  0, 1, 0,  0, 0, -1,  2.5, 0.7, 1.5> }
-#declare KF_Camera_Location = <4.8885515847, 3.8362232952, -10.113447966>;
+#declare KF_Camera_Location = <5.2474253945, 2.5316169297, -4.6053897656>;
 #declare KF_Camera_Look_At = <2.5, 0.7, 1.5>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.7740087592;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -5.9309001351>;
+#declare KF_Camera_Max = <5.2474253945, 2.8298481211, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, 0>;
 #declare KF_Path_Max = <2.5, 1.1543778108, 1.5>;
 #declare KF_Path_Center = <0, 0.5771889054, 0.75>;
 #declare KF_Path_Radius = 2.6731343087;
+#declare KF_Path_Step = 0.6090144414;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <2, 0.1, 0>;
 #declare KF_Orientation = <0.984807753, 0, -0.1736481777, 0>;
 #declare KF_Transform = transform { matrix <0.9396926208, 0, 0.3420201433,  0, 1, 0,  -0.3420201433, 0, 0.9396926208,  2, 0.1, 0> }
-#declare KF_Camera_Location = <4.1747229994, 3.4664819996, -10.3882733321>;
+#declare KF_Camera_Location = <4.7474253945, 1.9316169297, -6.1053897656>;
 #declare KF_Camera_Look_At = <2, 0.1, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.7740087592;
+#declare KF_Camera_Min = <-0.2525746055, 1.9316169297, -6.1053897656>;
+#declare KF_Camera_Max = <4.7474253945, 2.4316169297, -6.1053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.1, 0>;
 #declare KF_Path_Max = <2, 0.6, 0>;
 #declare KF_Path_Center = <-0.5, 0.35, 0>;
 #declare KF_Path_Radius = 2.5124689053;
+#declare KF_Path_Step = 0.5024937811;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <-1.65, 0.4, 0.75>;
 #declare KF_Orientation = <0.9883615105, 0.1521233862, 0, 0>;
 #declare KF_Transform = transform { matrix <1, 0, 0,  0, 0.9537169507, 0.3007057995,  0, -0.3007057995, 0.9537169507,  -1.65, 0.4, 0.75> }
-#declare KF_Camera_Location = <4.8952300621, 3.8634867081, -10.128289027>;
+#declare KF_Camera_Location = <1.100332668, 2.227740565, -5.3408533981>;
 #declare KF_Camera_Look_At = <-1.65, 0.4, 0.75>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.8579249486;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.0690488469>;
+#declare KF_Camera_Max = <5.2474253945, 2.8890768548, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, 0>;
 #declare KF_Path_Max = <2.5, 1.2, 1.5>;
 #declare KF_Path_Center = <0, 0.6, 0.75>;
 #declare KF_Path_Radius = 2.6781523482;
+#declare KF_Path_Step = 0.5117372373;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <2.175, 0.825, 1.125>;
 #declare KF_Orientation = <0.195090322, 0, 0.9807852804, 0>;
 #declare KF_Transform = transform { matrix <-0.9238795325, 0, -0.3826834324,  0, 1, 0,  0.3826834324, 0, -0.9238795325,  2.175, 0.825, 1.125> }
-#declare KF_Camera_Location = <4.8952300621, 3.8634867081, -10.128289027>;
+#declare KF_Camera_Location = <4.9219731577, 2.6462154826, -4.9600391083>;
 #declare KF_Camera_Look_At = <2.175, 0.825, 1.125>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.9122114019;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.0690488469>;
+#declare KF_Camera_Max = <5.2474253945, 2.8890768548, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, 0>;
 #declare KF_Path_Max = <2.5, 1.2, 1.5>;
 #declare KF_Path_Center = <0, 0.6, 0.75>;
 #declare KF_Path_Radius = 2.6781523482;
+#declare KF_Path_Step = 0.5117372373;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <-1.962909811, 0, 1.2583726123>;
 #declare KF_Orientation = <0.9807852804, 0, 0.195090322, 0>;
 #declare KF_Transform = transform { matrix <0.9238795325, 0, -0.3826834324,  0, 1, 0,  0.3826834324, 0, 0.9238795325,  -1.962909811, 0, 1.2583726123> }
-#declare KF_Camera_Location = <5.4464265613, 3.6309510409, -11.3532597356>;
+#declare KF_Camera_Location = <0.8491280113, 1.8316169297, -5.2126197425>;
 #declare KF_Camera_Look_At = <-1.962909811, 0, 1.2583726123>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 49.560471543;
+#declare KF_Camera_Min = <-0.2525746055, 1.8316169297, -6.1053897656>;
+#declare KF_Camera_Max = <5.7474253945, 1.8316169297, -5.1382639497>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0, 0>;
 #declare KF_Path_Max = <3, 0, 1.4998208015>;
 #declare KF_Path_Center = <0, 0, 0.7499104008>;
 #declare KF_Path_Radius = 3.0923074894;
+#declare KF_Path_Step = 0.5440881681;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <0.0193492033, 1.0302001996, -0.1683276489>;
 #declare KF_Orientation = <0.9410617012, 0.2141747107, 0.261786302, 0>;
 #declare KF_Transform = transform { matrix <0.8629358642, 0.112136011, -0.4927141254,  0.112136011, 0.9082583866, 0.4031032351,  0.4927141254, -0.4031032351, 0.7711942508,  0.0193492033, 1.0302001996, -0.1683276489> }
-#declare KF_Camera_Location = <4.9268285054, 3.8798717954, -10.2826716142>;
+#declare KF_Camera_Location = <2.786194567, 2.7570244306, -5.9932157578>;
 #declare KF_Camera_Look_At = <0.0193492033, 1.0302001996, -0.1683276489>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 53.5886289948;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -5.9932157578>;
+#declare KF_Camera_Max = <5.2474253945, 2.861123899, -4.6053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-2.5, 0, -0.1683276489>;
 #declare KF_Path_Max = <2.5, 1.1906389169, 1.5>;
 #declare KF_Path_Center = <0, 0.5953194585, 0.6658361756>;
 #declare KF_Path_Radius = 2.7018946211;
+#declare KF_Path_Step = 0.7009533897;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

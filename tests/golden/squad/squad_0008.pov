@@ -7,14 +7,18 @@
 #declare KF_Position = <0, 1, 0>;
 #declare KF_Orientation = <0.1736481777, 0, 0.984807753, 0>;
 #declare KF_Transform = transform { matrix <-0.9396926208, 0, -0.3420201433,  0, 1, 0,  0.3420201433, 0, -0.9396926208,  0, 1, 0> }
-#declare KF_Camera_Location = <1.9963406619, 1.8308937746, -4.4363125819>;
+#declare KF_Camera_Location = <2.7474253945, 2.6324476497, -6.1053897656>;
 #declare KF_Camera_Look_At = <0, 1, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.1063037056;
+#declare KF_Camera_Min = <2.7474253945, 1.8316169297, -6.1053897656>;
+#declare KF_Camera_Max = <2.7474253945, 2.6324476497, -6.1053897656>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <0, 0, 0>;
 #declare KF_Path_Max = <0, 1, 0>;
 #declare KF_Path_Center = <0, 0.5, 0>;
 #declare KF_Path_Radius = 0.5;
+#declare KF_Path_Step = 0.125;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -7,14 +7,18 @@
 #declare KF_Position = <-2.625, 0, 0.375>;
 #declare KF_Orientation = <0.9807852804, 0, -0.195090322, 0>;
 #declare KF_Transform = transform { matrix <0.9238795325, 0, 0.3826834324,  0, 1, 0,  -0.3826834324, 0, 0.9238795325,  -2.625, 0, 0.375> }
-#declare KF_Camera_Location = <5.4464554814, 3.6309703209, -11.3532344031>;
+#declare KF_Camera_Location = <0.1224253945, 1.8316169297, -5.7710335063>;
 #declare KF_Camera_Look_At = <-2.625, 0, 0.375>;
 #declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.5381105082;
+#declare KF_Camera_Min = <-0.2525746055, 1.8316169297, -6.1053897656>;
+#declare KF_Camera_Max = <5.7474253945, 1.8316169297, -5.1903486172>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0, 0>;
 #declare KF_Path_Max = <3, 0, 1.5>;
 #declare KF_Path_Center = <0, 0, 0.75>;
 #declare KF_Path_Radius = 3.0923292192;
+#declare KF_Path_Step = 0.5303300859;
 
 #include "default.inc"
 #ifndef (KF_Object)
@@ -27,7 +31,7 @@ camera {
   sky KF_Camera_Sky
   up y
   right x * 1.3333333333
-  angle 51.7740087592
+  angle KF_Camera_Angle
   look_at KF_Camera_Look_At
 }
 

@@ -1,0 +1,38 @@
+// Frame 0 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 0;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 0;
+#declare KF_Position = <-3, 0, 0>;
+#declare KF_Orientation = <0.9238795325, 0, -0.3826834324, 0>;
+#declare KF_Transform = transform { matrix <0.7071067812, 0, 0.7071067812,  0, 1, 0,  -0.7071067812, 0, 0.7071067812,  -3, 0, 0> }
+#declare KF_Camera_Location = <-7.8275335547, 2.3739980335, -4.3861149302>;
+#declare KF_Camera_Look_At = <-3, 0, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.7740087592;
+#declare KF_Camera_Min = <-8.0157049149, 2.3739980335, -4.3861149302>;
+#declare KF_Camera_Max = <-1.8275335547, 2.3739980335, 4.6103969487>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-3, 0, 0>;
+#declare KF_Path_Max = <3, 0, 1.5>;
+#declare KF_Path_Center = <0, 0, 0.75>;
+#declare KF_Path_Radius = 3.0923292192;
+#declare KF_Path_Step = 0.5303300859;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,38 @@
+// Frame 11 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 11;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 2.75;
+#declare KF_Position = <0.8666666667, 1.1333333333, 0>;
+#declare KF_Orientation = <0.7894654542, 0.056201664, 0.6112165489, 0>;
+#declare KF_Transform = transform { matrix <0.2528286607, 0.0687027742, -0.9650687007,  0.0687027742, 0.9936827459, 0.0887385443,  0.9650687007, -0.0887385443, 0.2465114067,  0.8666666667, 1.1333333333, 0> }
+#declare KF_Camera_Location = <0.8635729132, 5.2496834588, -1.9472002338>;
+#declare KF_Camera_Look_At = <0.8666666667, 1.1333333333, 0>;
+#declare KF_Camera_Sky = <-0.0001037435, 0.4276109494, 0.9039628671>;
+#declare KF_Camera_Angle = 53.1500113994;
+#declare KF_Camera_Min = <-2.5, 4.1922235337, -2.0597708482>;
+#declare KF_Camera_Max = <2.5, 5.2496834588, -0.5961117668>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, 0>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.75>;
+#declare KF_Path_Radius = 2.6781523482;
+#declare KF_Path_Step = 0.5117372373;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,38 @@
+// Frame 13 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 13;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 3.25;
+#declare KF_Position = <1.525, 1.075, 0.375>;
+#declare KF_Orientation = <0.555570233, 0, 0.8314696123, 0>;
+#declare KF_Transform = transform { matrix <-0.3826834324, 0, -0.9238795325,  0, 1, 0,  0.9238795325, 0, -0.3826834324,  1.525, 1.075, 0.375> }
+#declare KF_Camera_Location = <1.521716872, 5.1916181911, -1.5731790921>;
+#declare KF_Camera_Look_At = <1.525, 1.075, 0.375>;
+#declare KF_Camera_Sky = <-0.0000859469, 0.4277638289, 0.903890535>;
+#declare KF_Camera_Angle = 53.1430188501;
+#declare KF_Camera_Min = <-2.5, 4.1922235337, -2.0597708482>;
+#declare KF_Camera_Max = <2.5, 5.2496834588, -0.5961117668>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, 0>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.75>;
+#declare KF_Path_Radius = 2.6781523482;
+#declare KF_Path_Step = 0.5117372373;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

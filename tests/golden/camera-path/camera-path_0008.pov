@@ -1,0 +1,38 @@
+// Frame 8 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 8;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 2;
+#declare KF_Position = <-0.1333333333, 0.9333333333, 0>;
+#declare KF_Orientation = <0.9410617012, 0.2141747107, 0.261786302, 0>;
+#declare KF_Transform = transform { matrix <0.8629358642, 0.112136011, -0.4927141254,  0.112136011, 0.9082583866, 0.4031032351,  0.4927141254, -0.4031032351, 0.7711942508,  -0.1333333333, 0.9333333333, 0> }
+#declare KF_Camera_Location = <-0.13, 8, 0.3>;
+#declare KF_Camera_Look_At = <-0.1333333333, 0.9333333333, 0>;
+#declare KF_Camera_Sky = <-0.2161013829, -0.041310657, 0.9754966027>;
+#declare KF_Camera_Angle = 50.9140817858;
+#declare KF_Camera_Min = <-1, 1.5, -7>;
+#declare KF_Camera_Max = <1.5, 8, 7>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, 0>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.75>;
+#declare KF_Path_Radius = 2.6781523482;
+#declare KF_Path_Step = 0.5117372373;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

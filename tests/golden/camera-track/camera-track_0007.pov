@@ -1,0 +1,38 @@
+// Frame 7 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 7;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 1.75;
+#declare KF_Position = <-0.4666666667, 0.8666666667, 0>;
+#declare KF_Orientation = <0.9565417637, 0.2599273064, 0.1321576696, 0>;
+#declare KF_Transform = transform { matrix <0.9650687007, 0.0687027742, -0.2528286607,  0.0687027742, 0.8648755907, 0.4972626483,  0.2528286607, -0.4972626483, 0.8299442915,  -0.4666666667, 0.8666666667, 0> }
+#declare KF_Camera_Location = <4.8952300621, 3.8634867081, -10.128289027>;
+#declare KF_Camera_Look_At = <-0.4666666667, 0.8666666667, 0>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 31.5406061634;
+#declare KF_Camera_Min = <4.8952300621, 3.8634867081, -10.128289027>;
+#declare KF_Camera_Max = <4.8952300621, 3.8634867081, -10.128289027>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, 0>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.75>;
+#declare KF_Path_Radius = 2.6781523482;
+#declare KF_Path_Step = 0.5117372373;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }
