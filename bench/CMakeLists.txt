@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_path(GLM_INCLUDE_DIR glm/gtc/quaternion.hpp REQUIRED)
 
-add_executable(keyframe_bench bench_pose.cpp bench_parse.cpp bench_write.cpp)
+add_executable(keyframe_bench bench_pose.cpp bench_camera.cpp bench_parse.cpp bench_write.cpp)
 target_link_libraries(keyframe_bench PRIVATE keyframe_core benchmark::benchmark_main Eigen3::Eigen)
 target_include_directories(keyframe_bench SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
 target_compile_options(keyframe_bench PRIVATE -Wall -Wextra -Werror)

@@ -58,11 +58,15 @@ global_settings { assumed_gamma 1.0 }
 
   // A checker at every scale, each used at the distance where it reads best: squares
   // about an eighth of their distance from the camera (through the default lens), so
-  // they always span some 40 pixels of a 480-line image, near the object and far
-  // below a high flight alike. Level L has squares 4^L times the finest. The finest
-  // squares are half the object, or twice the farthest it moves in a frame, if that
-  // is more: ground that passes by more than half a square a frame only flickers.
-  #local KF_Finest = max(KF_R / 2, 2 * KF_Path_Step);
+  // that they span some 40 to 80 pixels of a 480-line image, near the object and far
+  // below a high flight alike. Level L has squares 4^L times the finest, from 8 times
+  // their size away: the default camera, 7 radii from the object, sees the ground
+  // about it in the first level, and the change to the next lies well behind it. The
+  // finest squares are as large as the object, or twice the farthest it moves in a
+  // frame, if that is more: ground that passes by more than half a square a frame only
+  // flickers. (Smaller squares would read as well but cost antialiasing: every edge in
+  // view is supersampled.)
+  #local KF_Finest = max(KF_R, 2 * KF_Path_Step);
   #local KF_Levels = max(1, ceil(ln(60 * max(KF_Height, KF_View) * KF_Zoom / KF_Finest) / ln(4)));
   #local KF_CX = KF_Camera_Location.x;
   #local KF_CY = KF_Camera_Location.y;
@@ -79,7 +83,7 @@ global_settings { assumed_gamma 1.0 }
           #local KF_L = 0;
           #while (KF_L <= KF_Levels)
             // Each level alone over most of its distances, blending into the next only
-            // over the last third: a crisp checker, with no visible seam.
+            // over the last quarter: a crisp checker, with no hard seam.
             #local KF_Checker = pigment {
               checker rgb <0.82, 0.84, 0.80>, rgb <0.36, 0.42, 0.38>
               // Half a square up: the plane cuts the pattern mid-cell, not on a
@@ -87,7 +91,7 @@ global_settings { assumed_gamma 1.0 }
               translate 0.5 * y scale KF_Finest * pow(4, KF_L) translate KF_Ground_Y * y
             }
             [KF_L / KF_Levels KF_Checker]
-            [(KF_L + 0.65) / KF_Levels KF_Checker]
+            [(KF_L + 0.75) / KF_Levels KF_Checker]
             #local KF_L = KF_L + 1;
           #end
         }

@@ -44,7 +44,7 @@ add_test(NAME fuzz.regressions
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set_tests_properties(fuzz.regressions PROPERTIES PASS_REGULAR_EXPRESSION "[1-9][0-9]* inputs replayed" LABELS unit)
 
-foreach(tool golden_compare mask_check framing_check scenery_check camera_check)
+foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check)
   add_executable(${tool} tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS})
 endforeach()
@@ -98,6 +98,10 @@ kf_cli_test(check-camera-path 1 "error: --camera path:[^ ]*comes-too-close.txt: 
             --check --camera path:${CMAKE_CURRENT_SOURCE_DIR}/bad/camera/comes-too-close.txt ${KF_EXAMPLE})
 kf_cli_test(check-camera-path-good 0 "4 keys, 121 frames at 30 fps. nothing written"
             --check --camera path:${KF_CAMERA_DIR}/over-the-top.txt ${KF_EXAMPLE})
+# The camera file's name is taken as written, whatever the case of "path:".
+configure_file(${KF_CAMERA_DIR}/over-the-top.txt ${CMAKE_CURRENT_BINARY_DIR}/generated/Over-The-Top.TXT COPYONLY)
+kf_cli_test(camera-path-mixed-case 0 "^keyframe: 121 frames"
+            --camera PATH:${CMAKE_CURRENT_BINARY_DIR}/generated/Over-The-Top.TXT ${KF_EXAMPLE} @OUT@/a_)
 kf_cli_test(check-writes-nothing 0 "nothing written"
             --check ${KF_EXAMPLE} @OUT@/a_)
 set_tests_properties(cli.check-writes-nothing PROPERTIES FIXTURES_SETUP check-writes-nothing)
@@ -281,19 +285,24 @@ function(kf_camera_test name keys options)
 endfunction()
 set(KF_ZIGZAG ${PROJECT_SOURCE_DIR}/examples/zigzag.key)
 # frame: at a linear corner the camera's second difference is at most half the object's.
-kf_camera_test(frame-zigzag ${KF_ZIGZAG} "" aim smoother 0.5 turn 3 level framing 0.4)
-kf_camera_test(frame-fly-by ${KF_EXAMPLE} "--framing 0.6" aim smoother 0.5 turn 3 framing 0.6)
+# The turn limits: 3 degrees a frame at 30 fps is the promise; frame keeps 2 (60
+# degrees a second, a little more between grid points), chase 2.5 (75 a second).
+kf_camera_test(frame-zigzag ${KF_ZIGZAG} "" aim smoother 0.5 turn 2.05 level framing 0.4 bounds)
+kf_camera_test(frame-fly-by ${KF_EXAMPLE} "--framing 0.6" aim smoother 0.5 turn 2.05 framing 0.6 bounds)
 # On a path of 1e5 units the object outruns any smoothing: the view still turns slowly.
-kf_camera_test(frame-far ${KF_CAMERA_DIR}/far-path.key "" aim turn 3 framing 0.4)
+kf_camera_test(frame-far ${KF_CAMERA_DIR}/far-path.key "" aim turn 2.05 framing 0.4 bounds)
+# A short smoothing on a fast path: the turn bound, not the reach bound, sets the strength.
+kf_camera_test(frame-fast ${KF_CAMERA_DIR}/fast-zigzag.key "--camera-smooth 0.1" aim turn 2.05 framing 0.4)
 kf_camera_test(frame-rigid ${KF_ZIGZAG} "--camera-smooth 0" aim turn 0.000001 framing 0.4)
-kf_camera_test(chase-zigzag ${KF_ZIGZAG} "--camera chase" aim turn 3 level behind 0.8)
+kf_camera_test(chase-zigzag ${KF_ZIGZAG} "--camera chase" aim turn 2.55 level behind 0.8 bounds)
 kf_camera_test(chase-u-turn ${KF_CAMERA_DIR}/u-turn.key "--camera chase --translation catmull-rom"
-               aim turn 3 level behind 0.8)
-kf_camera_test(chase-far ${KF_CAMERA_DIR}/far-path.key "--camera chase" aim turn 3 behind 0.8)
-kf_camera_test(track-zigzag ${KF_ZIGZAG} "--camera track" aim framing 0.4)
+               aim turn 2.55 level behind 0.8)
+kf_camera_test(chase-far ${KF_CAMERA_DIR}/far-path.key "--camera chase" aim turn 2.55 behind 0.8)
+kf_camera_test(chase-rigid ${KF_ZIGZAG} "--camera chase --camera-smooth 0" aim turn 2.55 behind 0.8)
+kf_camera_test(track-zigzag ${KF_ZIGZAG} "--camera track" aim framing 0.4 bounds)
 kf_camera_test(fixed-zigzag ${KF_ZIGZAG} "--camera fixed" fixed-aim turn 0)
 kf_camera_test(path-keys ${KF_EXAMPLE} "--camera path:${KF_CAMERA_DIR}/over-the-top.txt"
-               aim keys ${KF_CAMERA_DIR}/over-the-top.txt framing 0.4 sky 4)
+               aim keys ${KF_CAMERA_DIR}/over-the-top.txt framing 0.4 sky 4 bounds)
 
 # The camera frames the object on paths of a millimetre to 1e5 units, in every mode
 # that follows it: rendered balls measured in pixels (tests/render/framing-check).
@@ -328,6 +337,22 @@ foreach(scenery_case "mm|1e-3|2e-4|0003|0006" "unit|1|0.1|0003|0006" "hundred|10
                    ${KF_WORK}/scenery/${case_name})
   set_tests_properties(render.scenery-${case_name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;povray")
 endforeach()
+
+# A camera below the path sees the object from under the ground's level: the ground
+# goes below the camera, not between the two.
+add_test(NAME render.visible-from-below
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/visible-check $<TARGET_FILE:keyframe>
+                 $<TARGET_FILE:colour_check> ${KF_EXAMPLE} 0020 ${KF_WORK}/visible-from-below
+                 --camera-direction 0.45,-0.6,-1)
+set_tests_properties(render.visible-from-below PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;povray")
+
+# The default glider scales with --object-radius: a millimetre fly-by renders like the
+# metre one, wholly in view in every frame.
+add_test(NAME render.small-object
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/render-check $<TARGET_FILE:keyframe>
+                 $<TARGET_FILE:mask_check> ${KF_CAMERA_DIR}/tiny-fly-by.key ${KF_WORK}/render/small-object
+                 --object-radius 0.001)
+set_tests_properties(render.small-object PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;povray")
 
 add_test(NAME povray.key-transforms
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pov/key-transforms $<TARGET_FILE:keyframe>

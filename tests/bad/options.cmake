@@ -38,6 +38,18 @@ kf_bad_test(camera-direction-two-numbers 2 "keyframe: error: --camera-direction:
             --camera-direction 1,2 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(camera-direction-not-numbers 2 "keyframe: error: --camera-direction: expected three numbers X,Y,Z, got 'up'"
             --camera-direction up ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-direction-nan 2 "keyframe: error: --camera-direction: expected three numbers X,Y,Z, got 'nan,0,1'"
+            --camera-direction nan,0,1 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-direction-infinite 2 "keyframe: error: --camera-direction: expected three numbers X,Y,Z, got 'inf,0,1'"
+            --camera-direction inf,0,1 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-direction-huge 2 "keyframe: error: --camera-direction: expected three numbers X,Y,Z, got '2e9,0,1'"
+            --camera-direction 2e9,0,1 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-direction-with-path 2 "keyframe: error: --camera-direction applies to --camera frame, track and fixed, not path:"
+            --camera path:${CMAKE_CURRENT_SOURCE_DIR}/camera/over-the-top.txt --camera-direction 1,0,0 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-smooth-with-fixed 2 "keyframe: error: --camera-smooth applies to --camera frame and chase, not fixed"
+            --camera fixed --camera-smooth 1 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(camera-smooth-with-path 2 "keyframe: error: --camera-smooth applies to --camera frame and chase, not path:"
+            --camera path:${CMAKE_CURRENT_SOURCE_DIR}/camera/over-the-top.txt --camera-smooth 1 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(camera-direction-with-chase 2 "keyframe: error: --camera-direction applies to --camera frame, track and fixed, not chase"
             --camera chase --camera-direction 1,0,0 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(camera-smooth-negative 2 "keyframe: error: --camera-smooth: expected a number from 0 to 1000000, got '-1'"

@@ -10,6 +10,8 @@
 //                     times the object's
 //   turn DEGREES      the view direction turns at most DEGREES from frame to frame
 //   level             every frame's sky is world up, <0, 1, 0>: no roll
+//   bounds            KF_Camera_Min and KF_Camera_Max are the box of every frame's
+//                     KF_Camera_Location (1e-9)
 //   sky DEGREES       the screen's up direction (from the sky and the view, as POV-Ray
 //                     builds it) turns at most DEGREES from frame to frame: no flip
 //   behind FRACTION   on at least FRACTION of the frames where the object moves, the
@@ -46,7 +48,7 @@ double angle_degrees(V a, V b) { return std::atan2(norm(cross(a, b)), dot(a, b))
 struct Frame {
   std::string name;
   double time = 0, angle = 0, radius = 0, aspect = 0;
-  V object, location, look_at, sky, centre;
+  V object, location, look_at, sky, centre, camera_min, camera_max;
 };
 
 std::vector<double> numbers_in(const std::string& text) {
@@ -92,6 +94,8 @@ bool read_frame(const std::filesystem::path& path, Frame& frame) {
     frame.look_at = vec("KF_Camera_Look_At");
     frame.sky = vec("KF_Camera_Sky");
     frame.centre = vec("KF_Path_Center");
+    frame.camera_min = vec("KF_Camera_Min");
+    frame.camera_max = vec("KF_Camera_Max");
     frame.angle = declared.at("KF_Camera_Angle").at(0);
     frame.radius = declared.at("KF_Object_Radius").at(0);
   } catch (const std::exception&) {
@@ -145,6 +149,24 @@ int main(int argc, char** argv) {
       std::cout << "level: " << rolled << " frames with a sky other than <0, 1, 0>"
                 << (rolled == 0 ? ": ok\n" : ": FAIL\n");
       ok = ok && rolled == 0;
+      continue;
+    }
+    if (check == "bounds") {
+      V lo = frames[0].location, hi = frames[0].location;
+      for (const Frame& f : frames) {
+        lo = {std::min(lo.x, f.location.x), std::min(lo.y, f.location.y),
+              std::min(lo.z, f.location.z)};
+        hi = {std::max(hi.x, f.location.x), std::max(hi.y, f.location.y),
+              std::max(hi.z, f.location.z)};
+      }
+      double worst = 0;
+      for (const Frame& f : frames) {
+        worst = std::max({worst, norm(f.camera_min - lo), norm(f.camera_max - hi)});
+      }
+      const bool pass = worst <= 1e-9;
+      std::cout << "bounds: KF_Camera_Min and KF_Camera_Max within " << worst
+                << " of the camera's locations' box" << (pass ? ": ok\n" : ": FAIL\n");
+      ok = ok && pass;
       continue;
     }
     if (check == "aim" || check == "fixed-aim") {

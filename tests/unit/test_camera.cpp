@@ -103,6 +103,22 @@ TEST(Camera, TallImagesFrameTheObjectByTheirWidth) {
       0.6, kShareTolerance);
 }
 
+// The rigid frame camera stands where the nominal lens frames the object, for wide
+// and tall images: its lens is the nominal one.
+TEST(Camera, TheRigidFrameCameraUsesTheNominalLens) {
+  for (const auto& [width, height] : {std::pair{640, 480}, std::pair{120, 160}}) {
+    CameraSettings settings;
+    settings.width = width;
+    settings.height = height;
+    settings.smooth_seconds = 0;
+    const CameraRun run = run_camera(kFlyBy, settings);
+    for (const CameraView& v : run.views) {
+      EXPECT_NEAR(v.angle_degrees, nominal_horizontal_degrees(double(width) / height), 1e-9)
+          << width << "x" << height;
+    }
+  }
+}
+
 TEST(Camera, FrameTravelsWithTheObjectFromItsDirection) {
   CameraSettings settings;
   settings.direction = {0, 1, -1};
@@ -160,6 +176,16 @@ TEST(Camera, FixedKeepsTheWholePathInViewForRandomPaths) {
     const double half_horizontal = std::atan(std::tan(half_vertical) * aspect);
     const double limit = std::min(half_vertical, half_horizontal);
     const CameraRun run = run_camera(keys, settings, 4);
+    // It stands 1.15 (R_path + r) / sin(limit) from the path's centre, along its direction.
+    const Track track = track_from(keys);
+    const Interpolator interpolator(track, {});
+    const PathBounds bounds = sample_path_bounds(
+        interpolator, *frame_timing(track.start_time(), track.end_time(), 4, 1000));
+    const Vec3 d = settings.direction * (1 / length(settings.direction));
+    EXPECT_TRUE(near_vec(
+        run.views[0].location,
+        bounds.center + d * (1.15 * (bounds.radius + settings.object_radius) / std::sin(limit)),
+        1e-9 * scale));
     for (std::size_t i = 0; i < run.views.size(); ++i) {
       const Vec3 to_object = run.objects[i] - run.views[i].location;
       const double extent = angle_between(run.views[i].look_at - run.views[i].location, to_object) +

@@ -94,5 +94,65 @@ TEST(ChasePlan, NeverWhipsRound) {
   }
 }
 
+// Limited forwards and backwards and averaged: the turn at a corner is centred on it,
+// begun as early as it is finished late.
+TEST(ChasePlan, TurnsSymmetricallyAboutACorner) {
+  // East for 4 s, then north for 4 s: a right-angle corner at t = 4.
+  const Track track = track_from("0, 0,0,0, 0,1,0,0\n4, 8,0,0, 0,1,0,0\n8, 8,0,8, 0,1,0,0\n");
+  const Interpolator interpolator(track, {});
+  const ChasePlan plan(interpolator, kDistance, 0.25, 1 / kFps);
+  EXPECT_NEAR(plan.heading(4), kPi / 4, 1e-6);
+  for (double x : {0.1, 0.3, 0.5, 0.8}) {
+    EXPECT_NEAR(plan.heading(4 - x) - 0, kPi / 2 - plan.heading(4 + x), 1e-6) << x;
+  }
+}
+
+// Round and round, both ways: the heading passes +-180 degrees without a jump.
+TEST(ChasePlan, CirclesBothWaysWithoutAJump) {
+  for (double sense : {1.0, -1.0}) {
+    std::string text;
+    for (int k = 0; k <= 48; ++k) {
+      char line[200];
+      const double a = sense * 2 * kPi * k / 24;  // two turns, 60 degrees a second
+      std::snprintf(line, sizeof line, "%.17g, %.17g,0,%.17g, 0,1,0,0\n", k * 0.25,
+                    10 * std::cos(a), 10 * std::sin(a));
+      text += line;
+    }
+    const Track track = track_from(text);
+    InterpolationOptions options;
+    options.translation = TranslationMode::catmull_rom;
+    const Interpolator interpolator(track, options);
+    const ChasePlan plan(interpolator, kDistance, 0.5, 1 / kFps);
+    Sampler sampler(interpolator);
+    const double h = 1 / kFps;
+    int behind = 0, frames = 0;
+    for (double t = h; t + h <= 12; t += h, ++frames) {
+      EXPECT_LE(std::fabs(plan.heading(t + h) - plan.heading(t)), kChaseTurnRate * h * (1 + 1e-9));
+      const Vec3 travel = sampler.position(t + h) - sampler.position(t - h);
+      const double off =
+          wrapped(view_heading(plan, t, sampler.position(t)) - std::atan2(travel.z, travel.x));
+      behind += std::fabs(off) < degrees_to_radians(10);
+    }
+    EXPECT_GT(behind, 0.9 * frames) << sense;
+    // From 2 s to 10 s, 480 degrees the way the object went (away from the ends, where
+    // the continuation by reflection bends the smoothed direction).
+    EXPECT_NEAR(plan.heading(10) - plan.heading(2), sense * degrees_to_radians(480), 0.01) << sense;
+  }
+}
+
+// No smoothing still smooths over one frame: the direction of travel is no finer.
+TEST(ChasePlan, NoSmoothingMeansOneFrame) {
+  const Track track =
+      track_from("0, 0,0,0, 0,1,0,0\n1, 2,0,1, 0,1,0,0\n2, 2,0,3, 0,1,0,0\n3, 0,0,4, 0,1,0,0\n");
+  const Interpolator interpolator(track, {});
+  const ChasePlan none(interpolator, kDistance, 0, 1 / kFps);
+  const ChasePlan one_frame(interpolator, kDistance, 1 / kFps, 1 / kFps);
+  for (double t = 0; t <= 3; t += 0.05) EXPECT_DOUBLE_EQ(none.heading(t), one_frame.heading(t));
+  // And one frame is not nothing: the corner at t = 1 is still turned at the rate limit.
+  const double h = 1 / kFps;
+  EXPECT_LE(std::fabs(none.heading(1 + h) - none.heading(1 - h)),
+            2 * kChaseTurnRate * h * (1 + 1e-9));
+}
+
 }  // namespace
 }  // namespace keyframe

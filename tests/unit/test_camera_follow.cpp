@@ -56,40 +56,70 @@ TEST(FollowPlan, NoSmoothingIsRigid) {
   EXPECT_TRUE(near_vec(plan.location(1.3, {1, 2, 3}), Vec3{1, 2, 3} + kDirection * kDistance, 0));
 }
 
-// A path far faster than its object is large: the strength drops so that the camera
-// stays near its rigid place and the view turns slowly, at every scale.
-TEST(FollowPlan, KeepsItsBoundsOnFastPaths) {
-  for (double scale : {1.0, 100.0, 1e5}) {
-    std::string text;
-    for (int k = 0; k <= 6; ++k) {
-      char line[200];
-      std::snprintf(line, sizeof line, "%d, %.17g,%.17g,%.17g, 0,1,0,0\n", k, scale * k,
-                    scale * (k % 2), scale * ((k * 7) % 3));
-      text += line;
-    }
-    const Track track = track_from(text);
-    const Interpolator interpolator(track, {});
-    const FollowPlan plan(interpolator, kDistance, kDirection, 0.5);
-    if (scale >= 100) {
-      EXPECT_LT(plan.strength(), 1) << scale;
-    }
-    Sampler sampler(interpolator);
-    const double h = 1.0 / 240;
-    Vec3 previous_view;
-    double largest_reach = 0, fastest_turn = 0;
-    for (int i = 0; i <= 6 * 240; ++i) {
-      const double t = i * h;
-      const Vec3 p = sampler.position(t);
-      const Vec3 c = plan.location(t, p);
-      largest_reach = std::fmax(largest_reach, length(c - (p + kDirection * kDistance)));
-      const Vec3 view = p - c;
-      if (i > 0) fastest_turn = std::fmax(fastest_turn, angle_between(view, previous_view) / h);
-      previous_view = view;
-    }
-    // The bounds hold on the planning grid; between its points, within a few percent.
-    EXPECT_LE(largest_reach, kFollowReach * kDistance * 1.05) << scale;
-    EXPECT_LE(fastest_turn, kFollowTurnRate * 1.05) << scale;
+std::string fast_zigzag(double scale) {
+  std::string text;
+  for (int k = 0; k <= 6; ++k) {
+    char line[200];
+    std::snprintf(line, sizeof line, "%d, %.17g,%.17g,%.17g, 0,1,0,0\n", k, scale * k,
+                  scale * (k % 2), scale * ((k * 7) % 3));
+    text += line;
   }
+  return text;
+}
+
+// A path far faster than its object is large: the strength drops so that the camera
+// stays near its rigid place and the view turns slowly, at every scale. With a long
+// smoothing the reach bound decides; with a short one, the turn bound.
+TEST(FollowPlan, KeepsItsBoundsOnFastPaths) {
+  for (double scale : {1.0, 10.0, 100.0, 1e5}) {
+    for (double sigma : {0.05, 0.1, 0.5}) {
+      const Track track = track_from(fast_zigzag(scale));
+      const Interpolator interpolator(track, {});
+      const FollowPlan plan(interpolator, kDistance, kDirection, sigma);
+      if (scale >= 100) {
+        EXPECT_LT(plan.strength(), 1) << scale;
+      }
+      Sampler sampler(interpolator);
+      const double h = 1.0 / 240;
+      Vec3 previous_view;
+      double largest_reach = 0, fastest_turn = 0;
+      for (int i = 0; i <= 6 * 240; ++i) {
+        const double t = i * h;
+        const Vec3 p = sampler.position(t);
+        const Vec3 c = plan.location(t, p);
+        largest_reach = std::fmax(largest_reach, length(c - (p + kDirection * kDistance)));
+        const Vec3 view = p - c;
+        if (i > 0) fastest_turn = std::fmax(fastest_turn, angle_between(view, previous_view) / h);
+        previous_view = view;
+      }
+      // The bounds hold on the planning grid; between its points, within a few percent.
+      EXPECT_LE(largest_reach, kFollowReach * kDistance * 1.05) << scale << " " << sigma;
+      EXPECT_LE(fastest_turn, kFollowTurnRate * 1.05) << scale << " " << sigma;
+    }
+  }
+}
+
+// The strength is the largest the two bounds allow, as camera_follow.hpp writes them.
+TEST(FollowPlan, StrengthIsTheLargestBothBoundsAllow) {
+  for (double scale : {1.0, 10.0, 1e3}) {
+    for (double sigma : {0.05, 0.5}) {
+      const Track track = track_from(fast_zigzag(scale));
+      const Interpolator interpolator(track, {});
+      const FollowPlan plan(interpolator, kDistance, kDirection, sigma);
+      const SmoothedPath s(interpolator, sigma);
+      const double reach_bound = 0.25 * kDistance / s.largest_offset();
+      const double turn_bound =
+          degrees_to_radians(60) * (1 - 0.25) * kDistance / s.largest_offset_rate();
+      EXPECT_DOUBLE_EQ(plan.strength(), std::fmin(1.0, std::fmin(reach_bound, turn_bound)))
+          << scale << " " << sigma;
+    }
+  }
+  // Both bounds decide somewhere in that range.
+  const Track slow = track_from(fast_zigzag(10));
+  const Interpolator interpolator(slow, {});
+  const SmoothedPath s(interpolator, 0.05);
+  EXPECT_LT(degrees_to_radians(60) * 0.75 * kDistance / s.largest_offset_rate(),
+            0.25 * kDistance / s.largest_offset());
 }
 
 }  // namespace

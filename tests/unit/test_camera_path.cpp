@@ -70,6 +70,22 @@ TEST(CameraPath, PassesThroughEveryKeyAtItsTimeAndHoldsOutside) {
   EXPECT_TRUE(near_vec(linear->position(3), {4, 1.5, 0}, 1e-12));  // u linear in t
 }
 
+// Between keys the --translation curve: the uniform Catmull-Rom spline, written out
+// here, through the keys 1 and 2 with the neighbours 0 and 3.
+TEST(CameraPath, FollowsTheTranslationCurveBetweenKeys) {
+  const Vec3 p0{0, 0, 0}, p1{4, 0, 0}, p2{4, 3, 0}, p3{-1, 2, 7};
+  Diagnostics diagnostics("cam.txt");
+  const auto path = path_from("0, 0,0,0\n1, 4,0,0\n2, 4,3,0\n3, -1,2,7\n", diagnostics,
+                              TranslationMode::catmull_rom);
+  ASSERT_TRUE(path.has_value());
+  for (double u : {0.25, 0.5, 0.8}) {
+    const Vec3 expected = (p1 * 2 + (p2 - p0) * u + (p0 * 2 - p1 * 5 + p2 * 4 - p3) * (u * u) +
+                           (p1 * 3 - p0 - p2 * 3 + p3) * (u * u * u)) *
+                          0.5;
+    EXPECT_TRUE(near_vec(path->position(1 + u), expected, 1e-12)) << u;
+  }
+}
+
 TEST(CameraPath, OneKeyStandsStill) {
   Diagnostics diagnostics("cam.txt");
   const auto path = path_from("3, 1,2,3\n", diagnostics);

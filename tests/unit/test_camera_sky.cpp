@@ -30,6 +30,23 @@ TEST(SkyKeeper, IsWorldUpForViewsFarFromVertical) {
   }
 }
 
+// The zone boundary is 30 degrees from vertical: a view 35 degrees from it is level,
+// one 20 degrees from it carries its up vector instead (here, from the start, world up
+// made perpendicular to the view).
+TEST(SkyKeeper, WorldUpFromThirtyDegreesOffVertical) {
+  for (const auto& [degrees, level] : {std::pair{35.0, true}, std::pair{20.0, false}}) {
+    SkyKeeper sky;
+    const double a = degrees_to_radians(degrees);
+    const Vec3 location{10 * std::sin(a), 10 * std::cos(a), 0};
+    const Vec3 up = sky.next(0, location, {0, 0, 0});
+    if (level) {
+      EXPECT_TRUE(near_vec(up, {0, 1, 0}, 0)) << degrees;
+    } else {
+      EXPECT_TRUE(near_vec(up, {-std::cos(a), std::sin(a), 0}, 1e-12)) << degrees;
+    }
+  }
+}
+
 TEST(SkyKeeper, StraightDownStartsFromPlusZ) {
   SkyKeeper sky;
   const Vec3 up = sky.next(0, {0, 10, 0}, {0, 0, 0});
