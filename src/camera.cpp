@@ -78,14 +78,17 @@ CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming
                              const CameraPath* keyed)
     : settings_(settings), path_(path), keyed_(keyed) {
   fixed_location_ = fixed_camera_location(path, settings);
+  // A single frame shows no motion: nothing to smooth, no direction of travel (and a
+  // clip shorter than a frame may be as short as 1e-310 s, found by make fuzz).
+  const bool moves = timing.count > 1;
   switch (settings.mode) {
     case CameraMode::frame:
       follow_.emplace(interpolator, framing_distance(settings), unit(settings.direction),
-                      settings.smooth_seconds);
+                      moves ? settings.smooth_seconds : 0);
       break;
     case CameraMode::chase:
       chase_.emplace(interpolator, framing_distance(settings), settings.smooth_seconds,
-                     1 / timing.fps);
+                     1 / timing.fps, moves);
       break;
     default:
       break;

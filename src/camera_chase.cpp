@@ -45,11 +45,11 @@ std::vector<double> rate_limited(const std::vector<double>& target, double limit
 }  // namespace
 
 ChasePlan::ChasePlan(const Interpolator& interpolator, double distance, double sigma,
-                     double frame_interval)
+                     double frame_interval, bool moves)
     : distance_(distance) {
   const Track& track = interpolator.track();
   start_ = track.start_time();
-  if (track.size() < 2) {
+  if (track.size() < 2 || !moves) {
     headings_ = {kPi / 2};  // no motion: look along +z
     return;
   }

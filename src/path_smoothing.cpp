@@ -49,6 +49,13 @@ SmoothedPath::SmoothedPath(const Interpolator& interpolator, double sigma)
       step_(sigma / kGridPerSigma),
       sigma_(sigma) {
   const double duration = end_ - start_;
+  // A clip much shorter than the smoothing: its continuation is the line through both
+  // ends plus a part that repeats every 2 T and averages to nothing, so any sigma of
+  // more than a few T gives that line. 8 T gives it too (the repeating part is damped
+  // by e^-300), with a kernel of at most 129 grid points however short the clip (a
+  // clip of 1e-310 s once asked for 1e310 of them: found by make fuzz).
+  sigma_ = std::min(sigma_, kGridPerSigma * duration);
+  step_ = sigma_ / kGridPerSigma;
   // Whole steps from the first key to the last, so that both ends are grid points
   // (where s = p exactly: the continuation is symmetric about them).
   double grid_intervals = std::ceil(duration / step_);

@@ -33,7 +33,9 @@ constexpr double kChaseTurnRate = degrees_to_radians(80);
 class ChasePlan {
  public:
   // `distance` D; `sigma` the smoothing (s); `frame_interval` 1 / fps, the least sigma.
-  ChasePlan(const Interpolator& interpolator, double distance, double sigma, double frame_interval);
+  // Without `moves` (a clip of one frame) the camera looks along +z, as for no motion.
+  ChasePlan(const Interpolator& interpolator, double distance, double sigma, double frame_interval,
+            bool moves = true);
 
   double heading(double t) const;  // psi, radians, unwrapped
   Vec3 location(double t, Vec3 object_position) const;

@@ -19,7 +19,9 @@
 // points by the uniform Catmull-Rom cubic through the four nearest: a Gaussian-smoothed path is
 // bandlimited, so the cubic matches it far below a millionth of the corner it rounds. The grid
 // holds at most kMaxSmoothingGridPoints points; a longer clip gets a coarser grid and a sigma of at
-// least 8 of its steps (a clip of days with a smoothing of milliseconds).
+// least 8 of its steps (a clip of days with a smoothing of milliseconds). A clip shorter than
+// sigma / 8 is smoothed with sigma = 8 T instead: either way s is the straight line between its
+// ends, and the kernel stays within 129 grid points.
 #pragma once
 
 #include <cstddef>

@@ -161,6 +161,21 @@ TEST(PathSmoothing, AClipShorterThanTheKernelKeepsItsEnds) {
   EXPECT_TRUE(near_vec(s.position(0.1), {2, 0, 0}, 1e-9));
 }
 
+// However short the clip, the kernel stays small and the path finite: the line
+// between the ends (a clip of 1.1e-310 s once asked for a kernel of 1e310 points).
+TEST(PathSmoothing, AVeryShortClipGoesStraightWithASmallKernel) {
+  for (double duration : {1e-3, 1e-9, 1.1e-310}) {
+    char text[200];
+    std::snprintf(text, sizeof text, "0, 0,0,0, 0,1,0,0\n%.17g, 1,2,0, 0,1,0,0\n", duration);
+    const Track track = track_from(text);
+    const Interpolator interpolator(track, {});
+    const SmoothedPath s(interpolator, 0.5);
+    EXPECT_LE(s.sigma() / s.grid_step(), 16.0 * (1 + 1e-12)) << duration;
+    EXPECT_TRUE(near_vec(s.position(duration / 2), {0.5, 1, 0}, 1e-9)) << duration;
+    EXPECT_TRUE(near_vec(s.position(duration), {1, 2, 0}, 1e-9)) << duration;
+  }
+}
+
 TEST(PathSmoothing, ALongClipGetsACoarserGrid) {
   const Track track = track_from("0, 0,0,0, 0,1,0,0\n100000, 1,0,0, 0,1,0,0\n");
   const Interpolator interpolator(track, {});
