@@ -251,7 +251,12 @@ int main(int argc, char** argv) {
                   options.camera_path = typed.substr(5);
                   return {};
                 }
-                return "'" + typed + "' is not one of frame, chase, track, fixed, path:FILE";
+                std::string closest;
+                for (const auto& [name, mode] : modes) {
+                  if (edit_distance(word, name) <= 2) closest = name;
+                }
+                return "'" + typed + "' is not one of frame, chase, track, fixed, path:FILE" +
+                       (closest.empty() ? "" : "; did you mean '" + closest + "'?");
               },
               ""));
   CLI::Option* framing_option =
