@@ -19,8 +19,6 @@ constexpr double kFixedMargin = 1.15;
 // smear, and POV-Ray refuses 180.
 constexpr double kWidestAngleDegrees = 179;
 
-Vec3 unit(Vec3 v) { return v * (1.0 / length(v)); }
-
 double nominal_vertical_fov() { return degrees_to_radians(kNominalVerticalFovDegrees); }
 
 // The distance at which the nominal lens frames the object (frame and chase).
@@ -59,7 +57,8 @@ Vec3 fixed_camera_location(const PathBounds& path, const CameraSettings& setting
   // object_radius > 0 (checked with the options), so a one-point path still gets a
   // camera at a positive distance.
   const double reach = path.radius + settings.object_radius;
-  return path.center + unit(settings.direction) * (kFixedMargin * reach / std::sin(half_cone));
+  return path.center +
+         normalized(settings.direction) * (kFixedMargin * reach / std::sin(half_cone));
 }
 
 std::optional<double> framing_angle_degrees(Vec3 location, Vec3 object,
@@ -83,7 +82,7 @@ CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming
   const bool moves = timing.count > 1;
   switch (settings.mode) {
     case CameraMode::frame:
-      follow_.emplace(interpolator, framing_distance(settings), unit(settings.direction),
+      follow_.emplace(interpolator, framing_distance(settings), normalized(settings.direction),
                       moves ? settings.smooth_seconds : 0);
       break;
     case CameraMode::chase:

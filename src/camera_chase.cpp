@@ -55,8 +55,7 @@ ChasePlan::ChasePlan(const Interpolator& interpolator, double distance, double s
   }
   const SmoothedPath smoothed(interpolator, std::max(sigma, frame_interval));
   step_ = smoothed.grid_step();
-  const std::size_t count =
-      static_cast<std::size_t>(std::llround((track.end_time() - start_) / step_)) + 1;
+  const std::size_t count = smoothed.grid_points();
 
   std::vector<Vec3> velocity(count);
   double fastest = 0, farthest = 0;

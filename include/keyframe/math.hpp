@@ -27,6 +27,8 @@ constexpr Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline double length(Vec3 a) { return std::sqrt(dot(a, a)); }
+// a scaled to length 1; a must not be zero.
+inline Vec3 normalized(Vec3 a) { return a * (1.0 / length(a)); }
 inline Vec3 component_min(Vec3 a, Vec3 b) {
   return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)};
 }

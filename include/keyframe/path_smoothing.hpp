@@ -50,6 +50,8 @@ class SmoothedPath {
 
   double sigma() const { return sigma_; }
   double grid_step() const { return step_; }
+  // Grid points from the first key (point 0) to the last, which is a grid point too.
+  std::size_t grid_points() const { return samples_.size() - 2; }
 
  private:
   struct Cubic {
