@@ -13,7 +13,8 @@ void warn_about_close_keys(const RawKeyframes& raw, const Track& track, double f
   const double frame = 1 / fps;
   for (std::size_t i = 1; i < track.size(); ++i) {
     const double gap = track.time(i) - track.time(i - 1);
-    if (gap >= frame) continue;
+    // A gap of one frame up to rounding is a whole frame, as in the frame count.
+    if (gap * fps >= 1 - kFrameCountSlack) continue;
     diagnostics.warning(raw.keys[i].position_of(kTime),
                         "the key on line " + std::to_string(raw.keys[i].line) + " is " +
                             format_number(gap) + " s after the key on line " +

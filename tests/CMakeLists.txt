@@ -114,6 +114,16 @@ kf_cli_test(close-keys-warning 0
 kf_cli_test(last-key-warning 0
             "last-key-between-frames.key:3:1: warning: the last key \\(t = 2.51 s\\) falls between two frames at 30 fps: the last frame is at 2.5 s, 0.01 s before it, so the last pose is not shown exactly\nkeyframe: 76 frames"
             ${CMAKE_CURRENT_SOURCE_DIR}/cli/last-key-between-frames.key @OUT@/a_)
+# The frame count's slack, end to end: keys 0.0005 of a frame short of a whole frame
+# lose the last frame (and say so), keys 1e-12 of a frame short keep it.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/just-short.key "0, 0,0,0, 0,1,0, 0\n0.9995, 1,0,0, 0,1,0, 0\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/rounding-short.key "0, 0,0,0, 0,1,0, 0\n0.999999999999, 1,0,0, 0,1,0, 0\n")
+kf_cli_test(frame-count-just-short 0
+            "just-short.key:2:1: warning: the last key \\(t = 0.9995 s\\) falls between two frames at 1 fps: the last frame is at 0 s[^\n]*\nkeyframe: 1 frame, 0.9995 s at 1 fps: [^ ]*/a_0000.pov \\(1 written"
+            --fps 1 ${CMAKE_CURRENT_BINARY_DIR}/generated/just-short.key @OUT@/a_)
+kf_cli_test(frame-count-rounding-short 0
+            "^keyframe: 2 frames, 1 s at 1 fps: [^ ]*/a_0000.pov .. [^ ]*/a_0001.pov \\(2 written"
+            --fps 1 ${CMAKE_CURRENT_BINARY_DIR}/generated/rounding-short.key @OUT@/a_)
 kf_cli_test(last-key-exact 0 "^keyframe: 252 frames"
             --fps 100 ${CMAKE_CURRENT_SOURCE_DIR}/cli/last-key-between-frames.key @OUT@/a_)
 kf_cli_test(quiet 0 "^keyframe: 31 frames"

@@ -1,4 +1,7 @@
 // Frame count, frame times and sampling around every key.
+#include <algorithm>
+#include <cmath>
+#include <optional>
 #include <string>
 
 #include "keyframe/sampler.hpp"
@@ -37,6 +40,87 @@ TEST(FrameTiming, ToleratesRoundingOfWholeFrameDurations) {
   ASSERT_LT((0.3 - 0.1) * 10, 2.0);
   EXPECT_EQ(frame_timing(0.1, 0.3, 10, 1000)->count, 3u);
   EXPECT_EQ(frame_timing(0, 1.0 / 3.0, 3, 1000)->count, 2u);
+}
+
+// The frame count, written out here rather than taken from the sampler: frames stand at
+// i / fps after the first key for i = 0, 1, ..., and frame i is in the clip when it is
+// not past the last key by more than a billionth of a frame (the slack that lets a
+// duration of a whole number of frames, up to rounding, keep its last frame). Counted
+// in long double, so the expectation does not share the sampler's double rounding.
+std::uint64_t expected_frame_count(long double duration, long double fps) {
+  constexpr long double kSpecifiedSlack = 1e-9L;  // frames
+  return static_cast<std::uint64_t>(std::floor(duration * fps + kSpecifiedSlack)) + 1;
+}
+
+// Durations just under and just over a whole number of frames: further than the slack
+// drops the last frame, within it keeps it.
+TEST(FrameTiming, CountsDurationsJustShortOfAndJustPastAWholeFrame) {
+  struct Case {
+    double start, end, fps;
+    std::uint64_t frames;  // written out by hand, and checked against the formula too
+  };
+  const double f2997 = 29.97;
+  const Case cases[] = {
+      {0, 1 - 1e-7, 1, 1},  // 1e-7 of a frame short: the second frame would be after the key
+      {0, 0.9995, 1, 1},
+      {0, 1 - 1e-12, 1, 2},  // 1e-12 short: a rounding, within the slack
+      {0, 1, 1, 2},
+      {0, 1 + 1e-12, 1, 2},
+      {0, 1 + 1e-7, 1, 2},
+      {0, 2 - 1e-7, 1, 2},
+      {10, 11 - 1e-7, 1, 1},  // the same away from t = 0
+      {10, 11 - 1e-12, 1, 2},
+      // 29.97 fps: 100 frame steps are 3.3366700033... s, not a decimal.
+      {0, 100 / f2997, f2997, 101},
+      {0, 100 / f2997 - 1e-7, f2997, 100},  // 3e-6 of a frame short
+      {0, std::nextafter(100 / f2997, 0.0), f2997, 101},  // one ulp short
+      {0, 100 / f2997 + 1e-7, f2997, 101},
+      {0.1, 0.1 + 1000 / f2997, f2997, 1001},
+      // A million frame steps at 30 fps, and a hair fewer.
+      {0, 1e6 / 30, 30, 1000001},
+      {0, 1e6 / 30 - 1e-6, 30, 1000000},  // 3e-5 of a frame short
+      {0, std::nextafter(1e6 / 30, 0.0), 30, 1000001},  // 2e-10 of a frame short
+      {0, 1e6 / 30 + 1e-6, 30, 1000001},
+  };
+  for (const Case& c : cases) {
+    const std::optional<FrameTiming> timing = frame_timing(c.start, c.end, c.fps, 2000000);
+    ASSERT_TRUE(timing.has_value());
+    const long double duration = static_cast<long double>(c.end) - c.start;
+    EXPECT_EQ(expected_frame_count(duration, c.fps), c.frames)
+        << "the hand count of " << c.start << " .. " << c.end << " at " << c.fps;
+    EXPECT_EQ(timing->count, c.frames) << c.start << " .. " << c.end << " s at " << c.fps << " fps";
+    // The last frame is never after the last key by more than the slack (and the
+    // rounding of a time a million frames in), and the next frame would be.
+    const double last = timing->time(timing->count - 1), next = timing->time(timing->count);
+    EXPECT_LE((last - c.end) * c.fps, 2e-9) << c.end;
+    EXPECT_GT((next - c.end) * c.fps, 1e-9) << c.end;
+  }
+}
+
+// Random clips against the formula written above.
+TEST(FrameTiming, MatchesTheWrittenOutCountOnRandomClips) {
+  test::Random random;
+  int compared = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const double fps = n % 3 == 0 ? 29.97 : n % 3 == 1 ? 24 : random.uniform(0.5, 240);
+    const double start = random.uniform(-100, 100);
+    // Near a whole number of frames half the time: the edge of the slack is where
+    // counts differ.
+    double steps = random.uniform(0, 5000);
+    if (n % 2 == 0) steps = std::round(steps) + random.uniform(-1e-6, 1e-6);
+    const double end = start + steps / fps;
+    const std::optional<FrameTiming> timing = frame_timing(start, end, fps, 100000);
+    ASSERT_TRUE(timing.has_value());
+    const long double duration = static_cast<long double>(end) - start;
+    const std::uint64_t expected = expected_frame_count(duration, fps);
+    // Within a few ulps of the slack's edge, double and long double may round either
+    // way: those few draws pin a rounding, not the rule, and are left out.
+    const long double frames = duration * fps + 1e-9L;
+    if (std::fabs(frames - std::round(frames)) < 1e-14L * std::max<long double>(1, frames)) continue;
+    ++compared;
+    ASSERT_EQ(timing->count, expected) << start << " .. " << end << " s at " << fps << " fps";
+  }
+  EXPECT_GT(compared, 19900);
 }
 
 TEST(FrameTiming, TimesComeFromTheIndex) {
