@@ -35,14 +35,36 @@ target_include_directories(keyframe_unit_tests SYSTEM PRIVATE ${GLM_INCLUDE_DIR}
 target_compile_options(keyframe_unit_tests PRIVATE ${KF_TEST_WARNINGS})
 gtest_discover_tests(keyframe_unit_tests PROPERTIES LABELS unit)
 
+# CTest ignores a test's exit status once PASS_REGULAR_EXPRESSION is set: a run that
+# prints the right line and then fails (a sanitizer's leak report at exit) would pass.
+# So every test with a pass regex runs under tests/tools/expect-status or expect-exit,
+# which print "test failed: ..." on a wrong status, and fails on that line. The check
+# at the end of this file stops the configuration if a pass regex is set any other way.
+set(KF_FAILED_MARK "(^|\n)test failed: ")
+# kf_add_test(NAME STATUS REGEX [SKIPPABLE] [LABELS L...] COMMAND ARGS...): COMMAND
+# exits with STATUS and prints something matching REGEX. SKIPPABLE: exit status 77
+# means it could not run here (tools/run-tests decides whether that fails the run).
+function(kf_add_test name status regex)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "SKIPPABLE" "" "LABELS;COMMAND")
+  set(skip)
+  if(arg_SKIPPABLE)
+    set(skip --skippable)
+  endif()
+  add_test(NAME ${name} COMMAND ${KF_TOOLS}/expect-status ${skip} ${status} ${arg_COMMAND})
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}"
+                       FAIL_REGULAR_EXPRESSION "${KF_FAILED_MARK}" LABELS "${arg_LABELS}")
+  if(arg_SKIPPABLE)
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endfunction()
+
 # The fuzz entry point over every input that ever crashed it, and over its seeds.
 add_executable(fuzz_replay fuzz/fuzz_keyframes.cpp fuzz/replay_main.cpp)
 target_link_libraries(fuzz_replay PRIVATE keyframe_core)
 target_compile_options(fuzz_replay PRIVATE ${KF_TEST_WARNINGS})
-add_test(NAME fuzz.regressions
-         COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions
-                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-set_tests_properties(fuzz.regressions PROPERTIES PASS_REGULAR_EXPRESSION "[1-9][0-9]* inputs replayed" LABELS unit)
+kf_add_test(fuzz.regressions 0 "[1-9][0-9]* inputs replayed" LABELS unit
+            COMMAND $<TARGET_FILE:fuzz_replay> ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions
+                    ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 
 foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check)
   add_executable(${tool} tools/${tool}.cpp)
@@ -58,7 +80,8 @@ function(kf_expect test label status regex)
   string(REPLACE "@OUT@" "${KF_WORK}/${test}" args "${ARGN}")
   add_test(NAME ${test}
            COMMAND ${KF_TOOLS}/expect-exit ${status} ${KF_WORK}/${test} $<TARGET_FILE:keyframe> ${args})
-  set_tests_properties(${test} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS ${label})
+  set_tests_properties(${test} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}"
+                       FAIL_REGULAR_EXPRESSION "${KF_FAILED_MARK}" LABELS ${label})
 endfunction()
 function(kf_cli_test name status regex)
   kf_expect(cli.${name} cli ${status} "${regex}" ${ARGN})
@@ -132,58 +155,55 @@ kf_cli_test(werror 1 "close-keys.key:3:1: error: the key on line 3 is 0.01 s aft
             --werror ${CMAKE_CURRENT_SOURCE_DIR}/cli/close-keys.key @OUT@/a_)
 
 # Standard input, and a rerun over unchanged output (which rewrites nothing).
-add_test(NAME cli.stdin COMMAND bash -c
-         "rm -rf '${KF_WORK}/stdin' && '$<TARGET_FILE:keyframe>' - '${KF_WORK}/stdin/a_' < '${KF_EXAMPLE}'")
-set_tests_properties(cli.stdin PROPERTIES PASS_REGULAR_EXPRESSION "keyframe: 121 frames" LABELS cli)
-add_test(NAME cli.stdin-error COMMAND bash -c
-         "printf '0, 1, 2\\n' | ${KF_TOOLS}/expect-exit 1 '${KF_WORK}/stdin-error' '$<TARGET_FILE:keyframe>' - '${KF_WORK}/stdin-error/a_'")
-set_tests_properties(cli.stdin-error PROPERTIES PASS_REGULAR_EXPRESSION "<stdin>:1:8: error: too few fields" LABELS cli)
-add_test(NAME cli.rerun-unchanged COMMAND bash -c
-         "rm -rf '${KF_WORK}/rerun' && '$<TARGET_FILE:keyframe>' '${KF_EXAMPLE}' '${KF_WORK}/rerun/a_' 2>/dev/null && '$<TARGET_FILE:keyframe>' '${KF_EXAMPLE}' '${KF_WORK}/rerun/a_'")
-set_tests_properties(cli.rerun-unchanged PROPERTIES PASS_REGULAR_EXPRESSION "\\(0 written, 121 unchanged\\)" LABELS cli)
+kf_add_test(cli.stdin 0 "^keyframe: 121 frames" LABELS cli COMMAND
+            ${KF_TOOLS}/expect-exit --stdin ${KF_EXAMPLE} 0 ${KF_WORK}/stdin $<TARGET_FILE:keyframe> - ${KF_WORK}/stdin/a_)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/three-fields.txt "0, 1, 2\n")
+kf_add_test(cli.stdin-error 0 "<stdin>:1:8: error: too few fields" LABELS cli COMMAND
+            ${KF_TOOLS}/expect-exit --stdin ${CMAKE_CURRENT_BINARY_DIR}/generated/three-fields.txt 1
+            ${KF_WORK}/stdin-error $<TARGET_FILE:keyframe> - ${KF_WORK}/stdin-error/a_)
+kf_add_test(cli.rerun-unchanged 0 "\\(0 written, 121 unchanged\\)" LABELS cli COMMAND bash -c
+            "rm -rf '${KF_WORK}/rerun' && '$<TARGET_FILE:keyframe>' '${KF_EXAMPLE}' '${KF_WORK}/rerun/a_' 2>/dev/null && '$<TARGET_FILE:keyframe>' '${KF_EXAMPLE}' '${KF_WORK}/rerun/a_'")
 
 # --camera fixed looks at the path's centre in every frame, whatever the case of its value.
-add_test(NAME cli.camera-fixed COMMAND bash -c
-         "rm -rf '${KF_WORK}/camera-fixed' && '$<TARGET_FILE:keyframe>' --camera Fixed '${KF_EXAMPLE}' '${KF_WORK}/camera-fixed/a_' 2>/dev/null && grep -h -e '^#declare KF_Camera_Look_At' -e '^#declare KF_Path_Center' '${KF_WORK}/camera-fixed/a_0000.pov' '${KF_WORK}/camera-fixed/a_0120.pov'")
-set_tests_properties(cli.camera-fixed PROPERTIES PASS_REGULAR_EXPRESSION
-  "KF_Camera_Look_At = <0, 0.6, 0.75>.\n#declare KF_Path_Center = <0, 0.6, 0.75>.\n#declare KF_Camera_Look_At = <0, 0.6, 0.75>." LABELS cli)
+kf_add_test(cli.camera-fixed 0
+            "KF_Camera_Look_At = <0, 0.6, 0.75>.\n#declare KF_Path_Center = <0, 0.6, 0.75>.\n#declare KF_Camera_Look_At = <0, 0.6, 0.75>."
+            LABELS cli COMMAND bash -c
+            "rm -rf '${KF_WORK}/camera-fixed' && '$<TARGET_FILE:keyframe>' --camera Fixed '${KF_EXAMPLE}' '${KF_WORK}/camera-fixed/a_' 2>/dev/null && grep -h -e '^#declare KF_Camera_Look_At' -e '^#declare KF_Path_Center' '${KF_WORK}/camera-fixed/a_0000.pov' '${KF_WORK}/camera-fixed/a_0120.pov'")
 
 # A shorter run over a longer one's frames leaves exactly its own.
-add_test(NAME cli.stale-frames COMMAND bash -c
-         "rm -rf '${KF_WORK}/stale' && '$<TARGET_FILE:keyframe>' --fps 10 '${KF_EXAMPLE}' '${KF_WORK}/stale/a_' 2>/dev/null && touch '${KF_WORK}/stale/a_0040.png' '${KF_WORK}/stale/keep.txt' && '$<TARGET_FILE:keyframe>' --fps 5 '${KF_EXAMPLE}' '${KF_WORK}/stale/a_' && ls '${KF_WORK}/stale' | tr '\\n' ' '")
-set_tests_properties(cli.stale-frames PROPERTIES PASS_REGULAR_EXPRESSION
-  "\\(21 written, 0 unchanged, 21 stale frame files removed\\)\na_0000.pov [^\n]*a_0020.pov default.inc keep.txt" LABELS cli)
+kf_add_test(cli.stale-frames 0
+            "\\(21 written, 0 unchanged, 21 stale frame files removed\\)\na_0000.pov [^\n]*a_0020.pov default.inc keep.txt"
+            LABELS cli COMMAND bash -c
+            "set -o pipefail && rm -rf '${KF_WORK}/stale' && '$<TARGET_FILE:keyframe>' --fps 10 '${KF_EXAMPLE}' '${KF_WORK}/stale/a_' 2>/dev/null && touch '${KF_WORK}/stale/a_0040.png' '${KF_WORK}/stale/keep.txt' && '$<TARGET_FILE:keyframe>' --fps 5 '${KF_EXAMPLE}' '${KF_WORK}/stale/a_' && ls '${KF_WORK}/stale' | tr '\\n' ' '")
 
 # SIGKILL at many moments of a large run leaves only whole frames; a rerun repairs the set.
-add_test(NAME cli.kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-test $<TARGET_FILE:keyframe>
+kf_add_test(cli.kill 0 "[0-9]+ kills, [1-9][0-9]* while frames were being written, 0 failures"
+            LABELS cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-test $<TARGET_FILE:keyframe>
                                ${KF_EXAMPLE} ${KF_WORK}/kill)
-set_tests_properties(cli.kill PROPERTIES
-  PASS_REGULAR_EXPRESSION "[0-9]+ kills, [1-9][0-9]* while frames were being written, 0 failures"
-  LABELS cli COST 100)  # the longest test: start it first
+set_tests_properties(cli.kill PROPERTIES COST 100)  # the longest test: start it first
 
 # A full disk, a read-only filesystem and a failing close(): caught, and no half file.
-add_library(fail_close MODULE tools/fail_close.cpp)
-target_link_libraries(fail_close PRIVATE ${CMAKE_DL_LIBS})
-add_test(NAME cli.write-errors
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/write-errors $<TARGET_FILE:keyframe>
-                 $<TARGET_FILE:fail_close> ${KF_EXAMPLE} ${KF_WORK}/write-errors)
-set_tests_properties(cli.write-errors PROPERTIES PASS_REGULAR_EXPRESSION "write errors caught" LABELS cli)
+add_library(fail_io MODULE tools/fail_io.cpp)
+target_link_libraries(fail_io PRIVATE ${CMAKE_DL_LIBS})
+kf_add_test(cli.write-errors 0 "write errors caught" LABELS cli
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/write-errors $<TARGET_FILE:keyframe>
+                    $<TARGET_FILE:fail_io> ${KF_EXAMPLE} ${KF_WORK}/write-errors)
 
 # A progress line on a terminal (script(1) gives the run one), none when standard
 # error is a pipe or file.
-add_test(NAME cli.progress-terminal COMMAND bash -c
-         "rm -rf '${KF_WORK}/progress-tty' && script -qec \"'$<TARGET_FILE:keyframe>' --fps 10000 '${KF_EXAMPLE}' '${KF_WORK}/progress-tty/a_'\" /dev/null")
-set_tests_properties(cli.progress-terminal PROPERTIES PASS_REGULAR_EXPRESSION
-  "\rkeyframe: writing frame [0-9]+ of 40001 \\([0-9]+%\\)[^\n]*keyframe: 40001 frames" LABELS cli)
-add_test(NAME cli.progress-pipe COMMAND bash -c
-         "rm -rf '${KF_WORK}/progress-pipe' && '$<TARGET_FILE:keyframe>' --fps 10000 '${KF_EXAMPLE}' '${KF_WORK}/progress-pipe/a_' 2>&1 | grep -c 'writing frame' || true")
-set_tests_properties(cli.progress-pipe PROPERTIES PASS_REGULAR_EXPRESSION "^0\n$" LABELS cli)
+# (script -e exits with the run's status.)
+kf_add_test(cli.progress-terminal 0
+            "\rkeyframe: writing frame [0-9]+ of 40001 \\([0-9]+%\\)[^\n]*keyframe: 40001 frames"
+            LABELS cli COMMAND bash -c
+            "rm -rf '${KF_WORK}/progress-tty' && script -qec \"'$<TARGET_FILE:keyframe>' --fps 10000 '${KF_EXAMPLE}' '${KF_WORK}/progress-tty/a_'\" /dev/null")
+# Through a pipe the whole output is the closing line: no progress, and no error.
+kf_add_test(cli.progress-pipe 0 "^keyframe: 40001 frames, [^\n]*\n$" LABELS cli COMMAND bash -c
+            "set -o pipefail && rm -rf '${KF_WORK}/progress-pipe' && '$<TARGET_FILE:keyframe>' --fps 10000 '${KF_EXAMPLE}' '${KF_WORK}/progress-pipe/a_' 2>&1 | cat")
 
 # The installed binary finds the installed template.
-add_test(NAME cli.install COMMAND bash -c
-         "rm -rf '${KF_WORK}/install' && cmake --install '${CMAKE_BINARY_DIR}' --prefix '${KF_WORK}/install' >/dev/null && '${KF_WORK}/install/bin/keyframe' --help && test -f '${KF_WORK}/install/share/keyframe/templates/default.inc'")
-set_tests_properties(cli.install PROPERTIES
-  PASS_REGULAR_EXPRESSION "--template FILE=[^\n]*/work/install/share/keyframe/templates/default.inc" LABELS cli)
+kf_add_test(cli.install 0 "--template FILE=[^\n]*/work/install/share/keyframe/templates/default.inc"
+            LABELS cli COMMAND bash -c
+            "rm -rf '${KF_WORK}/install' && cmake --install '${CMAKE_BINARY_DIR}' --prefix '${KF_WORK}/install' >/dev/null && '${KF_WORK}/install/bin/keyframe' --help && test -f '${KF_WORK}/install/share/keyframe/templates/default.inc'")
 
 # Every bad input in bad/: NAME.key gives the message in NAME.expect, status 1, no output.
 file(GLOB KF_BAD_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.key)
@@ -214,15 +234,15 @@ file(WRITE ${KF_GENERATED}/long-line.key "0, 0,0,0, 0,1,0, 0\n1, 1,0,0, 0,1,0, 0
 kf_bad_test(long-line 1
             "long-line.key:2:1: error: line 2 is 1048597 bytes long, more than the limit of 65536: this does not look like a text file of numbers"
             ${KF_GENERATED}/long-line.key @OUT@/a_)
-add_test(NAME bad.stdin-empty COMMAND bash -c
-         "${KF_TOOLS}/expect-exit 1 '${KF_WORK}/stdin-empty' '$<TARGET_FILE:keyframe>' - '${KF_WORK}/stdin-empty/a_' < /dev/null")
-set_tests_properties(bad.stdin-empty PROPERTIES PASS_REGULAR_EXPRESSION
-  "<stdin>:1:1: error: the input is empty: expected lines of 't, x, y, z, xa, ya, za, theta'" LABELS cli)
+kf_add_test(bad.stdin-empty 0
+            "<stdin>:1:1: error: the input is empty: expected lines of 't, x, y, z, xa, ya, za, theta'"
+            LABELS cli COMMAND ${KF_TOOLS}/expect-exit --stdin /dev/null 1 ${KF_WORK}/stdin-empty
+                               $<TARGET_FILE:keyframe> - ${KF_WORK}/stdin-empty/a_)
 # Root reads any file whatever its mode, so the test drops to another user for it.
-add_test(NAME bad.unreadable-input
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/unreadable-input $<TARGET_FILE:keyframe> ${KF_WORK}/unreadable)
-set_tests_properties(bad.unreadable-input PROPERTIES SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION
-  "keyframe: error: cannot open '[^']*/secret.key': Permission denied\nexit status 1, nothing written" LABELS cli)
+kf_add_test(bad.unreadable-input 0
+            "keyframe: error: cannot open '[^']*/secret.key': Permission denied\nexit status 1, nothing written"
+            SKIPPABLE LABELS cli
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/unreadable-input $<TARGET_FILE:keyframe> ${KF_WORK}/unreadable)
 
 # Every example: it runs, and renders with the object wholly in view.
 file(GLOB KF_EXAMPLES ${PROJECT_SOURCE_DIR}/examples/*.key)
@@ -275,9 +295,8 @@ foreach(case ${KF_GOLDEN_CASES})
   endif()
   set(args $<TARGET_FILE:keyframe> $<TARGET_FILE:golden_compare> ${name}
            ${KF_EXAMPLES_DIR}/${example}.key ${KF_WORK}/golden ${options})
-  add_test(NAME golden.${name} COMMAND ${KF_TOOLS}/golden check ${args})
-  set_tests_properties(golden.${name} PROPERTIES
-    PASS_REGULAR_EXPRESSION "(^|\n)[1-9][0-9]* golden files, 0 differ " LABELS golden)
+  kf_add_test(golden.${name} 0 "(^|\n)[1-9][0-9]* golden files, 0 differ " LABELS golden
+              COMMAND ${KF_TOOLS}/golden check ${args})
   list(APPEND KF_GOLDEN_UPDATE COMMAND ${KF_TOOLS}/golden update ${args})
 endforeach()
 
@@ -364,22 +383,29 @@ add_test(NAME render.small-object
                  --object-radius 0.001)
 set_tests_properties(render.small-object PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;povray")
 
-add_test(NAME povray.key-transforms
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pov/key-transforms $<TARGET_FILE:keyframe>
-                 ${KF_WORK}/key-transforms)
-set_tests_properties(povray.key-transforms PROPERTIES
-  SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "60 keys checked" LABELS povray)
+kf_add_test(povray.key-transforms 0 "60 keys checked" SKIPPABLE LABELS povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pov/key-transforms $<TARGET_FILE:keyframe>
+                    ${KF_WORK}/key-transforms)
 
-add_test(NAME render.render-frames
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/render-frames-check $<TARGET_FILE:keyframe>
-                 ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/render-frames)
-set_tests_properties(render.render-frames PROPERTIES
-  SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "broken template stopped cleanly" LABELS "render;povray")
+kf_add_test(render.render-frames 0 "broken template stopped cleanly" SKIPPABLE LABELS render povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/render-frames-check $<TARGET_FILE:keyframe>
+                    ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/render-frames)
 
 # Editing one key re-renders only the frames whose scene changed.
-add_test(NAME render.incremental
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/incremental-render $<TARGET_FILE:keyframe>
-                 ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/incremental)
-set_tests_properties(render.incremental PROPERTIES
-  SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "edited one key: [1-9][0-9]* of [0-9]+ frames rewritten and re-rendered"
-  LABELS "render;povray")
+kf_add_test(render.incremental 0 "edited one key: [1-9][0-9]* of [0-9]+ frames rewritten and re-rendered"
+            SKIPPABLE LABELS render povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/incremental-render $<TARGET_FILE:keyframe>
+                    ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/incremental)
+
+# Every test with a pass regex fails on "test failed: ", which its wrapper prints on a
+# wrong exit status (kf_add_test, kf_expect): a pass regex set any other way would let
+# CTest ignore the status, so it stops the configuration.
+get_property(kf_all_tests DIRECTORY PROPERTY TESTS)
+foreach(test ${kf_all_tests})
+  get_test_property(${test} PASS_REGULAR_EXPRESSION pass)
+  get_test_property(${test} FAIL_REGULAR_EXPRESSION fail)
+  if(pass AND NOT fail STREQUAL KF_FAILED_MARK)
+    message(FATAL_ERROR "test ${test} has a PASS_REGULAR_EXPRESSION but does not check its exit "
+                        "status: add it with kf_add_test() (tests/CMakeLists.txt)")
+  endif()
+endforeach()
