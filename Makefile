@@ -16,6 +16,8 @@ CORES   := $(shell nproc 2>/dev/null || echo 2)
 # leaves half the machine idle.
 JOBS    ?= $(shell echo $$(( $(CORES) * 4 )))
 CTEST_JOBS ?= $(shell echo $$(( $(CORES) * 2 )))
+# More ctest options for `make test` and `make sanitize`, e.g. CTEST_ARGS="-L unit".
+CTEST_ARGS ?=
 
 MAKEFLAGS += --no-print-directory
 
@@ -53,14 +55,16 @@ build: deps-build
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON >/dev/null
 	@cmake --build $(BUILD) -j $(CORES)
 
+# A skipped test fails the run under CI=true, and where make could have installed what
+# it needed; elsewhere the closing line counts the skips (tools/run-tests).
 test: deps-test build
-	@cd $(BUILD) && ctest --output-on-failure -j $(CTEST_JOBS)
+	@tools/run-tests $(BUILD) $(CTEST_JOBS) -- $(CTEST_ARGS)
 
 # The whole test suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps-test
 	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DKEYFRAME_SANITIZE=ON >/dev/null
 	@cmake --build $(SANITIZE_BUILD) -j $(CORES)
-	@cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(CTEST_JOBS)
+	@tools/run-tests $(SANITIZE_BUILD) $(CTEST_JOBS) $(SANITIZE_ENV) -- $(CTEST_ARGS)
 
 # libFuzzer over parsing and validation for FUZZ_SECONDS, on FUZZ_JOBS cores; a crash
 # lands in tests/fuzz-regressions/ (commit it with the fix), which ctest replays.
