@@ -51,6 +51,7 @@ function(kf_add_test name status regex)
     set(skip --skippable)
   endif()
   add_test(NAME ${name} COMMAND ${KF_TOOLS}/expect-status ${skip} ${status} ${arg_COMMAND})
+  set_property(GLOBAL APPEND PROPERTY KF_STATUS_CHECKED_TESTS ${name})
   set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}"
                        FAIL_REGULAR_EXPRESSION "${KF_FAILED_MARK}" LABELS "${arg_LABELS}")
   if(arg_SKIPPABLE)
@@ -80,6 +81,7 @@ function(kf_expect test label status regex)
   string(REPLACE "@OUT@" "${KF_WORK}/${test}" args "${ARGN}")
   add_test(NAME ${test}
            COMMAND ${KF_TOOLS}/expect-exit ${status} ${KF_WORK}/${test} $<TARGET_FILE:keyframe> ${args})
+  set_property(GLOBAL APPEND PROPERTY KF_STATUS_CHECKED_TESTS ${test})
   set_tests_properties(${test} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}"
                        FAIL_REGULAR_EXPRESSION "${KF_FAILED_MARK}" LABELS ${label})
 endfunction()
@@ -397,14 +399,18 @@ kf_add_test(render.incremental 0 "edited one key: [1-9][0-9]* of [0-9]+ frames r
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/incremental-render $<TARGET_FILE:keyframe>
                     ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/incremental)
 
-# Every test with a pass regex fails on "test failed: ", which its wrapper prints on a
-# wrong exit status (kf_add_test, kf_expect): a pass regex set any other way would let
-# CTest ignore the status, so it stops the configuration.
+# Every test with a pass regex checks its exit status: it was added by kf_add_test or
+# kf_expect, which run it under a wrapper that prints "test failed: " on a wrong
+# status and fail on that line. A pass regex set any other way (set_tests_properties,
+# set_property, the fail regex copied by hand) would let CTest ignore the status, so
+# it stops the configuration. Last in this file, when every test here exists
+# (get_test_property sees only this directory's tests: a subdirectory with tests of
+# its own would end with this check too).
+get_property(kf_checked GLOBAL PROPERTY KF_STATUS_CHECKED_TESTS)
 get_property(kf_all_tests DIRECTORY PROPERTY TESTS)
 foreach(test ${kf_all_tests})
   get_test_property(${test} PASS_REGULAR_EXPRESSION pass)
-  get_test_property(${test} FAIL_REGULAR_EXPRESSION fail)
-  if(pass AND NOT fail STREQUAL KF_FAILED_MARK)
+  if(NOT "${pass}" STREQUAL "NOTFOUND" AND NOT test IN_LIST kf_checked)
     message(FATAL_ERROR "test ${test} has a PASS_REGULAR_EXPRESSION but does not check its exit "
                         "status: add it with kf_add_test() (tests/CMakeLists.txt)")
   endif()

@@ -63,6 +63,8 @@ TEST(FrameTiming, CountsDurationsJustShortOfAndJustPastAWholeFrame) {
   const Case cases[] = {
       {0, 1 - 1e-7, 1, 1},  // 1e-7 of a frame short: the second frame would be after the key
       {0, 0.9995, 1, 1},
+      {0, 1 - 1.05e-9, 1, 1},  // either side of the slack itself
+      {0, 1 - 0.95e-9, 1, 2},
       {0, 1 - 1e-12, 1, 2},  // 1e-12 short: a rounding, within the slack
       {0, 1, 1, 2},
       {0, 1 + 1e-12, 1, 2},
