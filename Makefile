@@ -12,9 +12,15 @@ FPS     ?= 30
 KFLAGS  ?=
 CORES   := $(shell nproc 2>/dev/null || echo 2)
 # POV-Ray spends most of a small frame's wall time waiting, not computing: measured
-# on 2 cores (docs/benchmarks.md), 4 jobs a core keep both cores busy, 1 a core
-# leaves half the machine idle.
+# on 2 cores (docs/rendering.md), 4 processes a core, each over a chunk of frames,
+# keep both cores busy; 1 a core leaves half the machine idle.
 JOBS    ?= $(shell echo $$(( $(CORES) * 4 )))
+SCHEDULER ?= local
+ifeq ($(filter $(SCHEDULER),local slurm),)
+  $(error SCHEDULER must be local or slurm, not '$(SCHEDULER)')
+endif
+SLURM_TASKS ?= 32
+SLURM_ARGS ?=
 CTEST_JOBS ?= $(shell echo $$(( $(CORES) * 2 )))
 # More ctest options for `make test` and `make sanitize`, e.g. CTEST_ARGS="-L unit".
 CTEST_ARGS ?=
@@ -79,9 +85,16 @@ bench: deps-bench
 	@cmake --build $(BENCH_BUILD) -j $(CORES)
 	@tools/bench $(BENCH_BUILD)
 
+# SCHEDULER=local: JOBS POV-Ray processes here, each over a chunk of frames.
+# SCHEDULER=slurm: a Slurm job array of at most SLURM_TASKS tasks, SLURM_ARGS given to
+# sbatch; OUT must be on a file system the nodes share (docs/rendering.md).
 render: deps-render build
 	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) "$(KEYS)" "$(OUT)/$(NAME)_"
+ifeq ($(SCHEDULER),slurm)
+	@tools/render-slurm "$(OUT)" "$(NAME)_" $(WIDTH) $(HEIGHT) $(SLURM_TASKS) $(SLURM_ARGS)
+else
 	@tools/render-frames "$(OUT)" "$(NAME)_" $(WIDTH) $(HEIGHT) $(JOBS)
+endif
 
 # Regenerates tests/golden/ from the examples: only on purpose, then read the diff.
 golden: build

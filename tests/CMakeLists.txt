@@ -67,7 +67,7 @@ kf_add_test(fuzz.regressions 0 "[1-9][0-9]* inputs replayed" LABELS unit
             COMMAND $<TARGET_FILE:fuzz_replay> ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions
                     ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 
-foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check)
+foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check png_pixels)
   add_executable(${tool} tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS})
 endforeach()
@@ -391,7 +391,16 @@ kf_add_test(povray.key-transforms 0 "60 keys checked" SKIPPABLE LABELS povray
 
 kf_add_test(render.render-frames 0 "broken template stopped cleanly" SKIPPABLE LABELS render povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/render-frames-check $<TARGET_FILE:keyframe>
-                    ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/render-frames)
+                    ${PROJECT_SOURCE_DIR}/tools/render-frames $<TARGET_FILE:png_pixels> ${KF_EXAMPLE}
+                    ${PROJECT_SOURCE_DIR}/templates/default.inc ${KF_WORK}/render-frames)
+
+# make render SCHEDULER=slurm on a private one-node Slurm cluster (tests/slurm/).
+kf_add_test(render.slurm 0 "slurm-render-check: [0-9]+ frames through a Slurm job array, pixel-equal to a local render. a rerun after deleting 2 PNGs rendered 2. a frame that fails was named"
+            SKIPPABLE LABELS render povray slurm
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm-render-check ${PROJECT_SOURCE_DIR}/tools
+                    $<TARGET_FILE:keyframe> $<TARGET_FILE:png_pixels> ${KF_EXAMPLE}
+                    ${PROJECT_SOURCE_DIR}/templates/default.inc ${KF_WORK}/slurm)
+set_tests_properties(render.slurm PROPERTIES COST 90)  # about 40 s, mostly sbatch --wait's polling
 
 # Editing one key re-renders only the frames whose scene changed.
 kf_add_test(render.incremental 0 "edited one key: [1-9][0-9]* of [0-9]+ frames rewritten and re-rendered"
