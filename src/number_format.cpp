@@ -31,4 +31,14 @@ std::string format_number(double value) {
   return out;
 }
 
+void append_vector(std::string& out, Vec3 v) {
+  out += '<';
+  append_number(out, v.x);
+  out += ", ";
+  append_number(out, v.y);
+  out += ", ";
+  append_number(out, v.z);
+  out += '>';
+}
+
 }  // namespace keyframe

@@ -16,15 +16,7 @@ namespace {
 
 void append_value(std::string& out, double v) { append_number(out, v); }
 
-void append_value(std::string& out, Vec3 v) {
-  out += '<';
-  append_number(out, v.x);
-  out += ", ";
-  append_number(out, v.y);
-  out += ", ";
-  append_number(out, v.z);
-  out += '>';
-}
+void append_value(std::string& out, Vec3 v) { append_vector(out, v); }
 
 template <typename Value>
 void append_declare(std::string& out, const char* name, Value value) {
@@ -77,7 +69,13 @@ void write_scene(std::string& out, const SceneSettings& settings, const FrameSta
   append_declare(out, "KF_Path_Radius", settings.path.radius);
   append_declare(out, "KF_Path_Step", settings.path.largest_step);
 
-  out += "\n#include \"";
+  out += '\n';
+  if (!settings.trail_include.empty()) {
+    out += "#include \"";
+    out += settings.trail_include;
+    out += "\"\n";
+  }
+  out += "#include \"";
   out += settings.template_include;
   out += "\"\n";
   out += "#ifndef (KF_Object)\n  #error \"the template ";

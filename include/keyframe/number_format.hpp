@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "keyframe/math.hpp"
+
 namespace keyframe {
 
 // Digits after the decimal point of every number written to a scene. Matrix entries
@@ -15,5 +17,7 @@ constexpr int kSceneDecimals = 10;
 // std::logic_error rather than write a scene POV-Ray would misread.
 void append_number(std::string& out, double value);
 std::string format_number(double value);
+// A POV-Ray vector of three such numbers: "<x, y, z>".
+void append_vector(std::string& out, Vec3 v);
 
 }  // namespace keyframe
