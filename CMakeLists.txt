@@ -55,6 +55,7 @@ add_library(keyframe_core STATIC
   src/camera_path.cpp
   src/camera.cpp
   src/scene_writer.cpp
+  src/trail_writer.cpp
   src/output_files.cpp
   src/timing_warnings.cpp
   src/progress.cpp

@@ -12,6 +12,7 @@
 #include "keyframe/sampler.hpp"
 #include "keyframe/scene_writer.hpp"
 #include "keyframe/timing_warnings.hpp"
+#include "keyframe/trail_writer.hpp"
 
 namespace keyframe {
 
@@ -64,11 +65,12 @@ std::string read_template(const std::string& path) {
   return text;
 }
 
-std::string template_include_name(const std::string& path) {
+// `what`: "template" or "trail", for the message.
+std::string include_file_name(const std::string& path, const char* what) {
   const std::string name = std::filesystem::path(path).filename().string();
   // It is written inside a POV-Ray string literal, which has no escape for these.
   if (name.find_first_of("\"\\") != std::string::npos) {
-    throw RunError("template file name '" + name + "' must not contain '\"' or '\\'");
+    throw RunError(std::string(what) + " file name '" + name + "' must not contain '\"' or '\\'");
   }
   return name;
 }
@@ -121,7 +123,9 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     return kExitInputError;
 
   const std::string template_text = read_template(options.template_path);
-  const std::string include_name = template_include_name(options.template_path);
+  const std::string include_name = include_file_name(options.template_path, "template");
+  const std::string trail_name =
+      options.trail ? include_file_name(trail_path(options.output_prefix), "trail") : std::string();
 
   const auto timing =
       frame_timing(track->start_time(), track->end_time(), options.fps, options.max_frames);
@@ -141,6 +145,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   if (options.camera.mode == CameraMode::path && !keyed_camera) return kExitInputError;
   SceneSettings scene;
   scene.template_include = include_name;
+  scene.trail_include = trail_name;
   scene.aspect = options.camera.aspect();
   scene.object_radius = options.camera.object_radius;
   scene.frame_count = timing->count;
@@ -173,6 +178,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   if (!std::filesystem::equivalent(options.template_path, template_copy, same_error)) {
     write_file_if_changed(template_copy.string(), template_text);
   }
+  if (options.trail) write_trail(options.output_prefix, interpolator, *timing);
 
   const int digits = frame_number_digits(timing->count);
   Sampler sampler(interpolator);
@@ -197,6 +203,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
 
   // Only after every frame is in place: an interrupted run removes nothing.
   const std::size_t removed = remove_stale_frames(options.output_prefix, timing->count, digits);
+  if (!options.trail) remove_stale_trail(options.output_prefix);
   messages << "keyframe: " << timing->count << (timing->count == 1 ? " frame, " : " frames, ")
            << format_number(track->end_time() - track->start_time()) << " s at "
            << format_number(options.fps)

@@ -313,6 +313,8 @@ int main(int argc, char** argv) {
   add_choice(app, "--speed", options.interpolation.speed,
              {{"keys", keyframe::SpeedMode::keys}, {"constant", keyframe::SpeedMode::constant}},
              "keys: at each key at its time; constant: along the path at constant speed");
+  app.add_flag("--trail", options.trail,
+               "Draw the path and the keys in every frame (one include beside the frames)");
   app.add_flag("--check", options.check,
                "Check the keyframe file, the options and the template; write nothing");
   app.add_flag("--quiet", options.quiet, "Print no warnings");

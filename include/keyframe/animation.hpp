@@ -30,6 +30,7 @@ struct AnimationOptions {
   bool quiet = false;                  // leave warnings out
   bool werror = false;                 // treat warnings as errors
   bool progress = false;               // show a progress line (standard error is a terminal)
+  bool trail = false;                  // --trail: write the path's include, frames include it
   CameraSettings camera;
   std::string camera_path;  // --camera path:FILE: the FILE
 };

@@ -13,6 +13,9 @@ namespace keyframe {
 // What stays the same in every frame of an animation.
 struct SceneSettings {
   std::string template_include;  // as written in #include "...", relative to the frame
+  // --trail: the trail include (trail_writer.hpp), included just before the template
+  // so the template can draw it; empty without --trail, and the frame is as before.
+  std::string trail_include;
   double aspect = 4.0 / 3.0;     // width / height: POV-Ray's `right`
   double object_radius = 1;
   PathBounds path;
