@@ -12,6 +12,11 @@
 //
 // KF_Scenery = false leaves out ground, sky and lights (the render test uses it to
 // see the object alone).
+//
+// With --trail the frame includes the trail before this file (KF_Trail_Points and the
+// rest, docs/povray.md), and the path is drawn as a thin line through the object's
+// centre, the part already travelled in orange and the rest in cyan, with a small
+// magenta marker at every key.
 
 #ifndef (KF_Scenery)
   #declare KF_Scenery = true;
@@ -125,5 +130,67 @@ global_settings { assumed_gamma 1.0 }
   light_source {
     KF_Path_Center + <1.0, 0.6, -0.5> * 8 * KF_Reach rgb 0.35 shadowless
     parallel point_at KF_Path_Center
+  }
+#end
+
+#ifdef (KF_Trail_Points)
+  // Thin on screen at any scale and through any lens: every radius is its point's
+  // distance from the camera times the world size of one pixel at unit distance.
+  // KF_Camera_Angle spans the image's width; a 640-wide image (4:3, 480 lines) is the
+  // measure: the line is 1.5 of its pixels across, a key's marker 6.
+  #local KF_Pixel = 2 * tan(radians(KF_Camera_Angle) / 2) / 640;
+  #local KF_Line = 0.75 * KF_Pixel;
+  #local KF_Marker = 3 * KF_Pixel;
+  // Lit by its own emission alone, so it reads the same in sun and in shade, and
+  // nothing in the scene changes it but fog.
+  #local KF_Trail_Finish = finish { emission 1 diffuse 0 ambient 0 specular 0 }
+  #local KF_Trail_Travelled = texture { pigment { rgb <1.0, 0.42, 0.08> } finish { KF_Trail_Finish } }
+  #local KF_Trail_Ahead = texture { pigment { rgb <0.05, 0.8, 1.0> } finish { KF_Trail_Finish } }
+  #local KF_Trail_Key = texture { pigment { rgb <0.95, 0.12, 0.75> } finish { KF_Trail_Finish } }
+
+  // From A to B: a cone between their radii, and a sphere at B that rounds the joint
+  // with the next piece. A piece shorter than a millionth of its width is left to the
+  // spheres (POV-Ray refuses a cone whose ends coincide).
+  #macro KF_Trail_Piece(KF_A, KF_B, KF_Texture)
+    #local KF_RA = KF_Line * vlength(KF_A - KF_Camera_Location);
+    #local KF_RB = KF_Line * vlength(KF_B - KF_Camera_Location);
+    #if (KF_RB > 0)
+      #if (vlength(KF_B - KF_A) > 1e-6 * max(KF_RA, KF_RB))
+        cone { KF_A, KF_RA, KF_B, KF_RB texture { KF_Texture } }
+      #end
+      sphere { KF_B, KF_RB texture { KF_Texture } }
+    #end
+  #end
+
+  union {
+    // The first point is the first frame's: travelled in every frame.
+    KF_Trail_Piece(KF_Trail_Points[0], KF_Trail_Points[0], KF_Trail_Travelled)
+    #local KF_I = 1;
+    #while (KF_I < KF_Trail_Count)
+      #local KF_A = KF_Trail_Points[KF_I - 1];
+      #local KF_B = KF_Trail_Points[KF_I];
+      #if (KF_Trail_Times[KF_I] <= KF_Time)
+        KF_Trail_Piece(KF_A, KF_B, KF_Trail_Travelled)
+      #elseif (KF_Trail_Times[KF_I - 1] >= KF_Time)
+        KF_Trail_Piece(KF_A, KF_B, KF_Trail_Ahead)
+      #else
+        // The object is between two samples (a long run's trail is sampled more
+        // sparsely than its frames): the colour changes where it is.
+        KF_Trail_Piece(KF_A, KF_Position, KF_Trail_Travelled)
+        KF_Trail_Piece(KF_Position, KF_B, KF_Trail_Ahead)
+      #end
+      #local KF_I = KF_I + 1;
+    #end
+    #local KF_I = 0;
+    #while (KF_I < KF_Trail_Key_Count)
+      #local KF_D = vlength(KF_Trail_Keys[KF_I] - KF_Camera_Location);
+      #if (KF_D > 0)
+        sphere { KF_Trail_Keys[KF_I], KF_Marker * KF_D texture { KF_Trail_Key } }
+      #end
+      #local KF_I = KF_I + 1;
+    #end
+    // A shadow or a reflection would change pixels away from the trail itself.
+    no_shadow
+    no_reflection
   }
 #end
