@@ -21,6 +21,7 @@ add_executable(keyframe_unit_tests
   unit/test_camera.cpp
   unit/test_number_format.cpp
   unit/test_scene_writer.cpp
+  unit/test_trail_writer.cpp
   unit/test_output_files.cpp
   unit/test_translation_curve.cpp
   unit/test_rotation_curve.cpp
@@ -67,7 +68,7 @@ kf_add_test(fuzz.regressions 0 "[1-9][0-9]* inputs replayed" LABELS unit
             COMMAND $<TARGET_FILE:fuzz_replay> ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions
                     ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 
-foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check png_pixels)
+foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check png_pixels trail_check)
   add_executable(${tool} tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS})
 endforeach()
@@ -177,6 +178,14 @@ kf_add_test(cli.stale-frames 0
             "\\(21 written, 0 unchanged, 21 stale frame files removed\\)\na_0000.pov [^\n]*a_0020.pov default.inc keep.txt"
             LABELS cli COMMAND bash -c
             "set -o pipefail && rm -rf '${KF_WORK}/stale' && '$<TARGET_FILE:keyframe>' --fps 10 '${KF_EXAMPLE}' '${KF_WORK}/stale/a_' 2>/dev/null && touch '${KF_WORK}/stale/a_0040.png' '${KF_WORK}/stale/keep.txt' && '$<TARGET_FILE:keyframe>' --fps 5 '${KF_EXAMPLE}' '${KF_WORK}/stale/a_' && ls '${KF_WORK}/stale' | tr '\\n' ' '")
+
+# --trail: one include beside the frames, included by each frame and changing nothing
+# else in it; a run without --trail removes it.
+kf_add_test(cli.trail-files 0 "trail-files: one include, 14 points and 4 keys, included by all 13 frames"
+            LABELS cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/trail-files $<TARGET_FILE:keyframe>
+                               ${KF_EXAMPLE} ${KF_WORK}/trail-files)
+kf_bad_test(trail-quote 1 "keyframe: error: trail file name 'a\"_trail.inc' must not contain"
+            --trail ${KF_EXAMPLE} @OUT@/a\"_)
 
 # SIGKILL at many moments of a large run leaves only whole frames; a rerun repairs the set.
 kf_add_test(cli.kill 0 "[0-9]+ kills, [1-9][0-9]* while frames were being written, 0 failures"
@@ -384,6 +393,21 @@ add_test(NAME render.small-object
                  $<TARGET_FILE:mask_check> ${KF_CAMERA_DIR}/tiny-fly-by.key ${KF_WORK}/render/small-object
                  --object-radius 0.001)
 set_tests_properties(render.small-object PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;povray")
+
+# --trail shows in a render, and only where the trail projects: followed by the camera,
+# and from the fixed camera that sees the whole path and every key.
+foreach(trail_case "fly-by|${KF_EXAMPLE}|0020|" "zigzag-fixed|${KF_ZIGZAG}|0015|--camera fixed")
+  string(REPLACE "|" ";" fields "${trail_case}")
+  list(GET fields 0 case_name)
+  list(GET fields 1 keys)
+  list(GET fields 2 frame)
+  list(GET fields 3 option_text)
+  separate_arguments(trail_options UNIX_COMMAND "${option_text}")
+  kf_add_test(render.trail-${case_name} 0 "trail_check: [1-9][0-9]* pixels differ, 0 of them" SKIPPABLE
+              LABELS render povray
+              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/trail-check $<TARGET_FILE:keyframe>
+                      $<TARGET_FILE:trail_check> ${keys} ${frame} ${KF_WORK}/trail/${case_name} ${trail_options})
+endforeach()
 
 kf_add_test(povray.key-transforms 0 "60 keys checked" SKIPPABLE LABELS povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pov/key-transforms $<TARGET_FILE:keyframe>
