@@ -54,6 +54,7 @@ add_library(keyframe_core STATIC
   src/camera_sky.cpp
   src/camera_path.cpp
   src/camera.cpp
+  src/pose_table.cpp
   src/scene_writer.cpp
   src/trail_writer.cpp
   src/output_files.cpp

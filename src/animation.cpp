@@ -1,11 +1,13 @@
 #include "keyframe/animation.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <ostream>
 #include <regex>
 #include <stdexcept>
 
 #include "keyframe/output_files.hpp"
+#include "keyframe/pose_table.hpp"
 #include "keyframe/progress.hpp"
 #include "keyframe/raw_keyframes.hpp"
 #include "keyframe/report.hpp"
@@ -170,7 +172,15 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     return kExitSuccess;
   }
 
-  // Everything is known to be good: only now is anything written.
+  // Everything is known to be good: only now is anything written. The pose table is
+  // opened first, so that a path that cannot be written stops the run before anything
+  // else is; it replaces the old one only after every frame is whole.
+  std::optional<StagedFile> poses;
+  if (!options.poses_path.empty()) {
+    create_directories(prefix_directory(options.poses_path));
+    poses.emplace(options.poses_path);
+    poses->append(pose_table_header());
+  }
   const std::string directory = prefix_directory(options.output_prefix);
   create_directories(directory);
   const std::filesystem::path template_copy = std::filesystem::path(directory) / include_name;
@@ -185,6 +195,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   std::string buffer;
   std::uint64_t written = 0;
   FrameWriter frames(options.output_prefix, timing->count, digits);
+  std::string row;
   std::optional<Progress> progress;
   progress.emplace(options.progress, timing->count, messages);
   for (std::uint64_t i = 0; i < timing->count; ++i) {
@@ -197,9 +208,25 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     if (frames.write(i, buffer) == WriteResult::written) {
       ++written;
     }
+    if (poses) {
+      row.clear();
+      append_pose_row(row, frame, sampler.rates(frame.time));
+      poses->append(row);
+    }
     progress->frame_done(i + 1);
   }
   progress.reset();  // erase the line before the summary
+  if (poses) poses->commit();
+  if (!options.keys_path.empty()) {
+    const std::string keys = key_table(*track, *timing);
+    if (options.keys_path == "-") {
+      std::fwrite(keys.data(), 1, keys.size(), stdout);
+      if (std::fflush(stdout) != 0) throw RunError("cannot write the key table to standard output");
+    } else {
+      create_directories(prefix_directory(options.keys_path));
+      write_file_if_changed(options.keys_path, keys);
+    }
+  }
 
   // Only after every frame is in place: an interrupted run removes nothing.
   const std::size_t removed = remove_stale_frames(options.output_prefix, timing->count, digits);

@@ -95,11 +95,17 @@ double Ease::bezier(double x) const {
   // The ends exactly, so keys are reached exactly.
   if (x <= 0) return 0;
   if (x >= 1) return 1;
+  return bezier_coordinate(y1_, y2_, bezier_parameter(x));
+}
+
+double Ease::bezier_parameter(double x) const {
+  if (x <= 0) return 0;
+  if (x >= 1) return 1;
   // Newton from s = x, which converges in a few steps on any CSS curve...
   double s = x;
   for (int i = 0; i < 8; ++i) {
     const double error = bezier_coordinate(x1_, x2_, s) - x;
-    if (std::fabs(error) < kSolveTolerance) return bezier_coordinate(y1_, y2_, s);
+    if (std::fabs(error) < kSolveTolerance) return s;
     const double slope = bezier_slope(x1_, x2_, s);
     if (std::fabs(slope) < 1e-9) break;  // flat in x (x1 = 0 or x2 = 1 at an end)
     s -= error / slope;
@@ -115,7 +121,29 @@ double Ease::bezier(double x) const {
       hi = s;
     s = (lo + hi) / 2;
   }
-  return bezier_coordinate(y1_, y2_, s);
+  return s;
+}
+
+double Ease::slope(double x) const {
+  x = std::clamp(x, 0.0, 1.0);
+  switch (kind_) {
+    case Kind::linear:
+      return 1;
+    case Kind::cubic_bezier: {
+      const double s = bezier_parameter(x);
+      const double dx = bezier_slope(x1_, x2_, s);
+      // x(s) stands still only at an end (x1 = 0 at s = 0, x2 = 1 at s = 1): there the
+      // ratio has no value, so the secant into the curve stands in for it.
+      if (dx < 1e-6) {
+        const double a = x < 0.5 ? x : x - kSlopeStep;
+        return (bezier(a + kSlopeStep) - bezier(a)) / kSlopeStep;
+      }
+      return bezier_slope(y1_, y2_, s) / dx;
+    }
+    case Kind::table:
+      return table_slope(x);
+  }
+  return 1;
 }
 
 double Ease::table(double x) const {
@@ -129,6 +157,19 @@ double Ease::table(double x) const {
   const double t2 = t * t, t3 = t2 * t;
   return (2 * t3 - 3 * t2 + 1) * ys_[k] + (t3 - 2 * t2 + t) * h * slopes_[k] +
          (-2 * t3 + 3 * t2) * ys_[k + 1] + (t3 - t2) * h * slopes_[k + 1];
+}
+
+double Ease::table_slope(double x) const {
+  // The piece that starts at x (the last one at x = 1): its slope going forward.
+  const std::size_t k = std::min(
+      static_cast<std::size_t>(std::upper_bound(xs_.begin(), xs_.end(), x) - xs_.begin() - 1),
+      xs_.size() - 2);
+  const double h = xs_[k + 1] - xs_[k];
+  const double t = (x - xs_[k]) / h;
+  // Derivatives of the cubic Hermite basis, divided by h for d/dx.
+  const double t2 = t * t;
+  return ((6 * t2 - 6 * t) * ys_[k] + (-6 * t2 + 6 * t) * ys_[k + 1]) / h +
+         (3 * t2 - 4 * t + 1) * slopes_[k] + (3 * t2 - 2 * t) * slopes_[k + 1];
 }
 
 std::optional<Ease> parse_ease_spec(std::string_view spec, std::string& error) {

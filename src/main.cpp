@@ -315,6 +315,14 @@ int main(int argc, char** argv) {
              "keys: at each key at its time; constant: along the path at constant speed");
   app.add_flag("--trail", options.trail,
                "Draw the path and the keys in every frame (one include beside the frames)");
+  app.add_option("--poses", options.poses_path,
+                 "Also write a CSV row a frame: time, position, orientation, camera, speed and "
+                 "angular speed (- for standard output)")
+      ->type_name("FILE.csv");
+  app.add_option("--keys", options.keys_path,
+                 "Also write a CSV row a key: its time, nearest frame, position and orientation "
+                 "(- for standard output)")
+      ->type_name("FILE.csv");
   app.add_flag("--check", options.check,
                "Check the keyframe file, the options and the template; write nothing");
   app.add_flag("--quiet", options.quiet, "Print no warnings");
@@ -366,6 +374,11 @@ int main(int argc, char** argv) {
     return keyframe::kExitUsageError;
   }
   (void)camera_option;
+  if (options.poses_path == "-" && options.keys_path == "-") {
+    std::cerr << "keyframe: error: --poses and --keys cannot both write to standard output\n"
+              << kUsageLine;
+    return keyframe::kExitUsageError;
+  }
   if (options.output_prefix.empty() && !options.check) {
     std::cerr << "keyframe: error: OUTPREFIX is required\n" << kUsageLine;
     return keyframe::kExitUsageError;

@@ -95,10 +95,10 @@ std::string temporary_suffix() {
 // directory, renamed into place: `name` is at every moment the old file or the whole
 // new one. The temporary is created with mode 0666 less the umask, as any new file
 // is. Messages name the path `head` + `name` (head: the directory as the user gave it).
-void write_atomically(int directory_fd, const std::string& name, std::string_view content,
-                      std::string_view head) {
-  const auto shown = [&] { return std::string(head) + name; };
-  std::string temporary;
+// Creates a new temporary file beside `name` (mode 0666 less the umask, as any new
+// file) and returns its descriptor, its name in `temporary`.
+int create_temporary(int directory_fd, const std::string& name, std::string& temporary,
+                     const std::string& shown) {
   int fd = -1;
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
     // remove_stale_frames() knows this name: a run killed here leaves it for the next.
@@ -106,23 +106,68 @@ void write_atomically(int directory_fd, const std::string& name, std::string_vie
     fd = ::openat(directory_fd, temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && errno != EEXIST) break;
   }
-  if (fd < 0) throw system_error("cannot create a file beside", shown());
-  const bool ok = write_all(fd, content);
+  if (fd < 0) throw system_error("cannot create a file beside", shown);
+  return fd;
+}
+
+// Closes the temporary holding all it should (`ok`) and renames it over `name`; on any
+// failure removes it and throws. close() can report a failed write (a full disk on
+// some filesystems).
+void close_and_replace(int directory_fd, int fd, bool ok, const std::string& temporary,
+                       const std::string& name, const std::string& shown) {
   int saved = errno;
-  // close() can report a failed write (a full disk on some filesystems).
   const bool closed = ::close(fd) == 0;
   if (ok && !closed) saved = errno;
   if (!ok || !closed) {
     ::unlinkat(directory_fd, temporary.c_str(), 0);
     errno = saved;
-    throw system_error("cannot write", shown());
+    throw system_error("cannot write", shown);
   }
   if (::renameat(directory_fd, temporary.c_str(), directory_fd, name.c_str()) != 0) {
     saved = errno;
     ::unlinkat(directory_fd, temporary.c_str(), 0);
     errno = saved;
-    throw system_error("cannot replace", shown());
+    throw system_error("cannot replace", shown);
   }
+}
+
+// Writes `content` to `name` in `directory_fd` through a temporary file in the same
+// directory, renamed into place: `name` is at every moment the old file or the whole
+// new one. Messages name the path `head` + `name` (head: the directory as the user
+// gave it).
+void write_atomically(int directory_fd, const std::string& name, std::string_view content,
+                      std::string_view head) {
+  const std::string shown = std::string(head) + name;
+  std::string temporary;
+  const int fd = create_temporary(directory_fd, name, temporary, shown);
+  close_and_replace(directory_fd, fd, write_all(fd, content), temporary, name, shown);
+}
+
+// True when the two files hold the same bytes (read in blocks, never whole).
+bool same_contents(int directory_fd, const char* a, const char* b) {
+  const int fa = ::openat(directory_fd, a, O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fa < 0) return false;
+  const int fb = ::openat(directory_fd, b, O_RDONLY | O_CLOEXEC);
+  if (fb < 0) {
+    ::close(fa);
+    return false;
+  }
+  struct stat sa, sb;
+  bool same = ::fstat(fa, &sa) == 0 && ::fstat(fb, &sb) == 0 && S_ISREG(sa.st_mode) &&
+              sa.st_size == sb.st_size;
+  std::vector<char> ba(1 << 16), bb(1 << 16);
+  while (same) {
+    const ssize_t na = ::read(fa, ba.data(), ba.size());
+    const ssize_t nb = na > 0 ? ::read(fb, bb.data(), static_cast<std::size_t>(na)) : 0;
+    if (na <= 0) {
+      same = na == 0;
+      break;
+    }
+    same = nb == na && std::memcmp(ba.data(), bb.data(), static_cast<std::size_t>(na)) == 0;
+  }
+  ::close(fa);
+  ::close(fb);
+  return same;
 }
 
 // Writes a file that does not exist yet: into an unnamed file in the directory
@@ -361,6 +406,54 @@ WriteResult FrameWriter::write(std::uint64_t index, std::string_view content) {
     link_new_files_ = false;
   }
   write_atomically(directory_fd_, name_, content, head());
+  return WriteResult::written;
+}
+
+StagedFile::StagedFile(const std::string& path) : to_stdout_(path == "-"), shown_(path) {
+  if (to_stdout_) {
+    fd_ = STDOUT_FILENO;
+    return;
+  }
+  const std::size_t slash = path.rfind('/');
+  name_ = slash == std::string::npos ? path : path.substr(slash + 1);
+  directory_fd_ = open_directory(prefix_directory(path));
+  try {
+    fd_ = create_temporary(directory_fd_, name_, temporary_, shown_);
+  } catch (...) {
+    ::close(directory_fd_);
+    throw;
+  }
+}
+
+StagedFile::~StagedFile() {
+  if (to_stdout_) return;
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlinkat(directory_fd_, temporary_.c_str(), 0);
+  }
+  ::close(directory_fd_);
+}
+
+void StagedFile::flush() {
+  if (!write_all(fd_, buffer_)) throw system_error("cannot write", shown_);
+  buffer_.clear();
+}
+
+WriteResult StagedFile::commit() {
+  if (to_stdout_) {
+    flush();
+    return WriteResult::written;
+  }
+  const bool ok = write_all(fd_, buffer_);
+  buffer_.clear();
+  const int fd = fd_;
+  fd_ = -1;  // closed below, whatever happens
+  if (ok && same_contents(directory_fd_, name_.c_str(), temporary_.c_str())) {
+    ::close(fd);
+    ::unlinkat(directory_fd_, temporary_.c_str(), 0);
+    return WriteResult::unchanged;
+  }
+  close_and_replace(directory_fd_, fd, ok, temporary_, name_, shown_);
   return WriteResult::written;
 }
 

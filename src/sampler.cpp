@@ -18,15 +18,20 @@ std::optional<FrameTiming> frame_timing(double start, double end, double fps,
   return FrameTiming{start, fps, static_cast<std::uint64_t>(count)};
 }
 
-Sampler::Place Sampler::locate(double t) {
+Sampler::Place Sampler::locate(double t, Rates* rates) {
   const Track& track = interpolator_.track();
   const InterpolationOptions& options = interpolator_.options();
   const std::size_t last = track.size() - 1;
   const double start = track.start_time(), end = track.end_time();
   if (last == 0) return {0, 0.0, start};
+  // Held before the first key and after the last: nothing moves (rates stay 0).
+  const bool held = t < start || t > end;
   t = std::clamp(t, start, end);
+  if (rates && !held) rates->dwhole_dt = 1;
   if (options.ease_scope == EaseScope::whole && !options.ease.is_linear()) {
-    t = start + (end - start) * options.ease((t - start) / (end - start));
+    const double x = (t - start) / (end - start);
+    if (rates && !held) rates->dwhole_dt = options.ease.slope(x);
+    t = start + (end - start) * options.ease(x);
   }
   std::size_t segment;
   if (t < start) {
@@ -46,13 +51,17 @@ Sampler::Place Sampler::locate(double t) {
     segment = segment_;
   }
   const double t0 = track.time(segment), t1 = track.time(segment + 1);
-  double u = (t - t0) / (t1 - t0);
+  const double unclamped = (t - t0) / (t1 - t0);
   // An overshoot past either end goes on along the end segment's curve, by at most one
   // segment's parameter (as a per-segment ease may: easing.hpp). Without the bound a
   // short end segment would turn a small overshoot in time into a huge u (1e308 for a
   // segment 1e-308 s long, found by the fuzzer), and the curve would leave to infinity.
-  u = std::clamp(u, kEaseLowestY, kEaseHighestY);
-  if (options.ease_scope == EaseScope::segment && u >= 0 && u <= 1) u = options.ease(u);
+  double u = std::clamp(unclamped, kEaseLowestY, kEaseHighestY);
+  if (rates) rates->du_dt = u == unclamped ? rates->dwhole_dt / (t1 - t0) : 0;
+  if (options.ease_scope == EaseScope::segment && u >= 0 && u <= 1) {
+    if (rates) rates->du_dt *= options.ease.slope(u);
+    u = options.ease(u);
+  }
   return {segment, u, t};
 }
 
@@ -71,5 +80,32 @@ Pose Sampler::pose(double t) {
 }
 
 Vec3 Sampler::position(double t) { return position_at(locate(t)); }
+
+MotionRates Sampler::rates(double t) {
+  Rates r;
+  const Place place = locate(t, &r);
+  const Track& track = interpolator_.track();
+  if (track.size() == 1) return {};
+  MotionRates out;
+  if (interpolator_.arc_length()) {
+    // Distance is L (t' - t_first) / T, and the curve is walked at unit speed in it.
+    out.speed = interpolator_.arc_length()->total() / (track.end_time() - track.start_time()) *
+                std::fabs(r.dwhole_dt);
+  } else {
+    out.speed = length(interpolator_.velocity(place.segment, place.u)) * std::fabs(r.du_dt);
+  }
+  // The relative rotation across the step, q(u - h)^-1 q(u + h), turns by 2 atan2(|v|, |w|);
+  // |w| rather than w: q and -q are one rotation, and the curves may cross hemispheres.
+  const double h = kRotationRateStep;
+  const Quat a = interpolator_.orientation(place.segment, place.u - h);
+  const Quat b = interpolator_.orientation(place.segment, place.u + h);
+  const Quat relative = conjugate(a) * b;
+  const double turn =
+      2 * std::atan2(std::sqrt(relative.x * relative.x + relative.y * relative.y +
+                               relative.z * relative.z),
+                     std::fabs(relative.w));
+  out.angular_speed = turn / (2 * h) * std::fabs(r.du_dt) * (180 / kPi);
+  return out;
+}
 
 }  // namespace keyframe

@@ -68,7 +68,8 @@ kf_add_test(fuzz.regressions 0 "[1-9][0-9]* inputs replayed" LABELS unit
             COMMAND $<TARGET_FILE:fuzz_replay> ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions
                     ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 
-foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check png_pixels trail_check)
+foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check png_pixels
+             trail_check poses_check)
   add_executable(${tool} tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS})
 endforeach()
@@ -431,6 +432,37 @@ kf_add_test(render.incremental 0 "edited one key: [1-9][0-9]* of [0-9]+ frames r
             SKIPPABLE LABELS render povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/incremental-render $<TARGET_FILE:keyframe>
                     ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/incremental)
+
+# --poses and --keys: the tables equal the scenes, and the rates the differences of
+# the frames' poses, in every interpolation mode (tests/poses/poses-run).
+set(KF_POSES_PASS "poses_check: [0-9]+ rows match the scenes.*poses-run: rerun kept both tables")
+foreach(case "linear|" "smooth|--translation catmull-rom --rotation bezier --ease ease"
+        "squad|--translation centripetal --rotation squad --ease ease-in-out --camera chase"
+        "constant|--speed constant --ease ease-out --ease-scope whole --camera track"
+        "whole|--translation chordal --ease cubic-bezier(0.3,-0.4,0.7,1.4) --ease-scope whole")
+  string(REGEX REPLACE "[|].*" "" label "${case}")
+  string(REGEX REPLACE "^[^|]*[|]" "" options "${case}")
+  separate_arguments(options UNIX_COMMAND "${options}")
+  kf_add_test(poses.${label} 0 "${KF_POSES_PASS}" LABELS cli
+              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poses/poses-run $<TARGET_FILE:keyframe>
+                      $<TARGET_FILE:poses_check> ${KF_WORK}/poses-${label} ${KF_EXAMPLE} ${options})
+endforeach()
+kf_add_test(poses.spins 0 "${KF_POSES_PASS}" LABELS cli
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poses/poses-run $<TARGET_FILE:keyframe>
+                    $<TARGET_FILE:poses_check> ${KF_WORK}/poses-spins
+                    ${PROJECT_SOURCE_DIR}/examples/spin.key --spins --rotation bezier)
+kf_add_test(poses.eased-stop 0 "${KF_POSES_PASS}" LABELS cli
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poses/poses-run $<TARGET_FILE:keyframe>
+                    $<TARGET_FILE:poses_check> ${KF_WORK}/poses-eased-stop
+                    ${PROJECT_SOURCE_DIR}/examples/eased-stop.key)
+kf_cli_test(poses-stdout 0 "^frame,time,x,y,z,qw,qx,qy,qz,camera_x,camera_y,camera_z,look_at_x,look_at_y,look_at_z,angle,speed,angular_speed\n0,0,-2.5,0,1.5,1,0,0,0,[^\n]*,1.6027753707,23.3333333333\n"
+            --poses - ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(keys-stdout 0 "^key,time,frame,x,y,z,qw,qx,qy,qz\n0,0,0,-2.5,0,1.5,1,0,0,0\n1,1.5,45,-0.8,0.8,0,0.9537169507,0.3007057995,0,0\n2,3,90,1.2,1.2,0,0.7071067812,0,0.7071067812,0\n3,4,120,2.5,0.7,1.5,0,0,1,0\n"
+            --keys - ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(poses-both-stdout 2 "keyframe: error: --poses and --keys cannot both write to standard output"
+            --poses - --keys - ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(poses-unwritable 1 "keyframe: error: cannot create a file beside '/proc/poses.csv'"
+            --poses /proc/poses.csv ${KF_EXAMPLE} @OUT@/a_)
 
 # Every test with a pass regex checks its exit status: it was added by kf_add_test or
 # kf_expect, which run it under a wrapper that prints "test failed: " on a wrong

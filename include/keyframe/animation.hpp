@@ -33,6 +33,8 @@ struct AnimationOptions {
   bool trail = false;                  // --trail: write the path's include, frames include it
   CameraSettings camera;
   std::string camera_path;  // --camera path:FILE: the FILE
+  std::string poses_path;   // --poses: a CSV row a frame ("-": standard output)
+  std::string keys_path;    // --keys: a CSV row a key ("-": standard output)
 };
 
 // Exit statuses of the command.

@@ -19,6 +19,10 @@ namespace keyframe {
 constexpr double kEaseLowestY = -1;
 constexpr double kEaseHighestY = 2;
 
+// Step in x (unitless) of the secant that stands in for a slope that has no value (a
+// vertical or 0/0 tangent at an end): small against any timing a frame can show.
+constexpr double kSlopeStep = 1e-7;
+
 class Ease {
  public:
   // y = x.
@@ -38,11 +42,18 @@ class Ease {
   bool is_linear() const { return kind_ == Kind::linear; }
   // y for x in [0, 1] (x is clamped to that range).
   double operator()(double x) const;
+  // dy/dx at x in [0, 1] (clamped), from the curve's own formula: the rate at which a
+  // timing curve moves u, for speeds. At the ends it is the one-sided slope inside
+  // [0, 1]; where a cubic-bezier's x(s) stands still (x1 = 0 at x = 0, x2 = 1 at x = 1)
+  // the slope dy/ds / dx/ds has no value, and the secant over kSlopeStep is used.
+  double slope(double x) const;
 
  private:
   enum class Kind { linear, cubic_bezier, table };
   double bezier(double x) const;
+  double bezier_parameter(double x) const;  // s with x(s) = x
   double table(double x) const;
+  double table_slope(double x) const;
 
   Kind kind_ = Kind::linear;
   double x1_ = 0, y1_ = 0, x2_ = 1, y2_ = 1;

@@ -58,6 +58,10 @@ class Interpolator {
 
   // On key segment `segment` at parameter u (0 at its first key, 1 at the next).
   Vec3 position(std::size_t segment, double u) const { return translation_.position(segment, u); }
+  // dp/du on the segment.
+  Vec3 velocity(std::size_t segment, double u) const {
+    return translation_.derivative(segment, u);
+  }
   Quat orientation(std::size_t segment, double u) const {
     return rotation_.orientation(segment, u);
   }

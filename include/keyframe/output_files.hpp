@@ -27,6 +27,34 @@ enum class WriteResult { written, unchanged };
 // Throws std::runtime_error with a message naming the path on any failure.
 WriteResult write_file_if_changed(const std::string& path, std::string_view content);
 
+// A file written in pieces (a table of a million rows), never held whole: the pieces
+// go to a temporary file beside `path`, which replaces `path` on commit() unless both
+// hold the same bytes (then `path` keeps its time, as write_file_if_changed). A
+// StagedFile destroyed before commit() (a run that failed) removes its temporary, so
+// `path` is the old file or the whole new one. "-" is standard output, written as the
+// pieces come. Every failure throws std::runtime_error naming the path.
+class StagedFile {
+ public:
+  explicit StagedFile(const std::string& path);
+  ~StagedFile();
+  StagedFile(const StagedFile&) = delete;
+  StagedFile& operator=(const StagedFile&) = delete;
+
+  // Buffers `text`; written out a block at a time.
+  void append(std::string_view text) {
+    buffer_ += text;
+    if (buffer_.size() >= kBlock) flush();
+  }
+  WriteResult commit();
+
+ private:
+  static constexpr std::size_t kBlock = 1 << 16;
+  void flush();
+  bool to_stdout_;
+  std::string shown_, name_, temporary_, buffer_;
+  int directory_fd_ = -1, fd_ = -1;
+};
+
 // Writes the frames of one run, each as write_file_if_changed() would, but faster
 // for many: the directory is opened once and listed once, so a frame that did not
 // exist is written without trying to read it, and names resolve from the directory.

@@ -19,6 +19,11 @@ namespace keyframe {
 // (0.7 - 0.3) * 10 = 3.9999999999999996 is 4 steps, so 5 frames).
 constexpr double kFrameCountSlack = 1e-9;  // frames
 
+// Step in u (unitless) of the central difference that gives the rotation curves' rate:
+// its error, about step^2 |q'''| / 6 from the curve and 1e-16 / step from rounding, is
+// near 1e-11 of the rate for any segment of up to half a turn.
+constexpr double kRotationRateStep = 1e-5;
+
 struct FrameTiming {
   double start = 0;  // s
   double fps = 30;   // frames per second
@@ -52,6 +57,14 @@ double unlimited_frame_count(double start, double end, double fps);
 // An overshooting timing curve takes steps 3 and 4 past the ends of a segment, where
 // the curves go on; past the first or last key, by at most one segment's parameter
 // (u stays in [-1, 2]).
+// How fast the object moves at one time, from the curves' derivatives there (not from
+// the difference of two frames): speed = |dp/dt| in units/s, angular speed = |omega|
+// in degrees/s.
+struct MotionRates {
+  double speed = 0;
+  double angular_speed = 0;
+};
+
 class Sampler {
  public:
   explicit Sampler(const Interpolator& interpolator) : interpolator_(interpolator) {}
@@ -59,13 +72,26 @@ class Sampler {
   Pose pose(double t);
   Vec3 position(double t);
 
+  // The rates at t, by the chain rule through the steps above: dp/du (the translation
+  // curve's own derivative) or, at constant speed, L / T, times du/dt (the timing
+  // curve's slope); the rotation curve's rate in u by a central difference of step
+  // kRotationRateStep, times du/dt. At a key, the rates of the segment that starts
+  // there (at the last key, the one that ends there), as for the pose; before the
+  // first key and after the last, where the pose is held, 0.
+  MotionRates rates(double t);
+
  private:
   struct Place {
     std::size_t segment;
     double u;  // after the timing curve
     double t;  // after the whole-animation timing curve, s
   };
-  Place locate(double t);
+  // du/dt and dt'/dt (t' the time after the whole-animation curve), in 1/s and s/s.
+  struct Rates {
+    double du_dt = 0;
+    double dwhole_dt = 0;
+  };
+  Place locate(double t, Rates* rates = nullptr);
   Vec3 position_at(const Place& place);
 
   const Interpolator& interpolator_;

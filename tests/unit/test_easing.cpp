@@ -162,3 +162,48 @@ TEST(EaseTable, Errors) {
 
 }  // namespace
 }  // namespace keyframe
+
+namespace keyframe {
+namespace {
+
+// The slope against a central difference of the curve itself (an independent
+// derivative), inside (0, 1) and one-sided at the ends.
+TEST(EaseSlope, AgreesWithDifferencesOfTheCurve) {
+  const Ease curves[] = {Ease(),
+                         Ease::cubic_bezier(0.25, 0.1, 0.25, 1.0),
+                         Ease::cubic_bezier(0.42, 0.0, 0.58, 1.0),
+                         Ease::cubic_bezier(0.3, -0.4, 0.7, 1.4),
+                         Ease::cubic_bezier(0.0, 0.0, 0.58, 1.0),
+                         Ease::monotone_table({0, 0.3, 0.5, 1}, {0, 0.6, 0.62, 1})};
+  constexpr double h = 1e-6;        // x step of the reference difference (unitless)
+  constexpr double kTolerance = 1e-6;  // in dy/dx: the difference's own error, ~h |y'''|
+  for (const Ease& ease : curves) {
+    for (int i = 1; i < 200; ++i) {
+      const double x = i / 200.0 + 0.0013;
+      if (x + h >= 1) break;
+      const double reference = (ease(x + h) - ease(x - h)) / (2 * h);
+      EXPECT_NEAR(ease.slope(x), reference, kTolerance * (1 + std::fabs(reference))) << x;
+    }
+    // One-sided at the ends, to 1e-3: where x(s) stands still, dy/dx moves as sqrt(x).
+    EXPECT_NEAR(ease.slope(0), (ease(h) - ease(0)) / h, 1e-3) << "at 0";
+    EXPECT_NEAR(ease.slope(1), (ease(1) - ease(1 - h)) / h, 1e-3) << "at 1";
+  }
+}
+
+TEST(EaseSlope, KnownValues) {
+  EXPECT_EQ(Ease().slope(0.3), 1);
+  // ease-in-out starts and ends at rest: y'(0) = 3 y1 = 0 over x'(0) = 3 x1.
+  const Ease in_out = Ease::cubic_bezier(0.42, 0.0, 0.58, 1.0);
+  EXPECT_NEAR(in_out.slope(0), 0, 1e-12);
+  EXPECT_NEAR(in_out.slope(1), 0, 1e-12);
+  // ease-out's x(s) stands still at 0 (x1 = 0, y1 = 0): the secant stands in, and the
+  // curve leaves at dy/dx = lim y''/x'' = (y2 - 2 y1) / (x2 - 2 x1) = 1 / 0.58.
+  EXPECT_NEAR(Ease::cubic_bezier(0, 0, 0.58, 1).slope(0), 1 / 0.58, 1e-4);
+  // A table's slope at its points is the limited Fritsch-Carlson tangent.
+  const Ease table = Ease::monotone_table({0, 0.5, 1}, {0, 0.5, 1});
+  EXPECT_NEAR(table.slope(0.5), 1, 1e-12);
+  EXPECT_NEAR(table.slope(0.25), 1, 1e-12);
+}
+
+}  // namespace
+}  // namespace keyframe

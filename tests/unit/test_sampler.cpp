@@ -293,3 +293,143 @@ TEST(SamplerEase, AnOvershootPastTheEndsGoesOnByOneSegmentAtMost) {
 
 }  // namespace
 }  // namespace keyframe
+
+namespace keyframe {
+namespace {
+
+// An independent rate: the pose at t - h and t + h (or one side of a key), by the
+// difference of positions and the angle between orientations.
+struct ReferenceRates {
+  double speed, angular_speed;  // units/s, degrees/s
+};
+ReferenceRates difference_rates(Sampler& sampler, double t0, double t1) {
+  const Pose a = sampler.pose(t0), b = sampler.pose(t1);
+  const double dt = t1 - t0;
+  // The angle from the components of a conj(a) b, as acos of a dot near 1 is too coarse
+  // for the small angles of a short step: 2 asin(|v|), for q and -q alike.
+  const Quat& p = a.orientation;
+  const Quat& q = b.orientation;
+  const Vec3 v{p.w * q.x - p.x * q.w - p.y * q.z + p.z * q.y,
+               p.w * q.y + p.x * q.z - p.y * q.w - p.z * q.x,
+               p.w * q.z - p.x * q.y + p.y * q.x - p.z * q.w};
+  const double turn = 2 * std::asin(std::fmin(1.0, length(v)));
+  return {length(b.position - a.position) / dt, turn / dt * 180 / kPi};
+}
+
+// Rates are compared in their own units, relative to the clip's typical rate: the
+// central difference over 2e-6 s is good to about 1e-8 of it, a one-sided one over
+// 1e-7 s to about 1e-6.
+constexpr double kRateTolerance = 1e-5;  // relative
+
+TEST(SamplerRates, AgreeWithDifferencesOfThePoseInEveryMode) {
+  const std::string keys =
+      "0, 0,0,0, 0,1,0, 0\n0.8, 2,1,0, 0,1,0, 70\n1.5, 3,-1,2, 1,1,0, 150\n"
+      "3, 1,0,4, 0,0,1, 40\n3.4, 0,2,3, 1,0,0, 10\n";
+  const Track track = make_track(keys);
+  const Ease eases[] = {Ease(), Ease::cubic_bezier(0.25, 0.1, 0.25, 1.0),
+                        Ease::cubic_bezier(0.42, 0, 0.58, 1), Ease::cubic_bezier(0.3, -0.4, 0.7, 1.4),
+                        Ease::monotone_table({0, 0.3, 1}, {0, 0.6, 1})};
+  test::Random random;
+  int compared = 0;
+  for (TranslationMode translation : {TranslationMode::linear, TranslationMode::catmull_rom,
+                                      TranslationMode::centripetal, TranslationMode::chordal}) {
+    for (RotationMode rotation : {RotationMode::slerp, RotationMode::bezier, RotationMode::squad}) {
+      for (const Ease& ease : eases) {
+        for (EaseScope scope : {EaseScope::segment, EaseScope::whole}) {
+          for (SpeedMode speed : {SpeedMode::keys, SpeedMode::constant}) {
+            InterpolationOptions options;
+            options.translation = translation;
+            options.rotation = rotation;
+            options.ease = ease;
+            options.ease_scope = scope;
+            options.speed = speed;
+            const Interpolator interpolator(track, options);
+            Sampler sampler(interpolator);
+            for (int i = 0; i < 12; ++i) {
+              double t = random.uniform(0.001, 3.399);
+              // Not within a difference step of a key, where the rates have corners.
+              bool near_key = false;
+              for (double k : track.times()) near_key = near_key || std::fabs(t - k) < 1e-3;
+              if (near_key) continue;
+              const MotionRates rates = sampler.rates(t);
+              const ReferenceRates ref = difference_rates(sampler, t - 1e-6, t + 1e-6);
+              const double scale_speed = 1 + ref.speed, scale_turn = 10 + ref.angular_speed;
+              ASSERT_NEAR(rates.speed, ref.speed, kRateTolerance * scale_speed)
+                  << "t " << t << " translation " << static_cast<int>(translation) << " ease "
+                  << &ease - eases << " scope " << static_cast<int>(scope) << " speed "
+                  << static_cast<int>(speed);
+              ASSERT_NEAR(rates.angular_speed, ref.angular_speed, kRateTolerance * scale_turn)
+                  << "t " << t << " rotation " << static_cast<int>(rotation) << " ease "
+                  << &ease - eases << " scope " << static_cast<int>(scope);
+              ++compared;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 2000);
+}
+
+// At a key the rates are those of the segment that starts there (the last key: the
+// one that ends there), as the one-sided difference on that side finds them.
+TEST(SamplerRates, AtEveryKeyAreTheOneSidedRates) {
+  const Track track = make_track(
+      "0, 0,0,0, 0,1,0, 0\n1, 2,0,0, 0,1,0, 90\n2, 2,3,0, 1,0,0, 45\n2.5, 0,3,0, 1,0,0, 0\n");
+  for (TranslationMode translation : {TranslationMode::linear, TranslationMode::catmull_rom}) {
+    InterpolationOptions options;
+    options.translation = translation;
+    const Interpolator interpolator(track, options);
+    Sampler sampler(interpolator);
+    for (std::size_t k = 0; k < track.size(); ++k) {
+      const double t = track.time(k);
+      const bool last = k + 1 == track.size();
+      const ReferenceRates ref =
+          last ? difference_rates(sampler, t - 1e-7, t) : difference_rates(sampler, t, t + 1e-7);
+      const MotionRates rates = sampler.rates(t);
+      EXPECT_NEAR(rates.speed, ref.speed, kRateTolerance * (1 + ref.speed)) << "key " << k;
+      EXPECT_NEAR(rates.angular_speed, ref.angular_speed, kRateTolerance * (10 + ref.angular_speed))
+          << "key " << k;
+    }
+  }
+}
+
+TEST(SamplerRates, KnownValues) {
+  // 2 keys: a straight line at |d| / T and one arc at theta / T.
+  const Track two = make_track("0, 0,0,0, 0,1,0, 0\n2, 3,4,0, 0,1,0, 90\n");
+  const Interpolator linear(two, {});
+  Sampler sampler(linear);
+  for (double t : {0.0, 0.3, 1.0, 2.0}) {
+    EXPECT_NEAR(sampler.rates(t).speed, 2.5, 1e-12) << t;
+    EXPECT_NEAR(sampler.rates(t).angular_speed, 45, 1e-8) << t;
+  }
+  // Held before the first key and after the last.
+  EXPECT_EQ(sampler.rates(-1).speed, 0);
+  EXPECT_EQ(sampler.rates(2.5).angular_speed, 0);
+  // ease-in-out on every segment: at rest at each key, 1.5 times the mean in the middle
+  // (y'(1/2) of cubic-bezier(0.42, 0, 0.58, 1) is 1.5 / (3 (1 - 0.42) - ... )): compare
+  // with the ease's own slope.
+  InterpolationOptions eased;
+  eased.ease = Ease::cubic_bezier(0.42, 0, 0.58, 1);
+  const Interpolator in_out(two, eased);
+  Sampler eased_sampler(in_out);
+  EXPECT_NEAR(eased_sampler.rates(0).speed, 0, 1e-12);
+  EXPECT_NEAR(eased_sampler.rates(2).speed, 0, 1e-12);
+  EXPECT_NEAR(eased_sampler.rates(1).speed, 2.5 * eased.ease.slope(0.5), 1e-12);
+  // One key: nothing moves.
+  const Track still = make_track("1, 1,2,3, 0,1,0, 30\n");
+  const Interpolator one(still, {});
+  Sampler still_sampler(one);
+  EXPECT_EQ(still_sampler.rates(1).speed, 0);
+  EXPECT_EQ(still_sampler.rates(1).angular_speed, 0);
+  // Constant speed: the path's length over the clip's duration, everywhere.
+  const Track bent = make_track("0, 0,0,0, 0,1,0, 0\n1, 1,0,0, 0,1,0, 0\n3, 1,2,0, 0,1,0, 0\n");
+  InterpolationOptions constant;
+  constant.speed = SpeedMode::constant;
+  const Interpolator even(bent, constant);
+  Sampler even_sampler(even);
+  for (double t : {0.0, 0.5, 1.0, 2.2, 3.0}) EXPECT_NEAR(even_sampler.rates(t).speed, 1, 1e-9) << t;
+}
+
+}  // namespace
+}  // namespace keyframe
