@@ -464,6 +464,13 @@ kf_bad_test(poses-both-stdout 2 "keyframe: error: --poses and --keys cannot both
 kf_bad_test(poses-unwritable 1 "keyframe: error: cannot create a file beside '/proc/poses.csv'"
             --poses /proc/poses.csv ${KF_EXAMPLE} @OUT@/a_)
 
+# make plots' drawing: both files, the panels, refusals and a failing gnuplot.
+kf_add_test(plots.motion 0 "plot-check: wrote motion.png \\(1100x780\\).*refused, naming it.*nothing partial left"
+            SKIPPABLE LABELS cli
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plots/plot-check $<TARGET_FILE:keyframe>
+                    ${PROJECT_SOURCE_DIR}/tools/plot-motion ${PROJECT_SOURCE_DIR}/examples/eased-stop.key
+                    ${KF_WORK}/plots)
+
 # Every test with a pass regex checks its exit status: it was added by kf_add_test or
 # kf_expect, which run it under a wrapper that prints "test failed: " on a wrong
 # status and fail on that line. A pass regex set any other way (set_tests_properties,
