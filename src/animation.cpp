@@ -1,6 +1,5 @@
 #include "keyframe/animation.hpp"
 
-#include <cstdio>
 #include <filesystem>
 #include <ostream>
 #include <regex>
@@ -217,17 +216,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   }
   progress.reset();  // erase the line before the summary
   if (poses) poses->commit();
-  if (!options.keys_path.empty()) {
-    const std::string keys = key_table(*track, *timing);
-    if (options.keys_path == "-") {
-      std::fwrite(keys.data(), 1, keys.size(), stdout);
-      if (std::fflush(stdout) != 0) throw RunError("cannot write the key table to standard output");
-    } else {
-      create_directories(prefix_directory(options.keys_path));
-      write_file_if_changed(options.keys_path, keys);
-    }
-  }
-
+  if (!options.keys_path.empty()) write_key_table(options.keys_path, *track, *timing);
   // Only after every frame is in place: an interrupted run removes nothing.
   const std::size_t removed = remove_stale_frames(options.output_prefix, timing->count, digits);
   if (!options.trail) remove_stale_trail(options.output_prefix);

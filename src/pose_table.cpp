@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 #include "keyframe/number_format.hpp"
+#include "keyframe/output_files.hpp"
 
 namespace keyframe {
 
@@ -56,6 +59,19 @@ std::string key_table(const Track& track, const FrameTiming& timing) {
     out += '\n';
   }
   return out;
+}
+
+void write_key_table(const std::string& path, const Track& track, const FrameTiming& timing) {
+  const std::string table = key_table(track, timing);
+  if (path == "-") {
+    if (std::fwrite(table.data(), 1, table.size(), stdout) != table.size() ||
+        std::fflush(stdout) != 0) {
+      throw std::runtime_error("cannot write the key table to standard output");
+    }
+    return;
+  }
+  create_directories(prefix_directory(path));
+  write_file_if_changed(path, table);
 }
 
 }  // namespace keyframe

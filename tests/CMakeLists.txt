@@ -11,6 +11,7 @@ add_executable(keyframe_unit_tests
   unit/test_interpolate.cpp
   unit/test_sampler.cpp
   unit/test_parse.cpp
+  unit/test_pose_table.cpp
   unit/test_validate.cpp
   unit/test_framing.cpp
   unit/test_path_smoothing.cpp

@@ -29,4 +29,8 @@ void append_pose_row(std::string& out, const FrameState& frame, const MotionRate
 // frame for a key past it: the count is rounded down); qw..qz the key's orientation.
 std::string key_table(const Track& track, const FrameTiming& timing);
 
+// Writes it to `path` as write_file_if_changed() does (its folder made if missing), or
+// to standard output for "-". Throws std::runtime_error naming the path.
+void write_key_table(const std::string& path, const Track& track, const FrameTiming& timing);
+
 }  // namespace keyframe

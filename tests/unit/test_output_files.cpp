@@ -74,6 +74,47 @@ TEST_F(WriteFile, KeepsAnUnchangedFileAndItsTime) {
   EXPECT_EQ(write_file_if_changed(path("a.pov"), "differenT"), WriteResult::written);
 }
 
+// A table written in blocks larger than StagedFile's buffer: in place only on commit,
+// only when different, and a StagedFile dropped before commit leaves the old file.
+TEST_F(WriteFile, StagedFileReplacesOnlyWholeAndChanged) {
+  std::string big;
+  for (int i = 0; i < 20000; ++i) big += "row " + std::to_string(i) + "\n";  // > 64 KiB
+  {
+    StagedFile file(path("t.csv"));
+    file.append(big.substr(0, 100000));
+    EXPECT_FALSE(fs::exists(path("t.csv")));  // nothing under the name before commit
+    file.append(big.substr(100000));
+    EXPECT_EQ(file.commit(), WriteResult::written);
+  }
+  EXPECT_EQ(contents(path("t.csv")), big);
+  EXPECT_EQ(files_in_dir(), 1u);
+
+  const auto old_time = fs::last_write_time(path("t.csv")) - std::chrono::hours(1);
+  fs::last_write_time(path("t.csv"), old_time);
+  {
+    StagedFile same(path("t.csv"));
+    same.append(big);
+    EXPECT_EQ(same.commit(), WriteResult::unchanged);
+  }
+  EXPECT_EQ(fs::last_write_time(path("t.csv")), old_time);
+  for (const std::string& other : {big + "x", big.substr(0, big.size() - 1) + "!", big.substr(1)}) {
+    StagedFile changed(path("t.csv"));
+    changed.append(other);
+    EXPECT_EQ(changed.commit(), WriteResult::written);
+    EXPECT_EQ(contents(path("t.csv")), other);
+  }
+  {
+    StagedFile dropped(path("t.csv"));
+    dropped.append(big + big);  // a run that failed after writing some rows
+  }
+  EXPECT_EQ(contents(path("t.csv")), big.substr(1));
+  EXPECT_EQ(files_in_dir(), 1u);
+}
+
+TEST_F(WriteFile, StagedFileReportsAnUnwritableDirectory) {
+  EXPECT_THROW(StagedFile(path("missing/t.csv")), std::runtime_error);
+}
+
 TEST_F(WriteFile, GivesNewFilesTheUsualMode) {
   const mode_t old_mask = ::umask(022);
   write_file_if_changed(path("a.pov"), "x");
