@@ -21,6 +21,11 @@ ifeq ($(filter $(SCHEDULER),local slurm),)
 endif
 SLURM_TASKS ?= 32
 SLURM_ARGS ?=
+# make preview: POV-Ray's quality for the drafts (render-chunk's KF_QUALITY; make
+# render's is +A0.3). +Q8 leaves out media, radiosity and fog, keeps the patterns.
+PREVIEW_QUALITY ?= -A +Q8
+PREVIEW_WIDTH  := $(shell echo $$(( $(WIDTH) / 2 > 0 ? $(WIDTH) / 2 : 1 )))
+PREVIEW_HEIGHT := $(shell echo $$(( $(HEIGHT) / 2 > 0 ? $(HEIGHT) / 2 : 1 )))
 CTEST_JOBS ?= $(shell echo $$(( $(CORES) * 2 )))
 # More ctest options for `make test` and `make sanitize`, e.g. CTEST_ARGS="-L unit".
 CTEST_ARGS ?=
@@ -41,7 +46,8 @@ FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_JOBS    ?= $(CORES)
 
-.PHONY: all build test sanitize fuzz bench render golden install clean distclean deps-build deps-test deps-render deps-fuzz deps-bench
+.PHONY: all build test sanitize fuzz bench render video gif preview sheet golden install clean distclean \
+        deps-build deps-test deps-render deps-video deps-sheet deps-fuzz deps-bench
 
 all: build
 
@@ -51,6 +57,10 @@ deps-test:
 	@$(ENSURE) test
 deps-render:
 	@$(ENSURE) render
+deps-video:
+	@$(ENSURE) video
+deps-sheet:
+	@$(ENSURE) sheet
 deps-fuzz:
 	@$(ENSURE) fuzz
 deps-bench:
@@ -88,13 +98,33 @@ bench: deps-bench
 # SCHEDULER=local: JOBS POV-Ray processes here, each over a chunk of frames.
 # SCHEDULER=slurm: a Slurm job array of at most SLURM_TASKS tasks, SLURM_ARGS given to
 # sbatch; OUT must be on a file system the nodes share (docs/rendering.md).
+# render_frames DIR WIDTH HEIGHT: the PNGs of DIR/$(NAME)_NNNN.pov, by SCHEDULER.
+ifeq ($(SCHEDULER),slurm)
+render_frames = tools/render-slurm "$(1)" "$(NAME)_" $(2) $(3) $(SLURM_TASKS) $(SLURM_ARGS)
+else
+render_frames = tools/render-frames "$(1)" "$(NAME)_" $(2) $(3) $(JOBS)
+endif
 render: deps-render build
 	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) "$(KEYS)" "$(OUT)/$(NAME)_"
-ifeq ($(SCHEDULER),slurm)
-	@tools/render-slurm "$(OUT)" "$(NAME)_" $(WIDTH) $(HEIGHT) $(SLURM_TASKS) $(SLURM_ARGS)
-else
-	@tools/render-frames "$(OUT)" "$(NAME)_" $(WIDTH) $(HEIGHT) $(JOBS)
-endif
+	@$(call render_frames,$(OUT),$(WIDTH),$(HEIGHT))
+
+# The rendered frames as one file, encoded again only when a frame or a setting
+# changed (docs/viewing.md).
+video: deps-video render
+	@tools/encode mp4 "$(OUT)" "$(NAME)_" "$(OUT)/$(NAME).mp4" $(FPS)
+gif: deps-video render
+	@tools/encode gif "$(OUT)" "$(NAME)_" "$(OUT)/$(NAME).gif" $(FPS)
+
+# A draft in its own folder, OUT/preview/: half the size, no antialiasing, quick
+# quality; the frames of make render are not touched.
+preview: deps-video build
+	@$(KEYFRAME) --fps $(FPS) --width $(PREVIEW_WIDTH) --height $(PREVIEW_HEIGHT) $(KFLAGS) "$(KEYS)" "$(OUT)/preview/$(NAME)_"
+	@KF_QUALITY="$(PREVIEW_QUALITY)" $(call render_frames,$(OUT)/preview,$(PREVIEW_WIDTH),$(PREVIEW_HEIGHT))
+	@tools/encode gif "$(OUT)/preview" "$(NAME)_" "$(OUT)/$(NAME)-preview.gif" $(FPS)
+
+# 12 frames on one page, keys first, each with its frame number and time.
+sheet: deps-sheet render
+	@tools/sheet "$(OUT)" "$(NAME)_" "$(OUT)/$(NAME)-keys.csv" "$(OUT)/$(NAME)-poses.csv" "$(OUT)/$(NAME)-sheet.png"
 
 # Regenerates tests/golden/ from the examples: only on purpose, then read the diff.
 golden: build
