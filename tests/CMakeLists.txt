@@ -408,6 +408,24 @@ kf_add_test(render.incremental 0 "edited one key: [1-9][0-9]* of [0-9]+ frames r
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/incremental-render $<TARGET_FILE:keyframe>
                     ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/incremental)
 
+# make video, gif, preview and sheet (docs/viewing.md): tools/encode and tools/sheet on
+# tiny frames, then the make targets themselves with the keyframe built here.
+kf_add_test(video.encode 0 "encode-check: 49 frames at 12 fps, h264 yuv420p with its index first, and a GIF of 49. a rerun encoded nothing. an edited key and a shorter animation were encoded again. 65x49 at 2.997 fps padded to 66x50"
+            SKIPPABLE LABELS video render povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/encode-check $<TARGET_FILE:keyframe>
+                    ${PROJECT_SOURCE_DIR}/tools ${KF_EXAMPLE} ${KF_WORK}/video-encode)
+kf_add_test(video.encode-failure 0 "encode-failure: a garbage and a cut frame named, a missing frame named, an interrupt: nothing partial, the old video kept"
+            SKIPPABLE LABELS video
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/encode-failure ${PROJECT_SOURCE_DIR}/tools
+                    ${KF_WORK}/video-encode-failure)
+kf_add_test(video.sheet 0 "sheet-check: 12 frames with the keys, every frame of 5, 12 evenly spread of 100 beside 20 keys. 4x3 tiles. bad input named, nothing written"
+            SKIPPABLE LABELS video
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/sheet-check ${PROJECT_SOURCE_DIR}/tools ${KF_WORK}/video-sheet)
+kf_add_test(video.make-targets 0 "make-targets: make video, gif and sheet made their files. a second make video encoded nothing. make preview made 49 frames of 32x24 and its GIF, the full-quality frames untouched"
+            SKIPPABLE LABELS video render povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/make-targets ${PROJECT_SOURCE_DIR}
+                    $<TARGET_FILE_DIR:keyframe> ${KF_EXAMPLE} ${KF_WORK}/video-make-targets)
+
 # Every test with a pass regex checks its exit status: it was added by kf_add_test or
 # kf_expect, which run it under a wrapper that prints "test failed: " on a wrong
 # status and fail on that line. A pass regex set any other way (set_tests_properties,
