@@ -410,7 +410,7 @@ kf_add_test(render.incremental 0 "edited one key: [1-9][0-9]* of [0-9]+ frames r
 
 # make video, gif, preview and sheet (docs/viewing.md): tools/encode and tools/sheet on
 # tiny frames, then the make targets themselves with the keyframe built here.
-kf_add_test(video.encode 0 "encode-check: 49 frames at 12 fps, h264 yuv420p with its index first, and a GIF of 49. a rerun encoded nothing. an edited key and a shorter animation were encoded again. 65x49 at 2.997 fps padded to 66x50"
+kf_add_test(video.encode 0 "encode-check: 49 frames at 12 fps, h264 yuv420p with its index first, and a GIF of 49. a rerun encoded nothing. an edited key, a new FPS and a shorter animation were encoded again. 65x49 at 2.997 fps padded to 66x50"
             SKIPPABLE LABELS video render povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/encode-check $<TARGET_FILE:keyframe>
                     ${PROJECT_SOURCE_DIR}/tools ${KF_EXAMPLE} ${KF_WORK}/video-encode)
@@ -424,7 +424,7 @@ kf_add_test(video.sheet 0 "sheet-check: 12 frames with the keys, every frame of 
 kf_add_test(video.make-targets 0 "make-targets: make video, gif and sheet made their files. a second make video encoded nothing. make preview made 49 frames of 32x24 and its GIF, the full-quality frames untouched"
             SKIPPABLE LABELS video render povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/make-targets ${PROJECT_SOURCE_DIR}
-                    $<TARGET_FILE_DIR:keyframe> ${KF_EXAMPLE} ${KF_WORK}/video-make-targets)
+                    $<TARGET_FILE_DIR:keyframe> $<TARGET_FILE:png_pixels> ${KF_EXAMPLE} ${KF_WORK}/video-make-targets)
 
 # Every test with a pass regex checks its exit status: it was added by kf_add_test or
 # kf_expect, which run it under a wrapper that prints "test failed: " on a wrong
