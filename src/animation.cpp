@@ -4,6 +4,7 @@
 #include <ostream>
 #include <regex>
 #include <stdexcept>
+#include <tuple>
 
 #include "keyframe/output_files.hpp"
 #include "keyframe/pose_table.hpp"
@@ -163,6 +164,26 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   scene.camera_min = camera.location_min();
   scene.camera_max = camera.location_max();
 
+  // A table written over a file the run reads or writes would destroy it silently.
+  const std::string template_copy_path =
+      (std::filesystem::path(prefix_directory(options.output_prefix)) / include_name).string();
+  for (const auto& [path, option, other, other_option] :
+       {std::tuple{options.poses_path, "--poses", options.keys_path, "the --keys table"},
+        std::tuple{options.keys_path, "--keys", options.poses_path, "the --poses table"}}) {
+    if (path.empty() || options.output_prefix.empty()) continue;
+    const std::string clash = table_path_clash(
+        path, options.output_prefix,
+        {{options.input_path, "the keyframe file"},
+         {options.template_path, "the template"},
+         {template_copy_path, "the template's copy beside the frames"},
+         {trail_path(options.output_prefix), "the trail include (--trail)"},
+         {options.camera_path, "the camera path file"},
+         {options.ease_spec.compare(0, 6, "table:") == 0 ? options.ease_spec.substr(6) : "",
+          "the --ease table"},
+         {other, other_option}});
+    if (!clash.empty()) throw UsageError(std::string(option) + ": " + clash);
+  }
+
   if (options.check) {
     messages << "keyframe: " << diagnostics.source_name() << ": " << track->size()
              << (track->size() == 1 ? " key, " : " keys, ") << timing->count
@@ -171,21 +192,23 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     return kExitSuccess;
   }
 
-  // Everything is known to be good: only now is anything written. The pose table is
+  // Everything is known to be good: only now is anything written. The tables are
   // opened first, so that a path that cannot be written stops the run before anything
-  // else is; it replaces the old one only after every frame is whole.
-  std::optional<StagedFile> poses;
+  // else is; they replace the old ones only after every frame is whole.
+  std::optional<StagedFile> poses, keys;
   if (!options.poses_path.empty()) {
-    create_directories(prefix_directory(options.poses_path));
     poses.emplace(options.poses_path);
     poses->append(pose_table_header());
   }
+  if (!options.keys_path.empty()) {
+    keys.emplace(options.keys_path);
+    keys->append(key_table(*track, *timing));
+  }
   const std::string directory = prefix_directory(options.output_prefix);
   create_directories(directory);
-  const std::filesystem::path template_copy = std::filesystem::path(directory) / include_name;
   std::error_code same_error;
-  if (!std::filesystem::equivalent(options.template_path, template_copy, same_error)) {
-    write_file_if_changed(template_copy.string(), template_text);
+  if (!std::filesystem::equivalent(options.template_path, template_copy_path, same_error)) {
+    write_file_if_changed(template_copy_path, template_text);
   }
   if (options.trail) write_trail(options.output_prefix, interpolator, *timing);
 
@@ -216,7 +239,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   }
   progress.reset();  // erase the line before the summary
   if (poses) poses->commit();
-  if (!options.keys_path.empty()) write_key_table(options.keys_path, *track, *timing);
+  if (keys) keys->commit();
   // Only after every frame is in place: an interrupted run removes nothing.
   const std::size_t removed = remove_stale_frames(options.output_prefix, timing->count, digits);
   if (!options.trail) remove_stale_trail(options.output_prefix);

@@ -47,6 +47,8 @@ ArcLength::ArcLength(const TranslationCurve& curve) : curve_(curve) {
   }
 }
 
+double ArcLength::key_distance(std::size_t key) const { return cumulative_[key * kSubdivisions]; }
+
 ArcLength::Place ArcLength::locate(double distance, std::size_t& cursor) const {
   const std::size_t intervals = cumulative_.size() - 1;
   distance = std::clamp(distance, 0.0, total());

@@ -315,14 +315,21 @@ int main(int argc, char** argv) {
              "keys: at each key at its time; constant: along the path at constant speed");
   app.add_flag("--trail", options.trail,
                "Draw the path and the keys in every frame (one include beside the frames)");
+  const CLI::Validator a_path(
+      [](std::string& typed) -> std::string {
+        return typed.empty() ? "needs a file name (or - for standard output)" : "";
+      },
+      "");
   app.add_option("--poses", options.poses_path,
-                 "Also write a CSV row a frame: time, position, orientation, camera, speed and "
-                 "angular speed (- for standard output)")
-      ->type_name("FILE.csv");
+                 "Also write a CSV row a frame: time, position, orientation, camera, speed "
+                 "(units/s) and angular speed (degrees/s); - for standard output")
+      ->type_name("FILE.csv")
+      ->check(a_path);
   app.add_option("--keys", options.keys_path,
-                 "Also write a CSV row a key: its time, nearest frame, position and orientation "
-                 "(- for standard output)")
-      ->type_name("FILE.csv");
+                 "Also write a CSV row a key: its time, nearest frame, position and "
+                 "orientation; - for standard output")
+      ->type_name("FILE.csv")
+      ->check(a_path);
   app.add_flag("--check", options.check,
                "Check the keyframe file, the options and the template; write nothing");
   app.add_flag("--quiet", options.quiet, "Print no warnings");

@@ -288,6 +288,26 @@ EntryKind classify(std::string_view name, std::string_view stem, std::string_vie
 
 }  // namespace
 
+bool same_file(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::equivalent(a, b, error)) return true;
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a, error), error);
+  if (error) return false;
+  const fs::path cb = fs::weakly_canonical(fs::absolute(b, error), error);
+  return !error && ca == cb;
+}
+
+bool is_frame_file_name(const std::string& prefix, const std::string& path) {
+  const std::size_t slash = prefix.rfind('/');
+  const std::string stem = slash == std::string::npos ? prefix : prefix.substr(slash + 1);
+  const std::size_t path_slash = path.rfind('/');
+  const std::string name = path_slash == std::string::npos ? path : path.substr(path_slash + 1);
+  std::string_view number;
+  if (classify(name, stem, number) == EntryKind::other) return false;
+  return same_file(prefix_directory(prefix), prefix_directory(path));
+}
+
 std::size_t remove_stale_frames(const std::string& prefix, std::uint64_t frame_count, int digits) {
   namespace fs = std::filesystem;
   const std::string directory = prefix_directory(prefix);
@@ -382,7 +402,8 @@ FrameWriter::FrameWriter(const std::string& prefix, std::uint64_t frame_count, i
     const std::string_view name = entry->d_name;
     std::string_view number;
     if (classify(name, stem_, number) != EntryKind::frame ||
-        number.size() != static_cast<std::size_t>(digits) || name.substr(name.size() - 4) != ".pov") {
+        number.size() != static_cast<std::size_t>(digits) ||
+        name.substr(name.size() - 4) != ".pov") {
       continue;
     }
     std::uint64_t index = 0;
@@ -409,15 +430,28 @@ WriteResult FrameWriter::write(std::uint64_t index, std::string_view content) {
   return WriteResult::written;
 }
 
-StagedFile::StagedFile(const std::string& path) : to_stdout_(path == "-"), shown_(path) {
+StagedFile::StagedFile(const std::string& path)
+    : to_stdout_(path == "-"), shown_(to_stdout_ ? "standard output" : path) {
   if (to_stdout_) {
     fd_ = STDOUT_FILENO;
     return;
   }
   const std::size_t slash = path.rfind('/');
   name_ = slash == std::string::npos ? path : path.substr(slash + 1);
+  create_directories(prefix_directory(path));
   directory_fd_ = open_directory(prefix_directory(path));
   try {
+    // The temporaries of a run that was killed before its commit: one a table, so a
+    // run that fails over and over leaves at most one.
+    const std::string stale = name_ + std::string(kTemporaryMark);
+    for (const auto& entry : std::filesystem::directory_iterator(prefix_directory(path))) {
+      const std::string other = entry.path().filename().string();
+      if (other.size() == stale.size() + kTemporarySuffix &&
+          other.compare(0, stale.size(), stale) == 0 &&
+          is_alphanumeric(std::string_view(other).substr(stale.size()))) {
+        ::unlinkat(directory_fd_, other.c_str(), 0);
+      }
+    }
     fd_ = create_temporary(directory_fd_, name_, temporary_, shown_);
   } catch (...) {
     ::close(directory_fd_);
@@ -435,7 +469,13 @@ StagedFile::~StagedFile() {
 }
 
 void StagedFile::flush() {
-  if (!write_all(fd_, buffer_)) throw system_error("cannot write", shown_);
+  if (!write_all(fd_, buffer_)) {
+    if (to_stdout_) {
+      throw std::runtime_error(std::string("cannot write to standard output: ") +
+                               std::strerror(errno));
+    }
+    throw system_error("cannot write", shown_);
+  }
   buffer_.clear();
 }
 

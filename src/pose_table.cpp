@@ -3,8 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <stdexcept>
+#include <filesystem>
 
 #include "keyframe/number_format.hpp"
 #include "keyframe/output_files.hpp"
@@ -46,8 +45,8 @@ std::string key_table(const Track& track, const FrameTiming& timing) {
     // Nearest by rounding; a key after the last frame (the count rounds down) is
     // shown by the last frame.
     const double nearest = std::round((track.time(k) - timing.start) * timing.fps);
-    const auto frame = std::min(static_cast<std::uint64_t>(std::max(nearest, 0.0)),
-                                timing.count - 1);
+    const auto frame =
+        std::min(static_cast<std::uint64_t>(std::max(nearest, 0.0)), timing.count - 1);
     const Vec3& p = track.position(k);
     const Quat& q = track.orientation(k);
     out += std::to_string(k);
@@ -61,17 +60,22 @@ std::string key_table(const Track& track, const FrameTiming& timing) {
   return out;
 }
 
-void write_key_table(const std::string& path, const Track& track, const FrameTiming& timing) {
-  const std::string table = key_table(track, timing);
-  if (path == "-") {
-    if (std::fwrite(table.data(), 1, table.size(), stdout) != table.size() ||
-        std::fflush(stdout) != 0) {
-      throw std::runtime_error("cannot write the key table to standard output");
+std::string table_path_clash(const std::string& path, const std::string& prefix,
+                             const std::vector<RunFile>& others) {
+  if (path == "-") return {};
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) return "'" + path + "' is a folder";
+  for (const RunFile& other : others) {
+    if (!other.path.empty() && other.path != "-" && same_file(path, other.path)) {
+      return "'" + path + "' would overwrite " + other.what;
     }
-    return;
   }
-  create_directories(prefix_directory(path));
-  write_file_if_changed(path, table);
+  if (is_frame_file_name(prefix, path)) {
+    return "'" + path +
+           "' is named as a frame (OUTPREFIX + digits + .pov or .png), which the run writes "
+           "or removes";
+  }
+  return {};
 }
 
 }  // namespace keyframe

@@ -96,16 +96,64 @@ MotionRates Sampler::rates(double t) {
   }
   // The relative rotation across the step, q(u - h)^-1 q(u + h), turns by 2 atan2(|v|, |w|);
   // |w| rather than w: q and -q are one rotation, and the curves may cross hemispheres.
+  // With --spins a segment turns at most kMaxSpinTurns (1000) whole turns: 2e-5 of that
+  // is 7 degrees, far from the half turn across the step at which it would alias.
   const double h = kRotationRateStep;
   const Quat a = interpolator_.orientation(place.segment, place.u - h);
   const Quat b = interpolator_.orientation(place.segment, place.u + h);
   const Quat relative = conjugate(a) * b;
-  const double turn =
-      2 * std::atan2(std::sqrt(relative.x * relative.x + relative.y * relative.y +
-                               relative.z * relative.z),
-                     std::fabs(relative.w));
+  const double turn = 2 * std::atan2(std::sqrt(relative.x * relative.x + relative.y * relative.y +
+                                               relative.z * relative.z),
+                                     std::fabs(relative.w));
   out.angular_speed = turn / (2 * h) * std::fabs(r.du_dt) * (180 / kPi);
   return out;
+}
+
+std::vector<double> key_passing_times(const Interpolator& interpolator) {
+  const Track& track = interpolator.track();
+  const InterpolationOptions& options = interpolator.options();
+  const ArcLength* arc = interpolator.arc_length();
+  const bool whole = options.ease_scope == EaseScope::whole && !options.ease.is_linear();
+  if (track.size() == 1 || (!whole && !arc)) return track.times();
+  const double start = track.start_time(), span = track.end_time() - start;
+  std::vector<double> times;
+  for (std::size_t k = 0; k < track.size(); ++k) {
+    // The key's share y of the clock the curves see: of the distance (a path of no
+    // length stands still: its keys' times will do), or of the time.
+    const double y = arc && arc->total() > 0 ? arc->key_distance(k) / arc->total()
+                                             : (track.time(k) - start) / span;
+    if (!whole) {
+      times.push_back(start + span * y);
+      continue;
+    }
+    // Every x with ease(x) = y: a sign change of ease(x) - y between two scan points is
+    // bisected; a scan point that hits y exactly is one too. The ends are exact
+    // (ease(0) = 0, ease(1) = 1), so the first and last keys are found at the ends.
+    const auto f = [&](double x) { return options.ease(x) - y; };
+    double a = 0, fa = f(0);
+    if (fa == 0) times.push_back(start);
+    for (int i = 1; i <= kPassingScan; ++i) {
+      const double b = static_cast<double>(i) / kPassingScan, fb = f(b);
+      if (fb == 0) {
+        times.push_back(start + span * b);
+      } else if ((fa < 0) != (fb < 0) && fa != 0) {
+        double lo = a, hi = b;
+        for (int step = 0; step < 60; ++step) {
+          const double mid = (lo + hi) / 2;
+          if ((f(mid) < 0) == (fa < 0)) {
+            lo = mid;
+          } else {
+            hi = mid;
+          }
+        }
+        times.push_back(start + span * (lo + hi) / 2);
+      }
+      a = b;
+      fa = fb;
+    }
+  }
+  std::sort(times.begin(), times.end());
+  return times;
 }
 
 }  // namespace keyframe

@@ -11,12 +11,12 @@
 
 namespace keyframe {
 
-std::vector<double> trail_times(const Track& track, const FrameTiming& timing,
+std::vector<double> trail_times(const std::vector<double>& key_times, const FrameTiming& timing,
                                 std::size_t max_points) {
   // (time, is a key's time): a key's time wins over a frame's that rounds to it.
   std::vector<std::pair<double, bool>> all;
-  const std::size_t keys = track.size();
-  for (std::size_t i = 0; i < keys; ++i) all.emplace_back(track.time(i), true);
+  const std::size_t keys = key_times.size();
+  for (const double t : key_times) all.emplace_back(t, true);
   if (timing.count + keys <= max_points) {
     for (std::uint64_t i = 0; i < timing.count; ++i) all.emplace_back(timing.time(i), false);
   } else {
@@ -78,15 +78,17 @@ void append_count(std::string& out, const char* name, std::size_t count) {
 std::string trail_include(const Interpolator& interpolator, const FrameTiming& timing,
                           std::size_t max_points) {
   const Track& track = interpolator.track();
-  const std::vector<double> times = trail_times(track, timing, max_points);
+  const std::vector<double> times =
+      trail_times(key_passing_times(interpolator), timing, max_points);
   Sampler sampler(interpolator);
   std::vector<Vec3> points;
   points.reserve(times.size());
   for (const double t : times) points.push_back(sampler.position(t));
 
   std::string out;
-  out += "// The trail of an animation made by keyframe (--trail): its path, sampled, and its\n"
-         "// keys. Every frame includes it before the template; regenerate it rather than edit it.\n";
+  out +=
+      "// The trail of an animation made by keyframe (--trail): its path, sampled, and its\n"
+      "// keys. Every frame includes it before the template; regenerate it rather than edit it.\n";
   append_count(out, "KF_Trail_Count", points.size());
   append_array(out, "KF_Trail_Points", points, append_vector);
   append_array(out, "KF_Trail_Times", times, append_number);

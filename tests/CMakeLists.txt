@@ -462,6 +462,27 @@ kf_cli_test(keys-stdout 0 "^key,time,frame,x,y,z,qw,qx,qy,qz\n0,0,0,-2.5,0,1.5,1
             --keys - ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(poses-both-stdout 2 "keyframe: error: --poses and --keys cannot both write to standard output"
             --poses - --keys - ${KF_EXAMPLE} @OUT@/a_)
+# A table never replaces a file of the run: each is refused before anything is written.
+kf_bad_test(poses-over-frame 2 "keyframe: error: --poses: '[^']*/a_0007.pov' is named as a frame \\(OUTPREFIX \\+ digits \\+ .pov or .png\\), which the run writes or removes"
+            --poses @OUT@/a_0007.pov ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(poses-over-stale-png 2 "keyframe: error: --poses: '[^']*/a_0200.png' is named as a frame"
+            --poses @OUT@/../bad.poses-over-stale-png/a_0200.png ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(poses-over-input 2 "keyframe: error: --poses: '[^']*fly-by.key' would overwrite the keyframe file"
+            --poses ${KF_EXAMPLE} ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(poses-over-template-copy 2 "keyframe: error: --poses: '[^']*/default.inc' would overwrite the template's copy beside the frames"
+            --poses @OUT@/default.inc ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(poses-over-trail 2 "keyframe: error: --keys: '[^']*/a_trail.inc' would overwrite the trail include"
+            --keys @OUT@/a_trail.inc ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(keys-over-poses 2 "keyframe: error: --poses: '[^']*/t.csv' would overwrite the --keys table"
+            --poses @OUT@/t.csv --keys @OUT@/./t.csv ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(poses-folder 2 "keyframe: error: --poses: '/tmp' is a folder"
+            --poses /tmp ${KF_EXAMPLE} @OUT@/a_)
+# (through sh: CMake drops an empty argument)
+kf_add_test(bad.poses-empty 0 "keyframe: error: --poses: needs a file name \\(or - for standard output\\)\n.*exit status 2\n, nothing written" LABELS cli
+            COMMAND sh -c "\"$0\" --poses '' \"$1\" \"$2\"/a_ 2>&1 || echo \"exit status $?\" && ! ls \"$2\"/a_* 2>/dev/null && echo ', nothing written'"
+                    $<TARGET_FILE:keyframe> ${KF_EXAMPLE} ${KF_WORK}/bad.poses-empty)
+kf_bad_test(keys-unwritable 1 "keyframe: error: cannot create a file beside '/proc/keys.csv'"
+            --keys /proc/keys.csv ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(poses-unwritable 1 "keyframe: error: cannot create a file beside '/proc/poses.csv'"
             --poses /proc/poses.csv ${KF_EXAMPLE} @OUT@/a_)
 

@@ -13,6 +13,8 @@ class ArcLength {
   explicit ArcLength(const TranslationCurve& curve);
 
   double total() const { return cumulative_.back(); }
+  // Distance from the first key to key `key` along the curve.
+  double key_distance(std::size_t key) const;
 
   struct Place {
     std::size_t segment;

@@ -80,7 +80,7 @@ class FrameWriter {
   std::string prefix_, stem_;
   int digits_;
   int directory_fd_ = -1;
-  std::vector<bool> present_;  // frames that existed when the writer was made
+  std::vector<bool> present_;   // frames that existed when the writer was made
   bool link_new_files_ = true;  // O_TMPFILE works here (until shown otherwise)
   std::string name_, scratch_;
 };
@@ -92,6 +92,15 @@ class FrameWriter {
 // Nothing else is touched. Returns how many files were removed; throws
 // std::runtime_error when one cannot be.
 std::size_t remove_stale_frames(const std::string& prefix, std::uint64_t frame_count, int digits);
+
+// True when `path` is a name a run with `prefix` owns as a frame: in the prefix's
+// directory, PREFIX + digits + ".pov" or ".png", or a frame's temporary file (a name
+// remove_stale_frames() may remove).
+bool is_frame_file_name(const std::string& prefix, const std::string& path);
+
+// True when the two paths name one file: the same path once made absolute and
+// resolved (neither need exist), or the same file under two names (a hard link).
+bool same_file(const std::string& a, const std::string& b);
 
 // Creates a directory and its parents; throws std::runtime_error on failure.
 void create_directories(const std::string& directory);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "keyframe/sampler.hpp"
 #include "keyframe/scene_writer.hpp"
@@ -29,8 +30,16 @@ void append_pose_row(std::string& out, const FrameState& frame, const MotionRate
 // frame for a key past it: the count is rounded down); qw..qz the key's orientation.
 std::string key_table(const Track& track, const FrameTiming& timing);
 
-// Writes it to `path` as write_file_if_changed() does (its folder made if missing), or
-// to standard output for "-". Throws std::runtime_error naming the path.
-void write_key_table(const std::string& path, const Track& track, const FrameTiming& timing);
+// A file of the run that a table must not replace.
+struct RunFile {
+  std::string path;
+  std::string what;  // "the keyframe file", "the template", ...
+};
+
+// Why a table cannot be written to `path` ("-" always can), or "" when it can: `path`
+// is a folder, names one of `others`, or names a frame of `prefix` (which the run
+// writes, or removes as stale).
+std::string table_path_clash(const std::string& path, const std::string& prefix,
+                             const std::vector<RunFile>& others);
 
 }  // namespace keyframe

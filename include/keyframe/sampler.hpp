@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "keyframe/interpolate.hpp"
 
@@ -98,5 +99,15 @@ class Sampler {
   std::size_t segment_ = 0;
   std::size_t arc_cursor_ = 0;
 };
+
+// The times at which the sampler puts the object at each key's place, increasing: the
+// keys' own times, except where the clock the curves see is not t: with
+// EaseScope::whole (t' = t_first + T ease(x)) a key is passed where ease(x) reaches its
+// share of the time, and with SpeedMode::constant where the distance travelled reaches
+// its distance along the path. An overshooting ease passes a key more than once, and
+// each time is listed (roots of ease(x) = y found by a scan of kPassingScan steps and
+// bisection).
+std::vector<double> key_passing_times(const Interpolator& interpolator);
+constexpr int kPassingScan = 512;
 
 }  // namespace keyframe

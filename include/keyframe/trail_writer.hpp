@@ -22,13 +22,14 @@ namespace keyframe {
 // pixels along a path that crosses a 4K image three times).
 constexpr std::size_t kTrailMaxPoints = 4096;
 
-// The times the trail is sampled at, increasing: every frame's time and every key's
-// time, so a linear path's corners are exact. When there would be more than
+// The times the trail is sampled at, increasing: every frame's time and every one of
+// `key_times` (key_passing_times(): when the object is at a key), so a linear path's
+// corners are exact. When there would be more than
 // `max_points`, evenly spaced times from the first frame to the last take the frames'
-// place (still every key's time): then there are at most max(max_points, keys + 2).
+// place (still every key time): then there are at most max(max_points, key times + 2).
 // Times closer than a billionth of a frame are one time (a key's, when one is among
 // them): a frame time that is a key's up to rounding gives no second, zero-length step.
-std::vector<double> trail_times(const Track& track, const FrameTiming& timing,
+std::vector<double> trail_times(const std::vector<double>& key_times, const FrameTiming& timing,
                                 std::size_t max_points = kTrailMaxPoints);
 
 // The include's whole text: KF_Trail_Count, KF_Trail_Points (positions at the times

@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "scene_text.hpp"
+
 namespace {
 
 constexpr double kValueTolerance = 1e-9;  // table and scene: the same text, parsed twice
@@ -70,34 +72,6 @@ bool read_table(const std::string& path, Table& table) {
     table.rows.push_back(row);
   }
   return true;
-}
-
-std::vector<double> numbers_in(std::string text) {
-  for (char& c : text) {
-    if (c == '<' || c == '>' || c == ',' || c == ';') c = ' ';
-  }
-  std::istringstream in(text);
-  std::vector<double> out;
-  double v;
-  while (in >> v) out.push_back(v);
-  return out;
-}
-
-std::map<std::string, std::vector<double>> read_declarations(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::map<std::string, std::vector<double>> declared;
-  const std::string prefix = "#declare ";
-  while (std::getline(in, line)) {
-    if (line.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::size_t equals = line.find(" = ");
-    const std::string name = line.substr(prefix.size(), equals - prefix.size());
-    if (name.compare(0, 10, "KF_Camera_") == 0 || name == "KF_Time" || name == "KF_Position" ||
-        name == "KF_Orientation") {
-      declared[name] = numbers_in(line.substr(equals + 3));
-    }
-  }
-  return declared;
 }
 
 // Angle (radians) of the rotation between unit quaternions, for q and -q alike: from
@@ -157,7 +131,7 @@ int main(int argc, char** argv) {
   double largest_difference = 0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const std::vector<double>& row = poses.rows[i];
-    const auto declared = read_declarations(frames[i]);
+    const auto declared = keyframe::test::read_declarations(frames[i].string());
     const auto compare = [&](const char* name, int column, std::size_t n) {
       const auto found = declared.find(name);
       if (found == declared.end() || found->second.size() != n) {
@@ -168,9 +142,9 @@ int main(int argc, char** argv) {
         const double d = std::fabs(found->second[k] - row[column + k]);
         largest_difference = std::max(largest_difference, d);
         if (!(d <= kValueTolerance)) {
-          std::cerr << "poses_check: row " << i << ": column " << poses.header[column + k]
-                    << " is " << row[column + k] << ", but " << frames[i].filename().string()
-                    << " declares " << name << " " << found->second[k] << "\n";
+          std::cerr << "poses_check: row " << i << ": column " << poses.header[column + k] << " is "
+                    << row[column + k] << ", but " << frames[i].filename().string() << " declares "
+                    << name << " " << found->second[k] << "\n";
           return false;
         }
       }

@@ -17,7 +17,9 @@
 #include <string>
 #include <vector>
 
+
 #include "ppm.hpp"
+#include "scene_text.hpp"
 
 namespace {
 
@@ -30,17 +32,7 @@ double dot(V a, V b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 V cross(V a, V b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 V unit(V a) { return a * (1 / std::sqrt(dot(a, a))); }
 
-// The numbers of "<x, y, z>" or "x" in `text`.
-std::vector<double> numbers_in(std::string text) {
-  for (char& c : text) {
-    if (c == '<' || c == '>' || c == ',' || c == ';') c = ' ';
-  }
-  std::istringstream in(text);
-  std::vector<double> out;
-  double v;
-  while (in >> v) out.push_back(v);
-  return out;
-}
+using keyframe::test::numbers_in;
 
 struct Camera {
   V location, look_at, sky;

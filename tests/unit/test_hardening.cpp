@@ -32,12 +32,7 @@ constexpr TranslationMode kTranslationModes[] = {
     TranslationMode::linear, TranslationMode::catmull_rom, TranslationMode::centripetal,
     TranslationMode::chordal};
 
-Track make_track(const std::string& text, TrackOptions options = {}) {
-  Diagnostics diagnostics("test");
-  auto track = build_track(parse_keyframes(text, diagnostics), options, diagnostics);
-  EXPECT_TRUE(track.has_value()) << text;
-  return *track;
-}
+using test::make_track;
 
 Quat about(Vec3 axis, double degrees) { return quat_from_axis_angle(axis, degrees * kPi / 180); }
 

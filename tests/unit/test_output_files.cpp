@@ -97,7 +97,9 @@ TEST_F(WriteFile, StagedFileReplacesOnlyWholeAndChanged) {
     EXPECT_EQ(same.commit(), WriteResult::unchanged);
   }
   EXPECT_EQ(fs::last_write_time(path("t.csv")), old_time);
+  // Longer, the same length (one byte changed at the end), shorter: each against `big`.
   for (const std::string& other : {big + "x", big.substr(0, big.size() - 1) + "!", big.substr(1)}) {
+    write_file_if_changed(path("t.csv"), big);
     StagedFile changed(path("t.csv"));
     changed.append(other);
     EXPECT_EQ(changed.commit(), WriteResult::written);
@@ -111,8 +113,26 @@ TEST_F(WriteFile, StagedFileReplacesOnlyWholeAndChanged) {
   EXPECT_EQ(files_in_dir(), 1u);
 }
 
-TEST_F(WriteFile, StagedFileReportsAnUnwritableDirectory) {
-  EXPECT_THROW(StagedFile(path("missing/t.csv")), std::runtime_error);
+TEST_F(WriteFile, StagedFileMakesItsFolderAndReportsOneItCannotMake) {
+  StagedFile(path("new/t.csv")).commit();
+  EXPECT_EQ(contents(path("new/t.csv")), "");
+  write_file_if_changed(path("plain"), "a file, not a folder");
+  EXPECT_THROW(StagedFile(path("plain/t.csv")), std::runtime_error);
+}
+
+// A run killed before its commit leaves its temporary; the next StagedFile of that
+// name removes it (and nothing else).
+TEST_F(WriteFile, StagedFileRemovesAKilledRunsTemporary) {
+  write_file_if_changed(path("t.csv.tmp.Ab3xYz"), "rows of a killed run");
+  write_file_if_changed(path("t.csv.tmp.notmine"), "kept");
+  write_file_if_changed(path("u.csv.tmp.Ab3xYz"), "kept");
+  StagedFile file(path("t.csv"));
+  file.append("new");
+  file.commit();
+  EXPECT_FALSE(fs::exists(path("t.csv.tmp.Ab3xYz")));
+  EXPECT_TRUE(fs::exists(path("t.csv.tmp.notmine")));
+  EXPECT_TRUE(fs::exists(path("u.csv.tmp.Ab3xYz")));
+  EXPECT_EQ(files_in_dir(), 3u);
 }
 
 TEST_F(WriteFile, GivesNewFilesTheUsualMode) {

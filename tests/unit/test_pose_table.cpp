@@ -8,12 +8,7 @@
 namespace keyframe {
 namespace {
 
-Track make_track(const std::string& text) {
-  Diagnostics diagnostics("test");
-  auto track = build_track(parse_keyframes(text, diagnostics), {}, diagnostics);
-  EXPECT_TRUE(track.has_value());
-  return *track;
-}
+using test::make_track;
 
 TEST(PoseTable, RowsFollowTheHeaderInTheScenesNumberFormat) {
   EXPECT_EQ(pose_table_header(),
@@ -39,7 +34,8 @@ TEST(KeyTable, GivesEachKeyItsNearestFrame) {
   // 10 fps from t = 0.5: frames at 0.5, 0.6, ... 1.7 (13 frames; the key at 1.79 falls
   // after the last one, the count rounding down, and nearest to frame 13, which is not).
   const Track track = make_track(
-      "0.5, 0,0,0, 0,1,0, 0\n0.64, 1,0,0, 0,1,0, 90\n0.66, 2,0,0, 0,1,0, 90\n1.79, 3,1,-2, 1,0,0, 180\n");
+      "0.5, 0,0,0, 0,1,0, 0\n0.64, 1,0,0, 0,1,0, 90\n0.66, 2,0,0, 0,1,0, 90\n1.79, 3,1,-2, 1,0,0, "
+      "180\n");
   const FrameTiming timing = *frame_timing(0.5, 1.79, 10, 1000);
   ASSERT_EQ(timing.count, 13u);
   EXPECT_EQ(key_table(track, timing),

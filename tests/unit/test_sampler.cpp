@@ -14,12 +14,7 @@ using test::kPositionTolerance;
 using test::near_vec;
 using test::same_rotation;
 
-Track make_track(const std::string& text) {
-  Diagnostics diagnostics("test");
-  auto track = build_track(parse_keyframes(text, diagnostics), {}, diagnostics);
-  EXPECT_TRUE(track.has_value());
-  return *track;
-}
+using test::make_track;
 
 TEST(FrameTiming, CountsWholeFramesIncludingBothEnds) {
   EXPECT_EQ(frame_timing(0, 2.5, 30, 1000)->count, 76u);
@@ -74,13 +69,13 @@ TEST(FrameTiming, CountsDurationsJustShortOfAndJustPastAWholeFrame) {
       {10, 11 - 1e-12, 1, 2},
       // 29.97 fps: 100 frame steps are 3.3366700033... s, not a decimal.
       {0, 100 / f2997, f2997, 101},
-      {0, 100 / f2997 - 1e-7, f2997, 100},  // 3e-6 of a frame short
+      {0, 100 / f2997 - 1e-7, f2997, 100},                // 3e-6 of a frame short
       {0, std::nextafter(100 / f2997, 0.0), f2997, 101},  // one ulp short
       {0, 100 / f2997 + 1e-7, f2997, 101},
       {0.1, 0.1 + 1000 / f2997, f2997, 1001},
       // A million frame steps at 30 fps, and a hair fewer.
       {0, 1e6 / 30, 30, 1000001},
-      {0, 1e6 / 30 - 1e-6, 30, 1000000},  // 3e-5 of a frame short
+      {0, 1e6 / 30 - 1e-6, 30, 1000000},                // 3e-5 of a frame short
       {0, std::nextafter(1e6 / 30, 0.0), 30, 1000001},  // 2e-10 of a frame short
       {0, 1e6 / 30 + 1e-6, 30, 1000001},
   };
@@ -118,7 +113,8 @@ TEST(FrameTiming, MatchesTheWrittenOutCountOnRandomClips) {
     // Within a few ulps of the slack's edge, double and long double may round either
     // way: those few draws pin a rounding, not the rule, and are left out.
     const long double frames = duration * fps + 1e-9L;
-    if (std::fabs(frames - std::round(frames)) < 1e-14L * std::max<long double>(1, frames)) continue;
+    if (std::fabs(frames - std::round(frames)) < 1e-14L * std::max<long double>(1, frames))
+      continue;
     ++compared;
     ASSERT_EQ(timing->count, expected) << start << " .. " << end << " s at " << fps << " fps";
   }
@@ -272,7 +268,8 @@ TEST(SamplerEase, OvershootingCurvesRunPastTheKeyAndBack) {
 TEST(SamplerEase, AnOvershootPastTheEndsGoesOnByOneSegmentAtMost) {
   // The first segment lasts 1e-300 s: without the bound, an overshoot of 1 s before
   // the first key would be u = -1e300 on it.
-  const Track track = make_track("0, 0,0,0, 0,1,0, 0\n1e-300, 1,0,0, 0,1,0, 10\n2, 5,0,0, 0,1,0, 20\n");
+  const Track track =
+      make_track("0, 0,0,0, 0,1,0, 0\n1e-300, 1,0,0, 0,1,0, 10\n2, 5,0,0, 0,1,0, 20\n");
   InterpolationOptions options;
   options.ease = Ease::monotone_table({0, 0.3, 0.6, 1}, {0, -1, 2, 1});  // y from -1 to 2
   options.ease_scope = EaseScope::whole;
@@ -326,9 +323,9 @@ TEST(SamplerRates, AgreeWithDifferencesOfThePoseInEveryMode) {
       "0, 0,0,0, 0,1,0, 0\n0.8, 2,1,0, 0,1,0, 70\n1.5, 3,-1,2, 1,1,0, 150\n"
       "3, 1,0,4, 0,0,1, 40\n3.4, 0,2,3, 1,0,0, 10\n";
   const Track track = make_track(keys);
-  const Ease eases[] = {Ease(), Ease::cubic_bezier(0.25, 0.1, 0.25, 1.0),
-                        Ease::cubic_bezier(0.42, 0, 0.58, 1), Ease::cubic_bezier(0.3, -0.4, 0.7, 1.4),
-                        Ease::monotone_table({0, 0.3, 1}, {0, 0.6, 1})};
+  const Ease eases[] = {
+      Ease(), Ease::cubic_bezier(0.25, 0.1, 0.25, 1.0), Ease::cubic_bezier(0.42, 0, 0.58, 1),
+      Ease::cubic_bezier(0.3, -0.4, 0.7, 1.4), Ease::monotone_table({0, 0.3, 1}, {0, 0.6, 1})};
   test::Random random;
   int compared = 0;
   for (TranslationMode translation : {TranslationMode::linear, TranslationMode::catmull_rom,
@@ -429,6 +426,113 @@ TEST(SamplerRates, KnownValues) {
   const Interpolator even(bent, constant);
   Sampler even_sampler(even);
   for (double t : {0.0, 0.5, 1.0, 2.2, 3.0}) EXPECT_NEAR(even_sampler.rates(t).speed, 1, 1e-9) << t;
+}
+
+}  // namespace
+}  // namespace keyframe
+
+namespace keyframe {
+namespace {
+
+// A whole-clip ease that overshoots by more than the short last segment: u is held at
+// its bound (kEaseHighestY) there, so the pose stands still, and so must the rates.
+TEST(SamplerRates, AnOvershootHeldAtItsBoundHasNoRate) {
+  const Track track =
+      make_track("0, 0,0,0, 0,1,0, 0\n1, 2,0,0, 0,1,0, 90\n1.02, 2,1,0, 0,1,0, 100\n");
+  InterpolationOptions options;
+  options.ease = Ease::cubic_bezier(0.3, -0.4, 0.7, 1.4);
+  options.ease_scope = EaseScope::whole;
+  const Interpolator interpolator(track, options);
+  Sampler sampler(interpolator);
+  int held = 0;
+  for (int i = 1; i < 1020; ++i) {
+    const double t = i * 1e-3;
+    const Pose a = sampler.pose(t - 1e-6), b = sampler.pose(t + 1e-6);
+    if (length(a.position - b.position) != 0) continue;  // moving: compared elsewhere
+    ++held;
+    EXPECT_EQ(sampler.rates(t).speed, 0) << t;
+    EXPECT_EQ(sampler.rates(t).angular_speed, 0) << t;
+  }
+  EXPECT_GT(held, 50);  // the bound holds the pose over a good part of the overshoot
+}
+
+// The most whole turns between two keys (--spins, kMaxSpinTurns): the rate is the angle
+// as written over the time, the difference step far from aliasing.
+TEST(SamplerRates, ManyTurnsWithSpins) {
+  Diagnostics diagnostics("test");
+  TrackOptions spins;
+  spins.spins = true;
+  const auto track =
+      build_track(parse_keyframes("0, 0,0,0, 0,1,0, 0\n2, 0,0,0, 0,1,0, 360000\n", diagnostics),
+                  spins, diagnostics);
+  ASSERT_TRUE(track.has_value());
+  InterpolationOptions options;
+  options.spins = true;
+  for (RotationMode rotation : {RotationMode::slerp, RotationMode::bezier, RotationMode::squad}) {
+    options.rotation = rotation;
+    const Interpolator interpolator(*track, options);
+    Sampler sampler(interpolator);
+    for (double t : {0.0, 0.25, 1.0, 1.7, 2.0}) {
+      EXPECT_NEAR(sampler.rates(t).angular_speed, 180000, 180000 * 1e-9) << t;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace keyframe
+
+namespace keyframe {
+namespace {
+
+// The sampler puts the object at a key's place at each time key_passing_times() gives,
+// and every key is passed: checked against the pose itself, in the modes whose clock is
+// not t (a whole-clip ease, constant speed, both) and in the default one.
+TEST(KeyPassingTimes, AreWhenTheObjectIsAtEachKey) {
+  const Track track = make_track(
+      "0, 0,0,0, 0,1,0, 0\n0.8, 2,1,0, 0,1,0, 70\n1.5, 3,-1,2, 1,1,0, 150\n3.4, 0,2,3, 1,0,0, "
+      "10\n");
+  struct Case {
+    Ease ease;
+    EaseScope scope;
+    SpeedMode speed;
+    std::size_t passes;  // how many times keys are passed in all
+  };
+  const Ease overshoot = Ease::cubic_bezier(0.3, -0.4, 0.7, 1.4);
+  const Case cases[] = {
+      {Ease(), EaseScope::segment, SpeedMode::keys, 4},
+      {Ease::cubic_bezier(0.42, 0, 0.58, 1), EaseScope::whole, SpeedMode::keys, 4},
+      {Ease(), EaseScope::segment, SpeedMode::constant, 4},
+      {Ease::cubic_bezier(0.25, 0.1, 0.25, 1), EaseScope::whole, SpeedMode::constant, 4},
+      // Back past the first key and on past the last: each of those two passed twice.
+      {overshoot, EaseScope::whole, SpeedMode::keys, 6},
+  };
+  for (const Case& c : cases) {
+    InterpolationOptions options;
+    options.translation = TranslationMode::catmull_rom;
+    options.ease = c.ease;
+    options.ease_scope = c.scope;
+    options.speed = c.speed;
+    const Interpolator interpolator(track, options);
+    Sampler sampler(interpolator);
+    const std::vector<double> times = key_passing_times(interpolator);
+    EXPECT_EQ(times.size(), c.passes) << &c - cases;
+    EXPECT_TRUE(std::is_sorted(times.begin(), times.end()));
+    std::vector<int> passed(track.size(), 0);
+    for (const double t : times) {
+      double nearest = 1e300;
+      std::size_t key = 0;
+      for (std::size_t k = 0; k < track.size(); ++k) {
+        const double d = length(sampler.position(t) - track.position(k));
+        if (d < nearest) nearest = d, key = k;
+      }
+      EXPECT_LT(nearest, 1e-9) << "case " << &c - cases << " at t " << t;
+      ++passed[key];
+    }
+    for (std::size_t k = 0; k < track.size(); ++k) EXPECT_GE(passed[k], 1) << "key " << k;
+    if (c.scope == EaseScope::segment && c.speed == SpeedMode::keys) {
+      EXPECT_EQ(times, track.times());
+    }
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "keyframe/math.hpp"
+#include "keyframe/raw_keyframes.hpp"
 #include "keyframe/track.hpp"
 
 namespace keyframe::test {
@@ -43,6 +44,14 @@ inline ::testing::AssertionResult near_vec(Vec3 a, Vec3 b, double tolerance) {
   return ::testing::AssertionFailure()
          << "<" << a.x << ", " << a.y << ", " << a.z << "> and <" << b.x << ", " << b.y << ", "
          << b.z << "> are " << d << " apart";
+}
+
+// The track of a keyframe text that is known to be good (a test's own keys).
+inline Track make_track(const std::string& text, TrackOptions options = {}) {
+  Diagnostics diagnostics("test");
+  auto track = build_track(parse_keyframes(text, diagnostics), options, diagnostics);
+  EXPECT_TRUE(track.has_value()) << text;
+  return *track;
 }
 
 // Seeded, so every run tests the same inputs.

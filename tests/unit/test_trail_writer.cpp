@@ -10,12 +10,7 @@
 namespace keyframe {
 namespace {
 
-Track make_track(const std::string& text) {
-  Diagnostics diagnostics("test");
-  auto track = build_track(parse_keyframes(text, diagnostics), {}, diagnostics);
-  EXPECT_TRUE(track.has_value());
-  return *track;
-}
+using test::make_track;
 
 // Keys at times no frame at 30 fps falls on (0.31, 1.07), one that one does (2), and a
 // last key between two frames (3.01).
@@ -36,9 +31,10 @@ void expect_increasing(const std::vector<double>& times) {
 TEST(TrailTimes, AreEveryFrameAndEveryKeyInOrder) {
   const Track track = make_track(kKeys);
   const FrameTiming timing = *frame_timing(track.start_time(), track.end_time(), 30, 1000);
-  const std::vector<double> times = trail_times(track, timing);
+  const std::vector<double> times = trail_times(track.times(), timing);
   expect_increasing(times);
-  for (std::uint64_t i = 0; i < timing.count; ++i) EXPECT_TRUE(contains(times, timing.time(i))) << i;
+  for (std::uint64_t i = 0; i < timing.count; ++i)
+    EXPECT_TRUE(contains(times, timing.time(i))) << i;
   for (const double t : track.times()) EXPECT_TRUE(contains(times, t)) << t;
   // 91 frames, 3 keys off them (0 s and 2 s are frames 0 and 60): no time twice.
   EXPECT_EQ(times.size(), timing.count + 3);
@@ -49,7 +45,7 @@ TEST(TrailTimes, KeepTheCapWithEveryKeyAndBothEndFrames) {
   const FrameTiming timing = *frame_timing(track.start_time(), track.end_time(), 1000, 100000);
   ASSERT_EQ(timing.count, 3011u);
   for (const std::size_t cap : {std::size_t{16}, std::size_t{100}, std::size_t{3000}}) {
-    const std::vector<double> times = trail_times(track, timing, cap);
+    const std::vector<double> times = trail_times(track.times(), timing, cap);
     EXPECT_LE(times.size(), cap);
     EXPECT_GT(times.size(), cap - 6);  // evenly spaced times, not far fewer
     expect_increasing(times);
@@ -64,7 +60,7 @@ TEST(TrailTimes, AMillionFramesGiveTheDefaultCap) {
   const Track track = make_track("0, 0,0,0, 0,1,0, 0\n1000, 1,0,0, 0,1,0, 0\n");
   const FrameTiming timing = *frame_timing(0, 1000, 1000, 2000000);
   ASSERT_EQ(timing.count, 1000001u);
-  const std::vector<double> times = trail_times(track, timing);
+  const std::vector<double> times = trail_times(track.times(), timing);
   // The cap less the two keys' places (they are the end frames' times too).
   EXPECT_LE(times.size(), kTrailMaxPoints);
   EXPECT_GE(times.size(), kTrailMaxPoints - 2);
@@ -75,10 +71,11 @@ TEST(TrailTimes, AMillionFramesGiveTheDefaultCap) {
 
 TEST(TrailTimes, MoreKeysThanTheCapKeepEveryKey) {
   std::string text;
-  for (int i = 0; i <= 40; ++i) text += std::to_string(i) + ", " + std::to_string(i % 2) + ",0,0, 0,1,0, 0\n";
+  for (int i = 0; i <= 40; ++i)
+    text += std::to_string(i) + ", " + std::to_string(i % 2) + ",0,0, 0,1,0, 0\n";
   const Track track = make_track(text);
   const FrameTiming timing = *frame_timing(0, 40, 30, 100000);
-  const std::vector<double> times = trail_times(track, timing, 16);
+  const std::vector<double> times = trail_times(track.times(), timing, 16);
   for (const double t : track.times()) EXPECT_TRUE(contains(times, t)) << t;
   EXPECT_LE(times.size(), track.size() + 2);
   expect_increasing(times);
@@ -90,7 +87,7 @@ TEST(TrailTimes, AFrameThatIsAKeyUpToRoundingIsTheKey) {
   const Track track = make_track("0.3, 0,0,0, 0,1,0, 0\n0.7, 1,0,0, 0,1,0, 0\n");
   const FrameTiming timing = *frame_timing(0.3, 0.7, 10, 1000);
   ASSERT_EQ(timing.count, 5u);
-  const std::vector<double> times = trail_times(track, timing);
+  const std::vector<double> times = trail_times(track.times(), timing);
   EXPECT_EQ(times.size(), 5u);
   EXPECT_EQ(times.back(), 0.7);
 }
@@ -98,7 +95,7 @@ TEST(TrailTimes, AFrameThatIsAKeyUpToRoundingIsTheKey) {
 TEST(TrailTimes, AStillIsOnePoint) {
   const Track track = make_track("2, 1,2,3, 0,1,0, 0\n");
   const FrameTiming timing = *frame_timing(2, 2, 30, 1000);
-  EXPECT_EQ(trail_times(track, timing), std::vector<double>{2});
+  EXPECT_EQ(trail_times(track.times(), timing), std::vector<double>{2});
 }
 
 TEST(TrailInclude, DeclaresThePointsAtTheKeysExactly) {
@@ -111,8 +108,9 @@ TEST(TrailInclude, DeclaresThePointsAtTheKeysExactly) {
                       "  <1, 0, 0>,\n  <1, 1, 0>,\n  <1, 2, 0>\n}\n"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("#declare KF_Trail_Times = array[5] {\n  0,\n  0.25,\n  0.5,\n  0.75,\n  1\n}\n"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("#declare KF_Trail_Times = array[5] {\n  0,\n  0.25,\n  0.5,\n  0.75,\n  1\n}\n"),
+      std::string::npos)
       << text;
   EXPECT_NE(text.find("#declare KF_Trail_Key_Count = 3;\n#declare KF_Trail_Keys = array[3] {\n"
                       "  <0, 0, 0>,\n  <1, 0, 0>,\n  <1, 2, 0>\n}\n"),
