@@ -17,7 +17,6 @@
 #include <string>
 #include <vector>
 
-
 #include "ppm.hpp"
 #include "scene_text.hpp"
 
