@@ -99,6 +99,28 @@ std::optional<CameraPath> load_camera_path(const AnimationOptions& options,
   return path;
 }
 
+// --poses and --keys: a table written over a file the run reads or writes would
+// destroy it silently, so such a path is a usage error.
+void check_table_paths(const AnimationOptions& options, const std::string& template_copy_path) {
+  const std::string ease_table =
+      options.ease_spec.compare(0, 6, "table:") == 0 ? options.ease_spec.substr(6) : "";
+  for (const auto& [path, option, other, other_option] :
+       {std::tuple{options.poses_path, "--poses", options.keys_path, "the --keys table"},
+        std::tuple{options.keys_path, "--keys", options.poses_path, "the --poses table"}}) {
+    if (path.empty() || options.output_prefix.empty()) continue;
+    const std::string clash =
+        table_path_clash(path, options.output_prefix,
+                         {{options.input_path, "the keyframe file"},
+                          {options.template_path, "the template"},
+                          {template_copy_path, "the template's copy beside the frames"},
+                          {trail_path(options.output_prefix), "the trail include (--trail)"},
+                          {options.camera_path, "the camera path file"},
+                          {ease_table, "the --ease table"},
+                          {other, other_option}});
+    if (!clash.empty()) throw UsageError(std::string(option) + ": " + clash);
+  }
+}
+
 int run(const AnimationOptions& options, std::ostream& messages) {
   InterpolationOptions interpolation = options.interpolation;
   const std::optional<Ease> ease = resolve_ease(options.ease_spec, messages);
@@ -164,25 +186,9 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   scene.camera_min = camera.location_min();
   scene.camera_max = camera.location_max();
 
-  // A table written over a file the run reads or writes would destroy it silently.
   const std::string template_copy_path =
       (std::filesystem::path(prefix_directory(options.output_prefix)) / include_name).string();
-  for (const auto& [path, option, other, other_option] :
-       {std::tuple{options.poses_path, "--poses", options.keys_path, "the --keys table"},
-        std::tuple{options.keys_path, "--keys", options.poses_path, "the --poses table"}}) {
-    if (path.empty() || options.output_prefix.empty()) continue;
-    const std::string clash = table_path_clash(
-        path, options.output_prefix,
-        {{options.input_path, "the keyframe file"},
-         {options.template_path, "the template"},
-         {template_copy_path, "the template's copy beside the frames"},
-         {trail_path(options.output_prefix), "the trail include (--trail)"},
-         {options.camera_path, "the camera path file"},
-         {options.ease_spec.compare(0, 6, "table:") == 0 ? options.ease_spec.substr(6) : "",
-          "the --ease table"},
-         {other, other_option}});
-    if (!clash.empty()) throw UsageError(std::string(option) + ": " + clash);
-  }
+  check_table_paths(options, template_copy_path);
 
   if (options.check) {
     messages << "keyframe: " << diagnostics.source_name() << ": " << track->size()
