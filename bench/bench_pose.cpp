@@ -15,11 +15,13 @@ namespace keyframe {
 namespace {
 
 // One pose a frame at 30 fps, frames in order, as the tool samples them.
-void pose_benchmark(benchmark::State& state, TranslationMode translation, RotationMode rotation) {
+void pose_benchmark(benchmark::State& state, TranslationMode translation, RotationMode rotation,
+                    TangentMode tangents = TangentMode::keys) {
   const Track& track = bench::bench_track();
   InterpolationOptions options;
   options.translation = translation;
   options.rotation = rotation;
+  options.tangents = tangents;
   const Interpolator interpolator(track, options);
   Sampler sampler(interpolator);
   const auto timing = frame_timing(track.start_time(), track.end_time(), 30, 1'000'000);
@@ -40,9 +42,19 @@ void BM_Pose_CatmullRomBezier(benchmark::State& state) {
 void BM_Pose_CatmullRomSquad(benchmark::State& state) {
   pose_benchmark(state, TranslationMode::catmull_rom, RotationMode::squad);
 }
+// --tangents time: the same curves with other control points, so the same cost a pose
+// is expected; the difference is in building them, once.
+void BM_Pose_CatmullRomBezierTime(benchmark::State& state) {
+  pose_benchmark(state, TranslationMode::catmull_rom, RotationMode::bezier, TangentMode::time);
+}
+void BM_Pose_CatmullRomSquadTime(benchmark::State& state) {
+  pose_benchmark(state, TranslationMode::catmull_rom, RotationMode::squad, TangentMode::time);
+}
 BENCHMARK(BM_Pose_LinearSlerp);
 BENCHMARK(BM_Pose_CatmullRomBezier);
 BENCHMARK(BM_Pose_CatmullRomSquad);
+BENCHMARK(BM_Pose_CatmullRomBezierTime);
+BENCHMARK(BM_Pose_CatmullRomSquadTime);
 
 // The same 1024 random pairs of unit quaternions and parameters for every slerp.
 struct SlerpInputs {

@@ -8,8 +8,8 @@ namespace keyframe {
 Interpolator::Interpolator(const Track& track, const InterpolationOptions& options)
     : track_(track),
       options_(options),
-      translation_(track, options.translation),
-      rotation_(track, options.rotation, options.spins) {
+      translation_(track, options.translation, options.tangents),
+      rotation_(track, options.rotation, options.spins, options.tangents) {
   if (options.speed == SpeedMode::constant) arc_length_.emplace(translation_);
 }
 

@@ -116,9 +116,9 @@ CLI::Validator whole_number(Whole lo, Whole hi) {
 
 // An option that takes one of a few words (any case) and sets an enum.
 template <typename Enum>
-void add_choice(CLI::App& app, const std::string& name, Enum& target,
-                const std::vector<std::pair<std::string, Enum>>& choices,
-                const std::string& description) {
+CLI::Option* add_choice(CLI::App& app, const std::string& name, Enum& target,
+                        const std::vector<std::pair<std::string, Enum>>& choices,
+                        const std::string& description) {
   std::vector<std::string> words;
   std::string names, current;
   for (const auto& [word, value] : choices) {
@@ -126,17 +126,18 @@ void add_choice(CLI::App& app, const std::string& name, Enum& target,
     names += (names.empty() ? "" : "|") + word;
     if (value == target) current = word;
   }
-  app.add_option_function<std::string>(
-         name,
-         [&target, choices](const std::string& typed) {
-           std::string word = typed;
-           std::transform(word.begin(), word.end(), word.begin(),
-                          [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-           for (const auto& [choice, value] : choices) {
-             if (choice == word) target = value;
-           }
-         },
-         description)
+  return app
+      .add_option_function<std::string>(
+          name,
+          [&target, choices](const std::string& typed) {
+            std::string word = typed;
+            std::transform(word.begin(), word.end(), word.begin(),
+                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            for (const auto& [choice, value] : choices) {
+              if (choice == word) target = value;
+            }
+          },
+          description)
       ->type_name(names)
       ->default_str(current)
       ->check(CLI::IsMember(words, CLI::ignore_case).description(""));
@@ -310,6 +311,11 @@ int main(int argc, char** argv) {
   add_choice(app, "--ease-scope", options.interpolation.ease_scope,
              {{"segment", keyframe::EaseScope::segment}, {"whole", keyframe::EaseScope::whole}},
              "segment: ease in and out of every key; whole: over the whole animation");
+  CLI::Option* tangents_option =
+      add_choice(app, "--tangents", options.interpolation.tangents,
+                 {{"keys", keyframe::TangentMode::keys}, {"time", keyframe::TangentMode::time}},
+                 "keys: smooth curves smooth in u (velocity jumps at unevenly timed keys); time: "
+                 "velocity and angular velocity continuous in time at every key");
   add_choice(app, "--speed", options.interpolation.speed,
              {{"keys", keyframe::SpeedMode::keys}, {"constant", keyframe::SpeedMode::constant}},
              "keys: at each key at its time; constant: along the path at constant speed");
@@ -375,6 +381,14 @@ int main(int argc, char** argv) {
     misplaced = "--camera-direction applies to --camera frame, track and fixed, not " + camera_word;
   } else if (smooth_option->count() > 0 && mode != CameraMode::frame && mode != CameraMode::chase) {
     misplaced = "--camera-smooth applies to --camera frame and chase, not " + camera_word;
+  }
+  if (misplaced.empty() && tangents_option->count() > 0 &&
+      options.interpolation.tangents == keyframe::TangentMode::time &&
+      options.interpolation.translation == keyframe::TranslationMode::linear &&
+      options.interpolation.rotation == keyframe::RotationMode::slerp) {
+    misplaced =
+        "--tangents time shapes a smooth curve: give --translation catmull-rom, centripetal or "
+        "chordal, or --rotation bezier or squad (linear and slerp have no tangents)";
   }
   if (!misplaced.empty()) {
     std::cerr << "keyframe: error: " << misplaced << '\n' << kUsageLine;

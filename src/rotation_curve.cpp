@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "keyframe/slerp.hpp"
 
@@ -51,10 +53,13 @@ Quat quat_exp(Quat v) {
   return {std::cos(angle), v.x * scale, v.y * scale, v.z * scale};
 }
 
-RotationCurve::RotationCurve(const Track& track, RotationMode mode, bool spins) : mode_(mode) {
+RotationCurve::RotationCurve(const Track& track, RotationMode mode, bool spins,
+                             TangentMode tangents)
+    : mode_(mode) {
   const std::size_t n = track.size();
   first_piece_.reserve(n);
   keys_.push_back(track.orientation(0));
+  std::vector<double> durations;  // of each piece, s
   for (std::size_t i = 0; i + 1 < n; ++i) {
     first_piece_.push_back(keys_.size() - 1);
     std::size_t pieces = 1;
@@ -68,6 +73,8 @@ RotationCurve::RotationCurve(const Track& track, RotationMode mode, bool spins) 
       keys_.push_back(spin_quat(track.axis(i), track.angle(i) + turn * fraction));
     }
     keys_.push_back(track.orientation(i + 1));
+    durations.insert(durations.end(), pieces,
+                     (track.time(i + 1) - track.time(i)) / static_cast<double>(pieces));
   }
   first_piece_.push_back(keys_.size() - 1);
   if (mode == RotationMode::slerp) {
@@ -90,6 +97,13 @@ RotationCurve::RotationCurve(const Track& track, RotationMode mode, bool spins) 
   const Quat after = quat_double(keys_[m - 2], keys_[m - 1]);
   auto previous = [&](std::size_t i) { return i == 0 ? before : keys_[i - 1]; };
   auto next = [&](std::size_t i) { return i + 1 == m ? after : keys_[i + 1]; };
+  // The tangent scales after and before curve key i (1, 1 with TangentMode::keys and at
+  // the ends, whose phantoms mirror the end piece in time too).
+  auto scales = [&](std::size_t i) {
+    if (tangents == TangentMode::keys || i == 0 || i + 1 == m) return std::pair{1.0, 1.0};
+    const double d_in = durations[i - 1], d_out = durations[i];
+    return std::pair{2 * d_out / (d_in + d_out), 2 * d_in / (d_in + d_out)};
+  };
   if (mode == RotationMode::bezier) {
     a_.resize(m);
     b_.resize(m);
@@ -98,15 +112,24 @@ RotationCurve::RotationCurve(const Track& track, RotationMode mode, bool spins) 
       // For a reflection and a key 180 degrees apart, q itself is 90 degrees from both.
       const Quat a_star = quat_bisect(quat_double(previous(i), q), next(i), q);
       const Quat b_star = quat_double(a_star, q);
-      a_[i] = slerp(q, a_star, 1.0 / 3.0);
-      b_[i] = slerp(q, b_star, 1.0 / 3.0);
+      const auto [out, in] = scales(i);
+      a_[i] = slerp(q, a_star, out / 3.0);
+      b_[i] = slerp(q, b_star, in / 3.0);
     }
   } else {
-    s_.resize(m);
+    s_out_.resize(m);
+    s_in_.resize(m);
     for (std::size_t i = 0; i < m; ++i) {
       const Quat q = keys_[i], inverse = conjugate(q);
-      const Quat sum = quat_log(inverse * next(i)) + quat_log(inverse * previous(i));
-      s_[i] = normalized(q * quat_exp(sum * -0.25));
+      const Quat ahead = quat_log(inverse * next(i)), behind = quat_log(inverse * previous(i));
+      const auto [out, in] = scales(i);
+      if (out == 1 && in == 1) {
+        s_out_[i] = s_in_[i] = normalized(q * quat_exp((ahead + behind) * -0.25));
+        continue;
+      }
+      const Quat tangent = (ahead - behind) * 0.5;
+      s_out_[i] = normalized(q * quat_exp((tangent * out - ahead) * 0.5));
+      s_in_[i] = normalized(q * quat_exp((tangent * in + behind) * -0.5));
     }
   }
 }
@@ -124,7 +147,7 @@ Quat RotationCurve::piece(std::size_t p, double v) const {
       return slerp(p012, p123, v);
     }
     case RotationMode::squad:
-      return slerp(slerp(q0, q1, v), slerp(s_[p], s_[p + 1], v), 2 * v * (1 - v));
+      return slerp(slerp(q0, q1, v), slerp(s_out_[p], s_in_[p + 1], v), 2 * v * (1 - v));
   }
   return q0;
 }

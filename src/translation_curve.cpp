@@ -2,6 +2,7 @@
 #include "keyframe/translation_curve.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace keyframe {
 
@@ -42,8 +43,8 @@ Vec3 catmull_rom_tangent(Vec3 p0, Vec3 p1, Vec3 p2, double alpha, bool at_end) {
 
 }  // namespace
 
-TranslationCurve::TranslationCurve(const Track& track, TranslationMode mode)
-    : track_(track), mode_(mode) {
+TranslationCurve::TranslationCurve(const Track& track, TranslationMode mode, TangentMode tangents)
+    : track_(track), mode_(mode), tangents_(tangents) {
   const std::size_t n = track.size();
   auto key = [&](std::size_t i) { return track.position(i); };
   if (n == 1) {
@@ -54,20 +55,41 @@ TranslationCurve::TranslationCurve(const Track& track, TranslationMode mode)
   // Reflected phantoms: the end tangent is then the one of the mirror image.
   const Vec3 before = key(0) * 2 - key(1);
   const Vec3 after = key(n - 1) * 2 - key(n - 2);
+  auto point = [&](std::size_t i) { return i == 0 ? before : i > n ? after : key(i - 1); };
+  // A segment between equal keys stays put (its knot step is 0: no tangent).
+  auto stays = [&](std::size_t i) { return alpha > 0 && length(key(i + 1) - key(i)) == 0; };
+  // Tangents in u at each key: out[i] of segment i at its start, in[i] of segment
+  // i - 1 at its end (point(i + 1) is key i).
+  std::vector<Vec3> out(n), in(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = catmull_rom_tangent(point(i), point(i + 1), point(i + 2), alpha, false);
+    in[i] = catmull_rom_tangent(point(i), point(i + 1), point(i + 2), alpha, true);
+  }
+  if (tangents == TangentMode::time && mode != TranslationMode::linear) {
+    const auto duration = [&](std::size_t i) { return track.time(i + 1) - track.time(i); };
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const double before_h = duration(i - 1), after_h = duration(i);
+      Vec3 velocity;
+      if (mode == TranslationMode::catmull_rom) {
+        velocity = (key(i) - key(i - 1)) * (1 / before_h) -
+                   (key(i + 1) - key(i - 1)) * (1 / (before_h + after_h)) +
+                   (key(i + 1) - key(i)) * (1 / after_h);
+      } else {
+        velocity = (in[i] + out[i]) * (1 / (before_h + after_h));
+      }
+      out[i] = velocity * after_h;
+      in[i] = velocity * before_h;
+    }
+  }
   segments_.reserve(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const Vec3 p0 = i == 0 ? before : key(i - 1);
     const Vec3 p1 = key(i), p2 = key(i + 1);
-    const Vec3 p3 = i + 2 < n ? key(i + 2) : after;
     Cubic c;
     c.c0 = p1;
     if (mode == TranslationMode::linear) {
       c.c1 = p2 - p1;
-    } else if (alpha > 0 && length(p2 - p1) == 0) {
-      // A segment between equal keys stays put (its knot step is 0: no tangent).
-    } else {
-      const Vec3 m1 = catmull_rom_tangent(p0, p1, p2, alpha, false);
-      const Vec3 m2 = catmull_rom_tangent(p1, p2, p3, alpha, true);
+    } else if (!stays(i)) {
+      const Vec3 m1 = out[i], m2 = in[i + 1];
       // Hermite p1, m1, p2, m2 in the power basis.
       c.c1 = m1;
       c.c2 = (p2 - p1) * 3 - m1 * 2 - m2;

@@ -460,6 +460,12 @@ kf_cli_test(poses-stdout 0 "^frame,time,x,y,z,qw,qx,qy,qz,camera_x,camera_y,came
             --poses - ${KF_EXAMPLE} @OUT@/a_)
 kf_cli_test(keys-stdout 0 "^key,time,frame,x,y,z,qw,qx,qy,qz\n0,0,0,-2.5,0,1.5,1,0,0,0\n1,1.5,45,-0.8,0.8,0,0.9537169507,0.3007057995,0,0\n2,3,90,1.2,1.2,0,0.7071067812,0,0.7071067812,0\n3,4,120,2.5,0.7,1.5,0,0,1,0\n"
             --keys - ${KF_EXAMPLE} @OUT@/a_)
+# --tangents time: only with a smooth curve; velocity continuity is tested in
+# tests/unit/test_interpolate.cpp (TimeTangents.*).
+kf_bad_test(tangents-need-a-smooth-curve 2 "keyframe: error: --tangents time shapes a smooth curve: give --translation catmull-rom, centripetal or chordal, or --rotation bezier or squad"
+            --tangents time ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(tangents-time 0 "^keyframe: 121 frames"
+            --tangents time --rotation squad ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(poses-both-stdout 2 "keyframe: error: --poses and --keys cannot both write to standard output"
             --poses - --keys - ${KF_EXAMPLE} @OUT@/a_)
 # A table never replaces a file of the run: each is refused before anything is written.

@@ -40,6 +40,7 @@ struct InterpolationOptions {
   Ease ease;  // linear
   EaseScope ease_scope = EaseScope::segment;
   SpeedMode speed = SpeedMode::keys;
+  TangentMode tangents = TangentMode::keys;
 };
 
 // The curves of one track, built once: translation, rotation and, for constant
@@ -59,9 +60,7 @@ class Interpolator {
   // On key segment `segment` at parameter u (0 at its first key, 1 at the next).
   Vec3 position(std::size_t segment, double u) const { return translation_.position(segment, u); }
   // dp/du on the segment.
-  Vec3 velocity(std::size_t segment, double u) const {
-    return translation_.derivative(segment, u);
-  }
+  Vec3 velocity(std::size_t segment, double u) const { return translation_.derivative(segment, u); }
   Quat orientation(std::size_t segment, double u) const {
     return rotation_.orientation(segment, u);
   }

@@ -15,6 +15,18 @@
 // With spins, a segment between keys about the same axis is split into pieces of
 // less than 180 degrees of the angle as written, so that it turns the way written
 // (0 -> 720 is two whole turns) in every mode; the pieces are keys of the curve.
+//
+// TangentMode::time scales each curve key's tangent on either side by that side's
+// share of the two neighbouring durations (d_in before the key, d_out after it; a
+// spin's pieces share their segment's evenly), Kochanek-Bartels' time adjustment:
+// s_out = 2 d_out / (d_in + d_out) after the key, s_in = 2 d_in / (d_in + d_out)
+// before it, so that the angular velocity, tangent / duration, is the same on both
+// sides. bezier: a_i = slerp(q_i, a*_i, s_out / 3), b_i = slerp(q_i, b*_i, s_in / 3).
+// squad: with L+ = log(q_i^-1 q_{i+1}), L- = log(q_i^-1 q_{i-1}) and the tangent
+// T = (L+ - L-) / 2 of the symmetric s_i, the point after the key is
+// q_i exp((s_out T - L+) / 2) and the one before it q_i exp(-(s_in T + L-) / 2) (both
+// s_i when s_out = s_in = 1). The end keys keep theirs; every point stays on the unit
+// sphere, and every key is still passed at its time.
 #pragma once
 
 #include <cstddef>
@@ -30,7 +42,8 @@ enum class RotationMode { slerp, bezier, squad };
 
 class RotationCurve {
  public:
-  RotationCurve(const Track& track, RotationMode mode, bool spins);
+  RotationCurve(const Track& track, RotationMode mode, bool spins,
+                TangentMode tangents = TangentMode::keys);
 
   // u may leave [0, 1] (an overshooting timing curve): the curve goes on.
   Quat orientation(std::size_t segment, double u) const;
@@ -46,7 +59,7 @@ class RotationCurve {
   std::vector<SlerpArc> arcs_;            // slerp mode: each piece's arc, on the shorter side
   std::vector<std::size_t> first_piece_;  // track segment i -> its first piece
   std::vector<Quat> a_, b_;               // bezier control points, one each per key
-  std::vector<Quat> s_;                   // squad's inner quadrangle points
+  std::vector<Quat> s_out_, s_in_;        // squad's inner points: after and before each key
 };
 
 // Shoemake's helpers, on unit quaternions.

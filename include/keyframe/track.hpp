@@ -14,6 +14,14 @@ namespace keyframe {
 
 enum class AngleUnit { degrees, radians };
 
+// How the smooth curves' tangents at a key treat the keys' times (--tangents):
+// - keys: as the curves are defined, in the segment parameter u: smooth in u, so with
+//   keys unevenly spaced in time the velocity in time jumps at a key by the ratio of
+//   the neighbouring durations;
+// - time: scaled by those durations, so that velocity and angular velocity are
+//   continuous in time at every key (translation_curve.hpp, rotation_curve.hpp).
+enum class TangentMode { keys, time };
+
 // The largest |t| (seconds), |x|, |y|, |z| (scene units) and |theta| (degrees, or
 // radians) a track may have.
 constexpr double kMaxMagnitude = 1e9;

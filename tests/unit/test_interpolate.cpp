@@ -113,3 +113,166 @@ TEST(Lerp, PassesExactlyThroughBothEnds) {
 
 }  // namespace
 }  // namespace keyframe
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "keyframe/sampler.hpp"
+
+namespace keyframe {
+namespace {
+
+// --tangents time, measured from sampled poses alone (not from any derivative of the
+// code's): the one-sided velocities just before and just after every interior key, by
+// differences over kJumpStep.
+constexpr double kJumpStep = 1e-6;  // s: a sampling rate of a million frames a second
+
+// A random track of 6 keys with durations from 0.3 to 1.1 s, as animators time them.
+std::string uneven_track(test::Random& random) {
+  std::string text;
+  double t = 0;
+  Quat previous{1, 0, 0, 0};
+  for (int k = 0; k < 6; ++k) {
+    const Vec3 p{random.uniform(-5, 5), random.uniform(-5, 5), random.uniform(-5, 5)};
+    // Each key within 120 degrees of the one before: the curves are smooth between.
+    const Vec3 axis = random.unit_vector();
+    const Quat step = quat_from_axis_angle(axis, random.uniform(-2.1, 2.1));
+    const Quat q = normalized(previous * step);
+    previous = q;
+    const double half = std::acos(std::clamp(q.w, -1.0, 1.0));
+    const double s = std::sin(half);
+    const Vec3 a = s > 1e-9 ? Vec3{q.x / s, q.y / s, q.z / s} : Vec3{0, 1, 0};
+    char line[256];
+    std::snprintf(line, sizeof line, "%.17g, %.17g,%.17g,%.17g, %.17g,%.17g,%.17g, %.17g\n", t, p.x,
+                  p.y, p.z, a.x, a.y, a.z, 2 * half * 180 / kPi);
+    text += line;
+    t += random.uniform(0.3, 1.1);
+  }
+  return text;
+}
+
+Vec3 world_angular_velocity(Quat a, Quat b, double dt) {
+  // b = r a for the small rotation r = b conj(a): omega = 2 vec(r) / dt (w >= 0 side).
+  const Quat r = b * Quat{a.w, -a.x, -a.y, -a.z};
+  const double sign = r.w < 0 ? -1 : 1;
+  return Vec3{r.x, r.y, r.z} * (2 * sign / dt);
+}
+
+struct Jumps {
+  double speed = 0, turn = 0;  // the largest |v+ - v-| / max(|v-|, |v+|) at a key
+};
+
+Jumps largest_jumps(const Track& track, const InterpolationOptions& options) {
+  const Interpolator interpolator(track, options);
+  Sampler sampler(interpolator);
+  Jumps jumps;
+  for (std::size_t k = 1; k + 1 < track.size(); ++k) {
+    const double t = track.time(k), h = kJumpStep;
+    const Pose before = sampler.pose(t - h), at = sampler.pose(t), after = sampler.pose(t + h);
+    const Vec3 v0 = (at.position - before.position) * (1 / h);
+    const Vec3 v1 = (after.position - at.position) * (1 / h);
+    const Vec3 w0 = world_angular_velocity(before.orientation, at.orientation, h);
+    const Vec3 w1 = world_angular_velocity(at.orientation, after.orientation, h);
+    jumps.speed = std::max(jumps.speed, length(v1 - v0) / std::max(length(v0), length(v1)));
+    jumps.turn = std::max(jumps.turn, length(w1 - w0) / std::max(length(w0), length(w1)));
+  }
+  return jumps;
+}
+
+TEST(TimeTangents, VelocityAndAngularVelocityAreContinuousAtEveryKey) {
+  test::Random random;
+  double worst_keys_speed = 0, worst_keys_turn = 0, worst_time = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Track track = test::make_track(uneven_track(random));
+    for (TranslationMode translation :
+         {TranslationMode::catmull_rom, TranslationMode::centripetal, TranslationMode::chordal}) {
+      for (RotationMode rotation : {RotationMode::bezier, RotationMode::squad}) {
+        InterpolationOptions options;
+        options.translation = translation;
+        options.rotation = rotation;
+        const Jumps keys = largest_jumps(track, options);
+        worst_keys_speed = std::max(worst_keys_speed, keys.speed);
+        worst_keys_turn = std::max(worst_keys_turn, keys.turn);
+        options.tangents = TangentMode::time;
+        const Jumps time = largest_jumps(track, options);
+        worst_time = std::max({worst_time, time.speed, time.turn});
+        EXPECT_LE(time.speed, 0.02)
+            << "trial " << trial << " translation " << static_cast<int>(translation);
+        EXPECT_LE(time.turn, 0.02)
+            << "trial " << trial << " rotation " << static_cast<int>(rotation);
+      }
+    }
+  }
+  std::printf("largest jumps at a key: keys %.3f (speed) and %.3f (turn), time %.2g\n",
+              worst_keys_speed, worst_keys_turn, worst_time);
+  // The measurement sees the jumps that --tangents time removes.
+  EXPECT_GT(worst_keys_speed, 0.3);
+  EXPECT_GT(worst_keys_turn, 0.3);
+}
+
+TEST(TimeTangents, KeysAreStillPassedAtTheirTimesOnTheUnitSphere) {
+  test::Random random;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Track track = test::make_track(uneven_track(random));
+    for (RotationMode rotation : {RotationMode::bezier, RotationMode::squad}) {
+      InterpolationOptions options;
+      options.translation = TranslationMode::centripetal;
+      options.rotation = rotation;
+      options.tangents = TangentMode::time;
+      const Interpolator interpolator(track, options);
+      Sampler sampler(interpolator);
+      for (std::size_t k = 0; k < track.size(); ++k) {
+        const Pose pose = sampler.pose(track.time(k));
+        EXPECT_TRUE(test::near_vec(pose.position, track.position(k), 1e-9));
+        EXPECT_TRUE(same_rotation(pose.orientation, track.orientation(k), 1e-9));
+      }
+      for (int i = 0; i < 200; ++i) {
+        const double t = random.uniform(track.start_time(), track.end_time());
+        EXPECT_NEAR(length(sampler.pose(t).orientation), 1, 1e-12);
+      }
+    }
+  }
+}
+
+// An independent implementation: the Catmull-Rom spline with the keys' times as knots,
+// evaluated by the Barry-Goldman pyramid of linear interpolations (the textbook
+// definition, no tangents), with mirrored phantom keys at mirrored times.
+Vec3 barry_goldman(const Track& track, double t) {
+  const std::size_t n = track.size();
+  std::size_t i = 0;
+  while (i + 2 < n && t >= track.time(i + 1)) ++i;
+  auto key = [&](long j) {
+    if (j < 0) return track.position(0) * 2 - track.position(1);
+    if (j >= static_cast<long>(n)) return track.position(n - 1) * 2 - track.position(n - 2);
+    return track.position(static_cast<std::size_t>(j));
+  };
+  auto time = [&](long j) {
+    if (j < 0) return 2 * track.time(0) - track.time(1);
+    if (j >= static_cast<long>(n)) return 2 * track.time(n - 1) - track.time(n - 2);
+    return track.time(static_cast<std::size_t>(j));
+  };
+  const long s = static_cast<long>(i);
+  return test::barry_goldman({key(s - 1), key(s), key(s + 1), key(s + 2)},
+                             {time(s - 1), time(s), time(s + 1), time(s + 2)}, t);
+}
+
+TEST(TimeTangents, CatmullRomIsTheSplineWithTheKeysTimesAsKnots) {
+  test::Random random;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Track track = test::make_track(uneven_track(random));
+    InterpolationOptions options;
+    options.translation = TranslationMode::catmull_rom;
+    options.tangents = TangentMode::time;
+    const Interpolator interpolator(track, options);
+    Sampler sampler(interpolator);
+    for (int i = 0; i <= 500; ++i) {
+      const double t = track.start_time() + (track.end_time() - track.start_time()) * i / 500;
+      EXPECT_TRUE(test::near_vec(sampler.position(t), barry_goldman(track, t), 1e-9))
+          << "trial " << trial << " t " << t;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace keyframe

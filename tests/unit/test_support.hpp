@@ -54,6 +54,18 @@ inline Track make_track(const std::string& text, TrackOptions options = {}) {
   return *track;
 }
 
+// The Barry-Goldman pyramid, as published: three levels of linear blends of p0..p3
+// over the knots t0..t3, evaluated at t in [t1, t2]. The Catmull-Rom spline with those
+// knots, with no tangents in sight: an independent form to test the curves against.
+inline Vec3 barry_goldman(const Vec3 (&p)[4], const double (&k)[4], double t) {
+  const Vec3 a1 = p[0] * ((k[1] - t) / (k[1] - k[0])) + p[1] * ((t - k[0]) / (k[1] - k[0]));
+  const Vec3 a2 = p[1] * ((k[2] - t) / (k[2] - k[1])) + p[2] * ((t - k[1]) / (k[2] - k[1]));
+  const Vec3 a3 = p[2] * ((k[3] - t) / (k[3] - k[2])) + p[3] * ((t - k[2]) / (k[3] - k[2]));
+  const Vec3 b1 = a1 * ((k[2] - t) / (k[2] - k[0])) + a2 * ((t - k[0]) / (k[2] - k[0]));
+  const Vec3 b2 = a2 * ((k[3] - t) / (k[3] - k[1])) + a3 * ((t - k[1]) / (k[3] - k[1]));
+  return b1 * ((k[2] - t) / (k[2] - k[1])) + b2 * ((t - k[1]) / (k[2] - k[1]));
+}
+
 // Seeded, so every run tests the same inputs.
 struct Random {
   std::mt19937_64 engine{20261213};

@@ -39,20 +39,13 @@ std::vector<Vec3> random_points(test::Random& random, int n) {
   return points;
 }
 
-// The Barry-Goldman pyramid, as published: three levels of linear blends over the
-// knots t0..t3, evaluated at t in [t1, t2].
+// The Barry-Goldman pyramid with the knot steps |p_{j+1} - p_j|^alpha, at u.
 Vec3 barry_goldman(Vec3 p0, Vec3 p1, Vec3 p2, Vec3 p3, double alpha, double u) {
   const double t0 = 0;
   const double t1 = t0 + std::pow(length(p1 - p0), alpha);
   const double t2 = t1 + std::pow(length(p2 - p1), alpha);
   const double t3 = t2 + std::pow(length(p3 - p2), alpha);
-  const double t = t1 + u * (t2 - t1);
-  const Vec3 a1 = p0 * ((t1 - t) / (t1 - t0)) + p1 * ((t - t0) / (t1 - t0));
-  const Vec3 a2 = p1 * ((t2 - t) / (t2 - t1)) + p2 * ((t - t1) / (t2 - t1));
-  const Vec3 a3 = p2 * ((t3 - t) / (t3 - t2)) + p3 * ((t - t2) / (t3 - t2));
-  const Vec3 b1 = a1 * ((t2 - t) / (t2 - t0)) + a2 * ((t - t0) / (t2 - t0));
-  const Vec3 b2 = a2 * ((t3 - t) / (t3 - t1)) + a3 * ((t - t1) / (t3 - t1));
-  return b1 * ((t2 - t) / (t2 - t1)) + b2 * ((t - t1) / (t2 - t1));
+  return test::barry_goldman({p0, p1, p2, p3}, {t0, t1, t2, t3}, t1 + u * (t2 - t1));
 }
 
 // The four keys around segment i, with the reflected phantoms at the ends.
