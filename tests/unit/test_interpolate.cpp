@@ -211,6 +211,25 @@ TEST(TimeTangents, VelocityAndAngularVelocityAreContinuousAtEveryKey) {
   EXPECT_GT(worst_keys_turn, 0.3);
 }
 
+// With --spins the pieces of a segment are keys of the rotation curve, sharing their
+// segment's duration: the angular velocity is continuous across pieces and keys alike.
+TEST(TimeTangents, SpinsTurnAtAContinuousRate) {
+  TrackOptions spins;
+  spins.spins = true;
+  const Track track = test::make_track(
+      "0, 0,0,0, 0,1,0, 0\n0.4, 1,0,0, 0,1,0, 400\n1.5, 2,1,0, 0,1,0, 500\n2, 3,0,0, 0,1,0, 1300\n"
+      "3.1, 3,1,1, 0,1,0, 1350\n",
+      spins);
+  for (RotationMode rotation : {RotationMode::bezier, RotationMode::squad}) {
+    InterpolationOptions options;
+    options.rotation = rotation;
+    options.spins = true;
+    EXPECT_GT(largest_jumps(track, options).turn, 0.3);
+    options.tangents = TangentMode::time;
+    EXPECT_LE(largest_jumps(track, options).turn, 0.02) << static_cast<int>(rotation);
+  }
+}
+
 TEST(TimeTangents, KeysAreStillPassedAtTheirTimesOnTheUnitSphere) {
   test::Random random;
   for (int trial = 0; trial < 20; ++trial) {
