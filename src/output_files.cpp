@@ -245,6 +245,16 @@ std::string frame_path(std::string_view prefix, std::uint64_t index, int digits)
   return path;
 }
 
+namespace {
+
+// What follows the last '/' ("out/anim_" -> "anim_", "anim_" -> "anim_").
+std::string name_part(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
 std::string prefix_directory(std::string_view prefix) {
   const std::size_t slash = prefix.rfind('/');
   if (slash == std::string_view::npos) return ".";
@@ -299,10 +309,7 @@ bool same_file(const std::string& a, const std::string& b) {
 }
 
 bool is_frame_file_name(const std::string& prefix, const std::string& path) {
-  const std::size_t slash = prefix.rfind('/');
-  const std::string stem = slash == std::string::npos ? prefix : prefix.substr(slash + 1);
-  const std::size_t path_slash = path.rfind('/');
-  const std::string name = path_slash == std::string::npos ? path : path.substr(path_slash + 1);
+  const std::string stem = name_part(prefix), name = name_part(path);
   std::string_view number;
   if (classify(name, stem, number) == EntryKind::other) return false;
   return same_file(prefix_directory(prefix), prefix_directory(path));
@@ -311,8 +318,7 @@ bool is_frame_file_name(const std::string& prefix, const std::string& path) {
 std::size_t remove_stale_frames(const std::string& prefix, std::uint64_t frame_count, int digits) {
   namespace fs = std::filesystem;
   const std::string directory = prefix_directory(prefix);
-  const std::size_t slash = prefix.rfind('/');
-  const std::string stem = slash == std::string::npos ? prefix : prefix.substr(slash + 1);
+  const std::string stem = name_part(prefix);
   std::vector<fs::path> stale;
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(directory, error)) {
@@ -365,8 +371,7 @@ std::string read_input(const std::string& path) {
 }
 
 WriteResult write_file_if_changed(const std::string& path, std::string_view content) {
-  const std::size_t slash = path.rfind('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string name = name_part(path);
   const std::string_view head = std::string_view(path).substr(0, path.size() - name.size());
   const int directory_fd = open_directory(prefix_directory(path));
   std::string scratch;
@@ -386,8 +391,7 @@ WriteResult write_file_if_changed(const std::string& path, std::string_view cont
 
 FrameWriter::FrameWriter(const std::string& prefix, std::uint64_t frame_count, int digits)
     : prefix_(prefix), digits_(digits), present_(frame_count, false) {
-  const std::size_t slash = prefix.rfind('/');
-  stem_ = slash == std::string::npos ? prefix : prefix.substr(slash + 1);
+  stem_ = name_part(prefix);
   directory_fd_ = open_directory(prefix_directory(prefix));
   // Which frames exist already, from one listing: a frame that does not cannot be
   // unchanged, so writing it needs no attempt to read it first.
@@ -436,8 +440,7 @@ StagedFile::StagedFile(const std::string& path)
     fd_ = STDOUT_FILENO;
     return;
   }
-  const std::size_t slash = path.rfind('/');
-  name_ = slash == std::string::npos ? path : path.substr(slash + 1);
+  name_ = name_part(path);
   create_directories(prefix_directory(path));
   directory_fd_ = open_directory(prefix_directory(path));
   try {

@@ -32,6 +32,8 @@
 #include <string>
 #include <vector>
 
+#include "scene_text.hpp"
+
 namespace {
 
 struct V {
@@ -121,16 +123,7 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path dir = argv[1];
   const std::string prefix = argv[2];
-  std::vector<std::filesystem::path> paths;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > prefix.size() + 4 && name.compare(0, prefix.size(), prefix) == 0 &&
-        name.substr(name.size() - 4) == ".pov" &&
-        name.find_first_not_of("0123456789", prefix.size()) == name.size() - 4) {
-      paths.push_back(entry.path());
-    }
-  }
-  std::sort(paths.begin(), paths.end());
+  const std::vector<std::filesystem::path> paths = keyframe::test::frame_files(dir, prefix);
   std::vector<Frame> frames(paths.size());
   for (std::size_t i = 0; i < paths.size(); ++i) {
     if (!read_frame(paths[i], frames[i])) return 1;

@@ -109,17 +109,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::vector<std::filesystem::path> frames;
-  const std::string prefix = argv[4];
-  for (const auto& entry : std::filesystem::directory_iterator(argv[3])) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > prefix.size() + 4 && name.compare(0, prefix.size(), prefix) == 0 &&
-        name.substr(name.size() - 4) == ".pov" &&
-        name.find_first_not_of("0123456789", prefix.size()) == name.size() - 4) {
-      frames.push_back(entry.path());
-    }
-  }
-  std::sort(frames.begin(), frames.end());
+  const std::vector<std::filesystem::path> frames = keyframe::test::frame_files(argv[3], argv[4]);
   if (frames.size() != poses.rows.size() || frames.size() < 3) {
     std::cerr << "poses_check: " << poses.rows.size() << " rows for " << frames.size()
               << " frames\n";

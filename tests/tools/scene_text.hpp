@@ -2,6 +2,8 @@
 // for the checks that compare keyframe's other outputs with its scenes.
 #pragma once
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -36,6 +38,22 @@ inline std::map<std::string, std::vector<double>> read_declarations(const std::s
         numbers_in(line.substr(equals + 3));
   }
   return declared;
+}
+
+// The frames DIR/PREFIX<digits>.pov, in frame order.
+inline std::vector<std::filesystem::path> frame_files(const std::filesystem::path& dir,
+                                                      const std::string& prefix) {
+  std::vector<std::filesystem::path> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > prefix.size() + 4 && name.compare(0, prefix.size(), prefix) == 0 &&
+        name.substr(name.size() - 4) == ".pov" &&
+        name.find_first_not_of("0123456789", prefix.size()) == name.size() - 4) {
+      paths.push_back(entry.path());
+    }
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
 }
 
 }  // namespace keyframe::test
