@@ -30,6 +30,8 @@ endif()
 
 include(GNUInstallDirs)
 find_package(CLI11 REQUIRED)
+# glTF export (Debian's libtinygltf-dev: a shared library with its implementation).
+find_package(TinyGLTF REQUIRED)
 
 # Warnings are errors on our own code only (not on CLI11's or GoogleTest's headers).
 set(KEYFRAME_WARNINGS -Wall -Wextra -Werror -Wshadow -Wconversion -Wno-sign-conversion)
@@ -57,6 +59,9 @@ add_library(keyframe_core STATIC
   src/pose_table.cpp
   src/scene_writer.cpp
   src/trail_writer.cpp
+  src/glider_mesh.cpp
+  src/gltf_animation.cpp
+  src/gltf_writer.cpp
   src/output_files.cpp
   src/timing_warnings.cpp
   src/progress.cpp
@@ -64,6 +69,7 @@ add_library(keyframe_core STATIC
   src/animation.cpp)
 target_include_directories(keyframe_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(keyframe_core PRIVATE ${KEYFRAME_WARNINGS})
+target_link_libraries(keyframe_core PRIVATE TinyGLTF::TinyGLTF)
 
 add_executable(keyframe src/main.cpp)
 target_link_libraries(keyframe PRIVATE keyframe_core CLI11::CLI11)

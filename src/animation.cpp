@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "keyframe/gltf_animation.hpp"
+#include "keyframe/gltf_writer.hpp"
 #include "keyframe/output_files.hpp"
 #include "keyframe/pose_table.hpp"
 #include "keyframe/progress.hpp"
@@ -99,25 +101,37 @@ std::optional<CameraPath> load_camera_path(const AnimationOptions& options,
   return path;
 }
 
-// --poses and --keys: a table written over a file the run reads or writes would
-// destroy it silently, so such a path is a usage error.
-void check_table_paths(const AnimationOptions& options, const std::string& template_copy_path) {
+// --poses, --keys and --gltf: an output written over a file the run reads or writes
+// would destroy it silently, so such a path is a usage error.
+void check_output_paths(const AnimationOptions& options, const std::string& template_copy_path) {
   const std::string ease_table =
       options.ease_spec.compare(0, 6, "table:") == 0 ? options.ease_spec.substr(6) : "";
-  for (const auto& [path, option, other, other_option] :
-       {std::tuple{options.poses_path, "--poses", options.keys_path, "the --keys table"},
-        std::tuple{options.keys_path, "--keys", options.poses_path, "the --poses table"}}) {
-    if (path.empty() || options.output_prefix.empty()) continue;
-    const std::string clash =
-        table_path_clash(path, options.output_prefix,
-                         {{options.input_path, "the keyframe file"},
-                          {options.template_path, "the template"},
-                          {template_copy_path, "the template's copy beside the frames"},
-                          {trail_path(options.output_prefix), "the trail include (--trail)"},
-                          {options.camera_path, "the camera path file"},
-                          {ease_table, "the --ease table"},
-                          {other, other_option}});
-    if (!clash.empty()) throw UsageError(std::string(option) + ": " + clash);
+  const std::string gltf_buffer =
+      gltf_format(options.gltf_path) == GltfFormat::text ? gltf_buffer_path(options.gltf_path) : "";
+  const std::vector<RunFile> outputs{{options.poses_path, "the --poses table"},
+                                     {options.keys_path, "the --keys table"},
+                                     {options.gltf_path, "the --gltf asset"},
+                                     {gltf_buffer, "the --gltf asset's buffer"}};
+  const char* const names[] = {"--poses", "--keys", "--gltf", "--gltf"};
+  const bool frames = !options.output_prefix.empty();
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    if (outputs[i].path.empty()) continue;
+    std::vector<RunFile> others{
+        {options.input_path, "the keyframe file"},
+        {options.camera_path, "the camera path file"},
+        {ease_table, "the --ease table"},
+        {options.gltf_mesh_path, "the --gltf-mesh model"},
+    };
+    if (frames) {
+      others.push_back({options.template_path, "the template"});
+      others.push_back({template_copy_path, "the template's copy beside the frames"});
+      others.push_back({trail_path(options.output_prefix), "the trail include (--trail)"});
+    }
+    for (std::size_t j = 0; j < outputs.size(); ++j) {
+      if (j != i) others.push_back(outputs[j]);
+    }
+    const std::string clash = table_path_clash(outputs[i].path, options.output_prefix, others);
+    if (!clash.empty()) throw UsageError(std::string(names[i]) + ": " + clash);
   }
 }
 
@@ -188,7 +202,11 @@ int run(const AnimationOptions& options, std::ostream& messages) {
 
   const std::string template_copy_path =
       (std::filesystem::path(prefix_directory(options.output_prefix)) / include_name).string();
-  check_table_paths(options, template_copy_path);
+  if (!options.gltf_path.empty() && !gltf_format(options.gltf_path)) {
+    throw UsageError("--gltf: '" + options.gltf_path +
+                     "' must end in .glb (one binary file) or .gltf (JSON and a .bin)");
+  }
+  check_output_paths(options, template_copy_path);
 
   if (options.check) {
     messages << "keyframe: " << diagnostics.source_name() << ": " << track->size()
@@ -198,9 +216,10 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     return kExitSuccess;
   }
 
-  // Everything is known to be good: only now is anything written. The tables are
-  // opened first, so that a path that cannot be written stops the run before anything
-  // else is; they replace the old ones only after every frame is whole.
+  // Everything is known to be good: only now is anything written. The tables and the
+  // glTF asset are opened first, so that a path that cannot be written (or a
+  // --gltf-mesh that cannot be read) stops the run before anything else is; they
+  // replace the old ones only after every frame is whole.
   std::optional<StagedFile> poses, keys;
   if (!options.poses_path.empty()) {
     poses.emplace(options.poses_path);
@@ -210,19 +229,30 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     keys.emplace(options.keys_path);
     keys->append(key_table(*track, *timing));
   }
-  const std::string directory = prefix_directory(options.output_prefix);
-  create_directories(directory);
-  std::error_code same_error;
-  if (!std::filesystem::equivalent(options.template_path, template_copy_path, same_error)) {
-    write_file_if_changed(template_copy_path, template_text);
+  std::optional<GltfRecorder> gltf_channels;
+  std::optional<GltfFile> gltf;
+  if (!options.gltf_path.empty()) {
+    gltf_channels.emplace(interpolator, *timing, options.camera.aspect(),
+                          options.camera.object_radius);
+    gltf.emplace(options.gltf_path, *gltf_format(options.gltf_path), options.gltf_mesh_path,
+                 options.camera.object_radius);
   }
-  if (options.trail) write_trail(options.output_prefix, interpolator, *timing);
-
+  const bool write_frames = !options.output_prefix.empty();
   const int digits = frame_number_digits(timing->count);
+  std::optional<FrameWriter> frames;
+  if (write_frames) {
+    create_directories(prefix_directory(options.output_prefix));
+    std::error_code same_error;
+    if (!std::filesystem::equivalent(options.template_path, template_copy_path, same_error)) {
+      write_file_if_changed(template_copy_path, template_text);
+    }
+    if (options.trail) write_trail(options.output_prefix, interpolator, *timing);
+    frames.emplace(options.output_prefix, timing->count, digits);
+  }
+
   Sampler sampler(interpolator);
   std::string buffer;
   std::uint64_t written = 0;
-  FrameWriter frames(options.output_prefix, timing->count, digits);
   std::string row;
   std::optional<Progress> progress;
   progress.emplace(options.progress, timing->count, messages);
@@ -232,33 +262,42 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     frame.time = timing->time(i);
     frame.pose = sampler.pose(frame.time);
     frame.camera = camera.view(frame.time, frame.pose.position);
-    write_scene(buffer, scene, frame);
-    if (frames.write(i, buffer) == WriteResult::written) {
-      ++written;
+    if (frames) {
+      write_scene(buffer, scene, frame);
+      if (frames->write(i, buffer) == WriteResult::written) ++written;
     }
     if (poses) {
       row.clear();
       append_pose_row(row, frame, sampler.rates(frame.time));
       poses->append(row);
     }
+    if (gltf_channels) gltf_channels->add_frame(frame);
     progress->frame_done(i + 1);
   }
   progress.reset();  // erase the line before the summary
   if (poses) poses->commit();
   if (keys) keys->commit();
-  // Only after every frame is in place: an interrupted run removes nothing.
-  const std::size_t removed = remove_stale_frames(options.output_prefix, timing->count, digits);
-  if (!options.trail) remove_stale_trail(options.output_prefix);
-  messages << "keyframe: " << timing->count << (timing->count == 1 ? " frame, " : " frames, ")
-           << format_number(track->end_time() - track->start_time()) << " s at "
-           << format_number(options.fps)
-           << " fps: " << frame_path(options.output_prefix, 0, digits);
-  if (timing->count > 1) {
-    messages << " .. " << frame_path(options.output_prefix, timing->count - 1, digits);
+  if (write_frames) {
+    // Only after every frame is in place: an interrupted run removes nothing.
+    const std::size_t removed = remove_stale_frames(options.output_prefix, timing->count, digits);
+    if (!options.trail) remove_stale_trail(options.output_prefix);
+    messages << "keyframe: " << timing->count << (timing->count == 1 ? " frame, " : " frames, ")
+             << format_number(track->end_time() - track->start_time()) << " s at "
+             << format_number(options.fps)
+             << " fps: " << frame_path(options.output_prefix, 0, digits);
+    if (timing->count > 1) {
+      messages << " .. " << frame_path(options.output_prefix, timing->count - 1, digits);
+    }
+    messages << " (" << written << " written, " << timing->count - written << " unchanged";
+    if (removed > 0) messages << ", " << removed << " stale frame files removed";
+    messages << ")\n";
   }
-  messages << " (" << written << " written, " << timing->count - written << " unchanged";
-  if (removed > 0) messages << ", " << removed << " stale frame files removed";
-  messages << ")\n";
+  if (gltf) {
+    const GltfAnimation animation = gltf_channels->finish();
+    const WriteResult result = gltf->write(animation);
+    messages << "keyframe: glTF " << options.gltf_path << ": " << animation.describe() << " ("
+             << (result == WriteResult::written ? "written" : "unchanged") << ")\n";
+  }
   return kExitSuccess;
 }
 

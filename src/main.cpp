@@ -336,6 +336,23 @@ int main(int argc, char** argv) {
                  "orientation; - for standard output")
       ->type_name("FILE.csv")
       ->check(a_path);
+  CLI::Option* gltf_option =
+      app.add_option("--gltf", options.gltf_path,
+                     "Also write the whole animation, object and camera, as one glTF 2.0 asset "
+                     "for 3D viewers and Blender: .glb (one file) or .gltf (with a .bin); "
+                     "OUTPREFIX may then be left out")
+          ->type_name("FILE.glb")
+          ->check(CLI::Validator(
+              [](std::string& typed) -> std::string {
+                return typed.empty() ? "needs a file name ending in .glb or .gltf" : "";
+              },
+              ""));
+  CLI::Option* gltf_mesh_option =
+      app.add_option("--gltf-mesh", options.gltf_mesh_path,
+                     "The object's model in the --gltf asset, a .glb or .gltf (default: the "
+                     "template's glider)")
+          ->type_name("FILE.glb")
+          ->check(CLI::ExistingFile);
   app.add_flag("--check", options.check,
                "Check the keyframe file, the options and the template; write nothing");
   app.add_flag("--quiet", options.quiet, "Print no warnings");
@@ -400,8 +417,20 @@ int main(int argc, char** argv) {
               << kUsageLine;
     return keyframe::kExitUsageError;
   }
-  if (options.output_prefix.empty() && !options.check) {
-    std::cerr << "keyframe: error: OUTPREFIX is required\n" << kUsageLine;
+  if (gltf_mesh_option->count() > 0 && gltf_option->count() == 0) {
+    std::cerr << "keyframe: error: --gltf-mesh is the object's model in the --gltf asset: give "
+                 "--gltf FILE.glb too\n"
+              << kUsageLine;
+    return keyframe::kExitUsageError;
+  }
+  if (options.output_prefix.empty() && !options.check && options.gltf_path.empty()) {
+    std::cerr << "keyframe: error: OUTPREFIX is required (unless --gltf or --check is given)\n"
+              << kUsageLine;
+    return keyframe::kExitUsageError;
+  }
+  if (options.output_prefix.empty() && options.trail && !options.check) {
+    std::cerr << "keyframe: error: --trail draws the path in the frames: give OUTPREFIX\n"
+              << kUsageLine;
     return keyframe::kExitUsageError;
   }
   options.progress = ::isatty(STDERR_FILENO) == 1;

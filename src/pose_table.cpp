@@ -70,7 +70,7 @@ std::string table_path_clash(const std::string& path, const std::string& prefix,
       return "'" + path + "' would overwrite " + other.what;
     }
   }
-  if (is_frame_file_name(prefix, path)) {
+  if (!prefix.empty() && is_frame_file_name(prefix, path)) {
     return "'" + path +
            "' is named as a frame (OUTPREFIX + digits + .pov or .png), which the run writes "
            "or removes";

@@ -18,8 +18,8 @@ namespace keyframe {
 constexpr std::uint64_t kDefaultMaxFrames = 1'000'000;
 
 struct AnimationOptions {
-  std::string input_path;  // "-" for standard input
-  std::string output_prefix;
+  std::string input_path;     // "-" for standard input
+  std::string output_prefix;  // "": no frames (with --gltf alone)
   std::string template_path;
   double fps = 30;
   std::uint64_t max_frames = kDefaultMaxFrames;
@@ -32,9 +32,11 @@ struct AnimationOptions {
   bool progress = false;               // show a progress line (standard error is a terminal)
   bool trail = false;                  // --trail: write the path's include, frames include it
   CameraSettings camera;
-  std::string camera_path;  // --camera path:FILE: the FILE
-  std::string poses_path;   // --poses: a CSV row a frame ("-": standard output)
-  std::string keys_path;    // --keys: a CSV row a key ("-": standard output)
+  std::string camera_path;     // --camera path:FILE: the FILE
+  std::string poses_path;      // --poses: a CSV row a frame ("-": standard output)
+  std::string keys_path;       // --keys: a CSV row a key ("-": standard output)
+  std::string gltf_path;       // --gltf: the whole animation as one glTF asset (.glb, .gltf)
+  std::string gltf_mesh_path;  // --gltf-mesh: the object's model in it ("": the glider)
 };
 
 // Exit statuses of the command.

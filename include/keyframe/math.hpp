@@ -81,6 +81,9 @@ Quat quat_from_axis_angle(Vec3 unit_axis, double radians);
 // Rotation matrix of a unit quaternion, acting on column vectors.
 Mat3 rotation_matrix(Quat unit);
 
+// The unit quaternion of a rotation matrix (orthonormal, determinant 1), w >= 0.
+Quat quat_from_rotation(const Mat3& r);
+
 // v rotated by the unit quaternion q (q v q^-1).
 Vec3 rotate(Quat unit, Vec3 v);
 

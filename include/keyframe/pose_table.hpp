@@ -36,9 +36,10 @@ struct RunFile {
   std::string what;  // "the keyframe file", "the template", ...
 };
 
-// Why a table cannot be written to `path` ("-" always can), or "" when it can: `path`
-// is a folder, names one of `others`, or names a frame of `prefix` (which the run
-// writes, or removes as stale).
+// Why a table (or another output of the run, the glTF asset) cannot be written to
+// `path` ("-" always can), or "" when it can: `path` is a folder, names one of
+// `others`, or names a frame of `prefix` (which the run writes, or removes as stale;
+// no frame with an empty prefix).
 std::string table_path_clash(const std::string& path, const std::string& prefix,
                              const std::vector<RunFile>& others);
 

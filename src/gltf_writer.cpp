@@ -1,0 +1,434 @@
+// glTF export, second half: the asset file, built and written by tinygltf.
+#include "keyframe/gltf_writer.hpp"
+
+#include <tiny_gltf.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "keyframe/glider_mesh.hpp"
+
+namespace keyframe {
+
+namespace {
+
+constexpr const char* kPointerExtension = "KHR_animation_pointer";
+
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// --gltf-mesh: a .glb or a .gltf (by its first bytes, not its name), with every
+// buffer and image it refers to.
+tinygltf::Model load_mesh(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw GltfError("--gltf-mesh: cannot read '" + path + "': " + std::strerror(errno));
+  char magic[4] = {};
+  in.read(magic, 4);
+  const bool binary = in.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
+  in.close();
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string error, warning;
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, path)
+                         : loader.LoadASCIIFromFile(&model, &error, &warning, path);
+  if (!ok) {
+    while (!error.empty() && error.back() == '\n') error.pop_back();
+    throw GltfError("--gltf-mesh: '" + path + "' is not a valid glTF asset: " +
+                    (error.empty() ? "tinygltf could not read it" : error));
+  }
+  return model;
+}
+
+// The root nodes of the model's default scene (of its first, when it names none; its
+// nodes without a parent, when it has no scene).
+std::vector<int> root_nodes(const tinygltf::Model& model) {
+  if (!model.scenes.empty()) {
+    const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
+    return model.scenes[static_cast<std::size_t>(scene)].nodes;
+  }
+  std::vector<bool> child(model.nodes.size(), false);
+  for (const tinygltf::Node& node : model.nodes) {
+    for (int c : node.children) child[static_cast<std::size_t>(c)] = true;
+  }
+  std::vector<int> roots;
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+    if (!child[i]) roots.push_back(static_cast<int>(i));
+  }
+  return roots;
+}
+
+bool shows_a_mesh(const tinygltf::Model& model, const std::vector<int>& nodes) {
+  for (int n : nodes) {
+    const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(n)];
+    if (node.mesh >= 0 || shows_a_mesh(model, node.children)) return true;
+  }
+  return false;
+}
+
+void pad_to_four(std::vector<unsigned char>& data) {
+  while (data.size() % 4 != 0) data.push_back(0);
+}
+
+// One buffer for the whole asset: a .glb holds only one in its binary chunk, and a
+// .gltf then has one .bin. Every buffer view moves with its data; each buffer starts
+// on a multiple of 4 bytes, the widest component glTF has.
+void merge_buffers(tinygltf::Model& model) {
+  if (model.buffers.empty()) model.buffers.emplace_back();
+  std::vector<std::size_t> offsets;
+  tinygltf::Buffer merged;
+  for (const tinygltf::Buffer& buffer : model.buffers) {
+    pad_to_four(merged.data);
+    offsets.push_back(merged.data.size());
+    merged.data.insert(merged.data.end(), buffer.data.begin(), buffer.data.end());
+  }
+  for (tinygltf::BufferView& view : model.bufferViews) {
+    view.byteOffset += offsets[static_cast<std::size_t>(view.buffer)];
+    view.buffer = 0;
+  }
+  model.buffers = {merged};
+}
+
+// Appends data to the asset's buffer, with a buffer view and an accessor over it.
+class BufferBuilder {
+ public:
+  explicit BufferBuilder(tinygltf::Model& model) : model_(model) {}
+
+  int floats(const std::vector<float>& values, int type, int components, int target, bool bounds) {
+    const int view = add_view(values.data(), values.size() * sizeof(float), target);
+    tinygltf::Accessor accessor;
+    accessor.bufferView = view;
+    accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    accessor.count = values.size() / static_cast<std::size_t>(components);
+    accessor.type = type;
+    if (bounds) {
+      // glTF requires them for positions and for an animation's times.
+      accessor.minValues.assign(values.begin(), values.begin() + components);
+      accessor.maxValues = accessor.minValues;
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        const std::size_t c = i % static_cast<std::size_t>(components);
+        accessor.minValues[c] = std::min(accessor.minValues[c], static_cast<double>(values[i]));
+        accessor.maxValues[c] = std::max(accessor.maxValues[c], static_cast<double>(values[i]));
+      }
+    }
+    return add_accessor(accessor);
+  }
+
+  int vectors(const std::vector<Vec3>& points, bool bounds) {
+    std::vector<float> values;
+    values.reserve(points.size() * 3);
+    for (Vec3 p : points) {
+      const Vec3 g = to_gltf(p);
+      values.insert(values.end(),
+                    {static_cast<float>(g.x), static_cast<float>(g.y), static_cast<float>(g.z)});
+    }
+    return floats(values, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, bounds);
+  }
+
+  // Indices as 16-bit numbers when they fit, as most meshes' do.
+  int indices(const std::vector<std::uint32_t>& indices, std::size_t vertex_count) {
+    tinygltf::Accessor accessor;
+    if (vertex_count <= 0xffff) {
+      std::vector<std::uint16_t> narrow(indices.begin(), indices.end());
+      accessor.bufferView =
+          add_view(narrow.data(), narrow.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+      accessor.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    } else {
+      accessor.bufferView =
+          add_view(indices.data(), indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+      accessor.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    }
+    accessor.count = indices.size();
+    accessor.type = TINYGLTF_TYPE_SCALAR;
+    return add_accessor(accessor);
+  }
+
+ private:
+  int add_view(const void* bytes, std::size_t size, int target) {
+    std::vector<unsigned char>& data = model_.buffers[0].data;
+    pad_to_four(data);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = data.size();
+    view.byteLength = size;
+    view.target = target;
+    const auto* begin = static_cast<const unsigned char*>(bytes);
+    data.insert(data.end(), begin, begin + size);
+    model_.bufferViews.push_back(view);
+    return static_cast<int>(model_.bufferViews.size() - 1);
+  }
+
+  int add_accessor(const tinygltf::Accessor& accessor) {
+    model_.accessors.push_back(accessor);
+    return static_cast<int>(model_.accessors.size() - 1);
+  }
+
+  tinygltf::Model& model_;
+};
+
+// The glider, mirrored into glTF's axes: positions and normals by z -> -z, and every
+// triangle wound the other way, since a mirror turns the front of a face to its back.
+int add_glider(tinygltf::Model& model, BufferBuilder& buffer, double radius) {
+  tinygltf::Mesh mesh;
+  mesh.name = "glider";
+  for (MeshPart& part : glider_mesh(radius)) {
+    for (std::size_t i = 0; i < part.indices.size(); i += 3) {
+      std::swap(part.indices[i + 1], part.indices[i + 2]);
+    }
+    tinygltf::Material material;
+    material.name = "glider " + part.name;
+    material.pbrMetallicRoughness.baseColorFactor = {part.colour.x, part.colour.y, part.colour.z,
+                                                     1.0};
+    material.pbrMetallicRoughness.metallicFactor = 0;
+    material.pbrMetallicRoughness.roughnessFactor = part.roughness;
+    model.materials.push_back(material);
+
+    tinygltf::Primitive primitive;
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    primitive.material = static_cast<int>(model.materials.size() - 1);
+    primitive.attributes["POSITION"] = buffer.vectors(part.positions, true);
+    primitive.attributes["NORMAL"] = buffer.vectors(part.normals, false);
+    primitive.indices = buffer.indices(part.indices, part.positions.size());
+    mesh.primitives.push_back(primitive);
+  }
+  model.meshes.push_back(mesh);
+  return static_cast<int>(model.meshes.size() - 1);
+}
+
+// A channel's first value: what its node shows without the animation.
+std::vector<double> first_value(const GltfChannel& channel) {
+  const std::size_t start = channel.interpolation == GltfInterpolation::cubic_spline
+                                ? static_cast<std::size_t>(channel.width)  // after the in-tangent
+                                : 0;
+  return {channel.values.begin() + static_cast<std::ptrdiff_t>(start),
+          channel.values.begin() + static_cast<std::ptrdiff_t>(start) + channel.width};
+}
+
+// `node` -1: `path` is a KHR_animation_pointer pointer.
+void add_channel(tinygltf::Animation& animation, BufferBuilder& buffer, const GltfChannel& channel,
+                 int node, const std::string& path) {
+  tinygltf::AnimationSampler sampler;
+  sampler.input = buffer.floats(channel.times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
+  const int type = channel.width == 4   ? TINYGLTF_TYPE_VEC4
+                   : channel.width == 3 ? TINYGLTF_TYPE_VEC3
+                                        : TINYGLTF_TYPE_SCALAR;
+  sampler.output = buffer.floats(channel.values, type, channel.width, 0, false);
+  sampler.interpolation =
+      channel.interpolation == GltfInterpolation::cubic_spline ? "CUBICSPLINE" : "LINEAR";
+  animation.samplers.push_back(sampler);
+
+  tinygltf::AnimationChannel target;
+  target.sampler = static_cast<int>(animation.samplers.size() - 1);
+  if (node >= 0) {
+    target.target_node = node;
+    target.target_path = path;
+  } else {
+    target.target_path = "pointer";
+    tinygltf::Value::Object pointer;
+    pointer["pointer"] = tinygltf::Value(path);
+    target.target_extensions[kPointerExtension] = tinygltf::Value(pointer);
+  }
+  animation.channels.push_back(target);
+}
+
+// tinygltf 2.7 writes a channel's target node even when it has none (as -1), and
+// KHR_animation_pointer requires it absent. Such a "node": -1 is blanked out with
+// spaces of the same length, which leaves valid JSON of the same size (so a .glb's
+// chunk lengths still hold); no other key of glTF is "node".
+void blank_unset_target_nodes(std::string& json, std::size_t begin, std::size_t end) {
+  static const std::regex unset_node(R"("node"\s*:\s*-1\s*,)");
+  std::string part = json.substr(begin, end - begin);
+  for (auto it = std::sregex_iterator(part.begin(), part.end(), unset_node);
+       it != std::sregex_iterator(); ++it) {
+    json.replace(begin + static_cast<std::size_t>(it->position()),
+                 static_cast<std::size_t>(it->length()), static_cast<std::size_t>(it->length()),
+                 ' ');
+  }
+}
+
+std::string read_whole(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw GltfError("--gltf: cannot read back '" + path.string() + "'");
+  return text.str();
+}
+
+// A private folder, removed with what is in it.
+class TemporaryFolder {
+ public:
+  TemporaryFolder() {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "keyframe-gltf-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw GltfError(std::string("--gltf: cannot make a temporary folder: ") +
+                      std::strerror(errno));
+    }
+    path_ = pattern;
+  }
+  ~TemporaryFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace
+
+struct GltfFile::Model {
+  tinygltf::Model base;    // --gltf-mesh's, or empty
+  std::vector<int> roots;  // its scene's root nodes
+  double object_radius = 1;
+  std::optional<StagedFile> file, buffer;
+};
+
+std::optional<GltfFormat> gltf_format(const std::string& path) {
+  const std::string extension = lower(std::filesystem::path(path).extension().string());
+  if (extension == ".glb") return GltfFormat::binary;
+  if (extension == ".gltf") return GltfFormat::text;
+  return std::nullopt;
+}
+
+std::string gltf_buffer_path(const std::string& gltf_path) {
+  return std::filesystem::path(gltf_path).replace_extension(".bin").string();
+}
+
+GltfFile::GltfFile(const std::string& path, GltfFormat format, const std::string& mesh_path,
+                   double object_radius)
+    : path_(path), format_(format), model_(std::make_unique<Model>()) {
+  model_->object_radius = object_radius;
+  if (!mesh_path.empty()) {
+    model_->base = load_mesh(mesh_path);
+    model_->roots = root_nodes(model_->base);
+    if (!shows_a_mesh(model_->base, model_->roots)) {
+      throw GltfError("--gltf-mesh: '" + mesh_path + "' has no mesh in its scene");
+    }
+  }
+  try {
+    model_->file.emplace(path);
+    if (format == GltfFormat::text) model_->buffer.emplace(gltf_buffer_path(path));
+  } catch (const std::runtime_error& e) {
+    throw GltfError(std::string("--gltf: ") + e.what());
+  }
+}
+
+GltfFile::~GltfFile() = default;
+
+WriteResult GltfFile::write(const GltfAnimation& animation) {
+  tinygltf::Model model = std::move(model_->base);
+  merge_buffers(model);
+  BufferBuilder buffer(model);
+
+  tinygltf::Node object;
+  object.name = "object";
+  if (model_->roots.empty()) {
+    object.mesh = add_glider(model, buffer, model_->object_radius);
+  } else {
+    object.children = model_->roots;
+  }
+  object.translation = first_value(animation.object_translation);
+  object.rotation = first_value(animation.object_rotation);
+
+  tinygltf::Camera lens;
+  lens.name = "camera";
+  lens.type = "perspective";
+  lens.perspective.yfov = animation.yfov;
+  lens.perspective.aspectRatio = animation.aspect;
+  lens.perspective.znear = animation.znear;
+  lens.perspective.zfar = animation.zfar;
+  model.cameras.push_back(lens);
+  tinygltf::Node camera;
+  camera.name = "camera";
+  camera.camera = static_cast<int>(model.cameras.size() - 1);
+  camera.translation = first_value(animation.camera_translation);
+  camera.rotation = first_value(animation.camera_rotation);
+
+  model.nodes.push_back(object);
+  const int object_node = static_cast<int>(model.nodes.size() - 1);
+  model.nodes.push_back(camera);
+  const int camera_node = static_cast<int>(model.nodes.size() - 1);
+
+  // The asset's one scene: a --gltf-mesh's other scenes could hold its nodes as roots
+  // too, which glTF forbids once they are the object's children.
+  tinygltf::Scene scene;
+  scene.name = "keyframe";
+  scene.nodes = {object_node, camera_node};
+  model.scenes = {scene};
+  model.defaultScene = 0;
+
+  tinygltf::Animation motion;
+  motion.name = "keyframe";
+  add_channel(motion, buffer, animation.object_translation, object_node, "translation");
+  add_channel(motion, buffer, animation.object_rotation, object_node, "rotation");
+  add_channel(motion, buffer, animation.camera_translation, camera_node, "translation");
+  add_channel(motion, buffer, animation.camera_rotation, camera_node, "rotation");
+  if (animation.camera_yfov) {
+    add_channel(motion, buffer, *animation.camera_yfov, -1,
+                "/cameras/" + std::to_string(camera.camera) + "/perspective/yfov");
+    // Used, not required: a viewer without it shows the first frame's lens.
+    auto& used = model.extensionsUsed;
+    if (std::find(used.begin(), used.end(), kPointerExtension) == used.end()) {
+      used.push_back(kPointerExtension);
+    }
+  }
+  // Ours first: the animation a viewer plays when it plays one; a --gltf-mesh's own
+  // (a propeller, say) follow it.
+  model.animations.insert(model.animations.begin(), motion);
+  model.asset.version = "2.0";
+  model.asset.generator = "keyframe";
+  model.asset.minVersion.clear();
+
+  tinygltf::TinyGLTF writer;
+  std::string file_bytes, buffer_bytes;
+  if (format_ == GltfFormat::binary) {
+    std::ostringstream out;
+    if (!writer.WriteGltfSceneToStream(&model, out, false, true)) {
+      throw GltfError("--gltf: tinygltf could not write '" + path_ + "'");
+    }
+    file_bytes = out.str();
+    // GLB: a 12-byte header, then the JSON chunk's length and type, then the JSON.
+    std::uint32_t json_length = 0;
+    if (file_bytes.size() >= 20) std::memcpy(&json_length, file_bytes.data() + 12, 4);
+    blank_unset_target_nodes(file_bytes, 20,
+                             std::min<std::size_t>(20 + json_length, file_bytes.size()));
+  } else {
+    // tinygltf names the buffer after the .gltf (NAME.bin) and writes both files; in
+    // a folder of our own, so that only whole files reach the output's folder.
+    TemporaryFolder folder;
+    const std::filesystem::path name = std::filesystem::path(path_).filename();
+    const std::filesystem::path json = folder.path() / name;
+    if (!writer.WriteGltfSceneToFile(&model, json.string(), true, false, true, false)) {
+      throw GltfError("--gltf: tinygltf could not write '" + path_ + "'");
+    }
+    file_bytes = read_whole(json);
+    blank_unset_target_nodes(file_bytes, 0, file_bytes.size());
+    buffer_bytes =
+        read_whole(folder.path() / std::filesystem::path(gltf_buffer_path(name.string())));
+  }
+  try {
+    WriteResult result = WriteResult::unchanged;
+    if (model_->buffer) {
+      model_->buffer->append(buffer_bytes);
+      if (model_->buffer->commit() == WriteResult::written) result = WriteResult::written;
+    }
+    model_->file->append(file_bytes);
+    if (model_->file->commit() == WriteResult::written) result = WriteResult::written;
+    return result;
+  } catch (const std::runtime_error& e) {
+    throw GltfError(std::string("--gltf: ") + e.what());
+  }
+}
+
+}  // namespace keyframe
