@@ -107,12 +107,14 @@ render_frames = tools/render-slurm "$(1)" "$(NAME)_" $(2) $(3) $(SLURM_TASKS) $(
 else
 render_frames = tools/render-frames "$(1)" "$(NAME)_" $(2) $(3) $(JOBS)
 endif
-# The scenes, and beside them the pose and key tables that plots and sheet read.
+# The scenes, and beside them the pose and key tables that plots and sheet read, and
+# the whole animation as a glTF asset for 3D viewers and Blender (docs/gltf.md).
 POSES := $(OUT)/$(NAME)-poses.csv
 KEYTABLE := $(OUT)/$(NAME)-keys.csv
+GLTF := $(OUT)/$(NAME).glb
 scenes: deps-build build
 	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) \
-	  --poses "$(POSES)" --keys "$(KEYTABLE)" "$(KEYS)" "$(OUT)/$(NAME)_"
+	  --poses "$(POSES)" --keys "$(KEYTABLE)" --gltf "$(GLTF)" "$(KEYS)" "$(OUT)/$(NAME)_"
 render: deps-render scenes
 	@$(call render_frames,$(OUT),$(WIDTH),$(HEIGHT))
 

@@ -80,16 +80,25 @@ GltfRecorder::GltfRecorder(const Interpolator& interpolator, const FrameTiming& 
                            double aspect, double object_radius)
     : object_radius_(object_radius) {
   animation_.aspect = aspect;
-  // Far enough apart at the end, where a float's step is largest, means far enough
-  // everywhere; but it is cheap to check every frame.
+  // Frames apart at the end, where a float's step is largest, are apart everywhere:
+  // that check comes first, before the times are stored; every frame is checked too.
+  const auto frame_time = [&](std::uint64_t i) {
+    return to_float(static_cast<double>(i) / timing.fps);
+  };
+  const auto same_time = [&](std::uint64_t i) {
+    return GltfError("--gltf: frames " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                     " (" + format_number(static_cast<double>(i) / timing.fps) +
+                     " s after the first) have the same time in glTF's 32-bit floats; "
+                     "use a lower --fps or a shorter animation");
+  };
+  if (timing.count > 1 && !(frame_time(timing.count - 1) > frame_time(timing.count - 2))) {
+    throw same_time(timing.count - 1);
+  }
   frame_times_.reserve(timing.count);
   for (std::uint64_t i = 0; i < timing.count; ++i) {
-    const float t = to_float(static_cast<double>(i) / timing.fps);
+    const float t = frame_time(i);
     if (i > 0 && !(t > frame_times_.back())) {
-      throw GltfError("--gltf: frames " + std::to_string(i - 1) + " and " + std::to_string(i) +
-                      " (" + format_number(static_cast<double>(i) / timing.fps) +
-                      " s after the first) have the same time in glTF's 32-bit floats; "
-                      "use a lower --fps or a shorter animation");
+      throw same_time(i);
     }
     frame_times_.push_back(t);
   }

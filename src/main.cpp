@@ -352,7 +352,7 @@ int main(int argc, char** argv) {
                      "The object's model in the --gltf asset, a .glb or .gltf (default: the "
                      "template's glider)")
           ->type_name("FILE.glb")
-          ->check(CLI::ExistingFile);
+          ->check(CLI::Validator(CLI::ExistingFile).description(""));
   app.add_flag("--check", options.check,
                "Check the keyframe file, the options and the template; write nothing");
   app.add_flag("--quiet", options.quiet, "Print no warnings");

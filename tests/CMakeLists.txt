@@ -28,8 +28,11 @@ add_executable(keyframe_unit_tests
   unit/test_rotation_curve.cpp
   unit/test_easing.cpp
   unit/test_arc_length.cpp
+  unit/test_glider_mesh.cpp
+  unit/test_gltf_animation.cpp
+  unit/test_gltf_writer.cpp
   unit/test_hardening.cpp)
-target_link_libraries(keyframe_unit_tests PRIVATE keyframe_core GTest::gtest_main)
+target_link_libraries(keyframe_unit_tests PRIVATE keyframe_core GTest::gtest_main TinyGLTF::TinyGLTF)
 target_compile_definitions(keyframe_unit_tests PRIVATE KEYFRAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # GLM (libglm-dev, header-only) is an independent implementation to test against.
 find_path(GLM_INCLUDE_DIR glm/gtx/spline.hpp REQUIRED)
@@ -491,6 +494,36 @@ kf_bad_test(keys-unwritable 1 "keyframe: error: cannot create a file beside '/pr
             --keys /proc/keys.csv ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(poses-unwritable 1 "keyframe: error: cannot create a file beside '/proc/poses.csv'"
             --poses /proc/poses.csv ${KF_EXAMPLE} @OUT@/a_)
+
+# --gltf: the asset alone (no OUTPREFIX: no frames), a rerun that changes nothing, and
+# every refusal before anything is written. What the asset holds: tests/gltf/ and
+# tests/unit/test_gltf_*.cpp.
+kf_add_test(cli.gltf-alone 0 "^keyframe: glTF [^ ]*/a.glb: object translation exact \\(LINEAR, 4 keys\\), rotation exact \\(LINEAR, 4 keys\\). camera baked \\(121 frames\\), yfov baked \\(KHR_animation_pointer\\) \\(written\\)\nkeyframe: glTF [^\n]*\\(unchanged\\)\nfiles: a.glb\n$"
+            LABELS cli
+            COMMAND sh -c "rm -rf \"$2\" && \"$0\" --gltf \"$2\"/a.glb \"$1\" 2>&1 && \"$0\" --gltf \"$2\"/a.glb \"$1\" 2>&1 && echo files: $(ls \"$2\")"
+                    $<TARGET_FILE:keyframe> ${KF_EXAMPLE} ${KF_WORK}/cli.gltf-alone)
+kf_cli_test(gltf-beside-frames 0 "^keyframe: 121 frames[^\n]*\nkeyframe: glTF [^ ]*/a.gltf: object translation exact \\(CUBICSPLINE, 4 keys\\), rotation baked \\(121 frames\\). camera baked \\(121 frames\\), yfov constant \\(40 degrees\\) \\(written\\)\n$"
+            --gltf @OUT@/a.gltf --translation catmull-rom --rotation squad --camera fixed ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(gltf-extension 2 "keyframe: error: --gltf: '[^']*/a.obj' must end in .glb \\(one binary file\\) or .gltf \\(JSON and a .bin\\)"
+            --gltf @OUT@/a.obj ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(gltf-unwritable 1 "keyframe: error: --gltf: cannot create a file beside '/proc/a.glb'"
+            --gltf /proc/a.glb ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(gltf-mesh-invalid 1 "keyframe: error: --gltf-mesh: '[^']*not-gltf.glb' is not a valid glTF asset: "
+            --gltf @OUT@/a.glb --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/not-gltf.glb ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(gltf-mesh-no-mesh 1 "keyframe: error: --gltf-mesh: '[^']*no-mesh.gltf' has no mesh in its scene"
+            --gltf @OUT@/a.glb --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(gltf-mesh-missing 2 "keyframe: error: --gltf-mesh: File does not exist: [^\n]*missing.glb"
+            --gltf @OUT@/a.glb --gltf-mesh @OUT@/missing.glb ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(gltf-mesh-without-gltf 2 "keyframe: error: --gltf-mesh is the object's model in the --gltf asset: give --gltf FILE.glb too"
+            --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(gltf-over-mesh 2 "keyframe: error: --gltf: '[^']*no-mesh.gltf' would overwrite the --gltf-mesh model"
+            --gltf ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(gltf-over-poses 2 "keyframe: error: --poses: '[^']*/a.glb' would overwrite the --gltf asset"
+            --poses @OUT@/a.glb --gltf @OUT@/a.glb ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(gltf-buffer-over-keys 2 "keyframe: error: --keys: '[^']*/a.bin' would overwrite the --gltf asset's buffer"
+            --keys @OUT@/a.bin --gltf @OUT@/a.gltf ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(trail-without-outprefix 2 "keyframe: error: --trail draws the path in the frames: give OUTPREFIX"
+            --trail --gltf @OUT@/a.glb ${KF_EXAMPLE})
 
 # make plots' drawing: both files, the panels, refusals and a failing gnuplot.
 kf_add_test(plots.motion 0 "plot-check: wrote motion.png \\(1100x780\\).*refused, naming it.*nothing partial left"

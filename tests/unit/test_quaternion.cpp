@@ -110,5 +110,16 @@ TEST(QuaternionProduct, ComposesRotationsRightToLeft) {
   EXPECT_TRUE(near_vec(rotate(about_y * about_x, {0, 1, 0}), {1, 0, 0}, kUnitTolerance));
 }
 
+// Shepperd's branches all taken: a half turn (w = 0) and random rotations.
+TEST(Quaternion, FromRotationMatrixRoundTrips) {
+  test::Random random;
+  for (int i = 0; i < 2000; ++i) {
+    const Quat q = i == 0 ? quat_from_axis_angle({0, 1, 0}, kPi) : random.rotation();
+    const Quat back = quat_from_rotation(rotation_matrix(q));
+    EXPECT_TRUE(same_rotation(back, q, 1e-12));
+    EXPECT_GE(back.w, 0);
+  }
+}
+
 }  // namespace
 }  // namespace keyframe
