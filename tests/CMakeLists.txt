@@ -550,6 +550,26 @@ kf_add_test(video.make-targets 0 "make-targets: make video, gif, sheet and plots
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/make-targets ${PROJECT_SOURCE_DIR}
                     $<TARGET_FILE_DIR:keyframe> $<TARGET_FILE:png_pixels> ${KF_EXAMPLE} ${KF_WORK}/video-make-targets)
 
+# The glTF asset as Blender imports it (tests/blender/blender-run, blender_check.py):
+# the object's and the camera's world matrices at every frame against the scenes, and
+# the lens. Blender 3.4 slerps no glTF LINEAR rotation (it interpolates each quaternion
+# component), so the assets that must match have the object's rotation baked, a key a
+# frame (--rotation bezier or squad); blender.nlerp pins that difference on the
+# default asset (docs/gltf-blender.md).
+set(KF_BLENDER_PASS "blender_check: 121 frames, object and camera within [0-9.e-]+ of the scenes")
+kf_add_test(blender.glb 0 "KHR_animation_pointer channel[^\n]*not imported.*${KF_BLENDER_PASS}"
+            SKIPPABLE LABELS blender
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender-run $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
+                    ${KF_WORK}/blender-glb glb pass --rotation bezier)
+kf_add_test(blender.gltf 0 "${KF_BLENDER_PASS}.*the object's z flipped failed the check"
+            SKIPPABLE LABELS blender
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender-run $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
+                    ${KF_WORK}/blender-gltf gltf mirrored --camera fixed --rotation squad)
+kf_add_test(blender.nlerp 0 "blender-run: the exact LINEAR rotation is off between keys in Blender"
+            SKIPPABLE LABELS blender
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender-run $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
+                    ${KF_WORK}/blender-nlerp glb nlerp)
+
 # Every test with a pass regex checks its exit status: it was added by kf_add_test or
 # kf_expect, which run it under a wrapper that prints "test failed: " on a wrong
 # status and fail on that line. A pass regex set any other way (set_tests_properties,
