@@ -277,6 +277,20 @@ def main():
         raise SystemExit("blender_check: error: the animation starts at Blender frame %g, neither 0 nor 1" % offset)
 
     extent = max([1.0] + [abs(c) for f in frames for c in f["KF_Transform"][9:12] + f["KF_Camera_Location"]])
+
+    def difference(actual, expected):
+        # The largest difference of the rotation parts and of the positions (over
+        # `extent`), and the angle between the orientations: |A - E| (Frobenius) is
+        # 2 sqrt(2) sin(angle / 2) for two rotations; None when A mirrors.
+        rotation = max(abs(actual[r][c] - expected[r][c]) for r in range(3) for c in range(3))
+        distance = max(abs(actual[r][3] - expected[r][3]) for r in range(3))
+        frobenius = math.sqrt(sum((actual[r][c] - expected[r][c]) ** 2 for r in range(3) for c in range(3)))
+        degrees = None if actual.to_3x3().determinant() < 0 else math.degrees(2 * math.asin(min(1.0, frobenius / (2 * math.sqrt(2)))))
+        return rotation, distance, degrees
+
+    def turn(degrees):
+        return "a mirror" if degrees is None else "%.3g degrees" % degrees
+
     # Per node: the worst error (its frame), the worst turn in degrees and the worst
     # position error in units, and the frames beyond the tolerance.
     worst = {name: {"error": 0.0, "frame": 0, "degrees": 0.0, "distance": 0.0, "off": []} for name in ("object", "camera")}
@@ -293,22 +307,21 @@ def main():
         scene.frame_set(whole, subframe=max(0.0, at - whole))
         for name, blender_object, expected in (("object", obj, expected_object(frame)), ("camera", cam, expected_camera(frame))):
             actual = blender_object.evaluated_get(depsgraph).matrix_world
-            rotation = max(abs(actual[r][c] - expected[r][c]) for r in range(3) for c in range(3))
-            distance = max(abs(actual[r][3] - expected[r][3]) for r in range(3))
+            rotation, distance, degrees = difference(actual, expected)
             error = max(rotation, distance / extent)
-            # The angle between the two orientations: |A - E| (Frobenius) = 2 sqrt(2) sin(angle / 2).
-            frobenius = math.sqrt(sum((actual[r][c] - expected[r][c]) ** 2 for r in range(3) for c in range(3)))
-            degrees = math.degrees(2 * math.asin(min(1.0, frobenius / (2 * math.sqrt(2)))))
             w = worst[name]
             if error > w["error"]:
                 w["error"], w["frame"] = error, i
-            w["degrees"], w["distance"] = max(w["degrees"], degrees), max(w["distance"], distance)
+            if degrees is not None:
+                w["degrees"] = max(w["degrees"], degrees)
+            w["mirrored"] = w.get("mirrored", False) or degrees is None
+            w["distance"] = max(w["distance"], distance)
             if error > tolerance:
                 w["off"].append(i)
                 if len(w["off"]) <= 3:
-                    details.append("%s at frame %d (%s, Blender frame %g): rotation off by %.3g (%.3g degrees), position by %.3g (of %g)\n"
+                    details.append("%s at frame %d (%s, Blender frame %g): rotation off by %.3g (%s), position by %.3g (of %g)\n"
                                    "  Blender  %s\n  expected %s"
-                                   % (name, i, os.path.basename(frame["path"]), at, rotation, degrees, distance, extent,
+                                   % (name, i, os.path.basename(frame["path"]), at, rotation, turn(degrees), distance, extent,
                                       [[round(actual[r][c], 6) for c in range(4)] for r in range(3)],
                                       [[round(expected[r][c], 6) for c in range(4)] for r in range(3)]))
 
@@ -324,15 +337,15 @@ def main():
     if "aspectRatio" in perspective and abs(perspective["aspectRatio"] - aspect) > 1e-6 * aspect:
         problems.append("the asset's aspectRatio is %.9g, the scenes' %.9g" % (perspective["aspectRatio"], aspect))
     pointers = [c for a in gltf.get("animations", []) for c in a["channels"] if c["target"].get("path") == "pointer"]
-    zoom = max(abs(vertical_fov(f) - lens) for f in frames)
+    zoom = max(abs(vertical_fov(f) - vertical_fov(frames[0])) for f in frames)
     if pointers:
         animated = camera.animation_data is not None and camera.animation_data.action is not None
         print("blender_check: note: %d KHR_animation_pointer channel(s) (%s) %s: the frames' vertical field of view "
-              "is up to %.4g degrees from the imported lens (%.4g degrees)"
+              "moves up to %.4g degrees from the first frame's (Blender's lens, %.4g degrees)"
               % (len(pointers), ", ".join(c["target"].get("extensions", {}).get("KHR_animation_pointer", {}).get("pointer", "?") for c in pointers),
                  "imported" if animated else "not imported (Blender animates no lens)", math.degrees(zoom), math.degrees(lens)))
     elif zoom > tolerance * lens:
-        problems.append("the asset has no yfov channel, but the frames' lens moves by %.4g degrees" % math.degrees(zoom))
+        problems.append("the asset has no yfov channel, but the frames' lens moves by up to %.4g degrees" % math.degrees(zoom))
 
     print("blender_check: %s imported by Blender %s: the animation from Blender frame %g at %g fps, mesh %s; "
           "lens %.6g degrees vertical (sensor fit %s, frame 0's %.6g)"
@@ -340,8 +353,9 @@ def main():
              math.degrees(lens), camera.sensor_fit, math.degrees(vertical_fov(frames[0]))))
     for name in ("object", "camera"):
         w = worst[name]
-        print("blender_check: %s: worst %.3g at frame %d; up to %.3g degrees and %.3g units off; %d of %d frames beyond %g"
-              % (name, w["error"], w["frame"], w["degrees"], w["distance"], len(w["off"]), len(frames), tolerance))
+        print("blender_check: %s: worst %.3g at frame %d; up to %s and %.3g units off; %d of %d frames beyond %g"
+              % (name, w["error"], w["frame"], "a mirror" if w.get("mirrored") else "%.3g degrees" % w["degrees"],
+                 w["distance"], len(w["off"]), len(frames), tolerance))
     if details or problems:
         for p in details + problems:
             print("blender_check: mismatch: " + p)
