@@ -112,9 +112,13 @@ endif
 POSES := $(OUT)/$(NAME)-poses.csv
 KEYTABLE := $(OUT)/$(NAME)-keys.csv
 GLTF := $(OUT)/$(NAME).glb
+# A key a frame in every channel, so that Blender 3.4, which blends glTF's rotations
+# by nlerp and drops cubic tangents, shows the frames too (docs/gltf-blender.md);
+# GLTF_FLAGS= keeps the exact curves where glTF can hold them.
+GLTF_FLAGS ?= --gltf-bake
 scenes: deps-build build
 	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) \
-	  --poses "$(POSES)" --keys "$(KEYTABLE)" --gltf "$(GLTF)" "$(KEYS)" "$(OUT)/$(NAME)_"
+	  --poses "$(POSES)" --keys "$(KEYTABLE)" --gltf "$(GLTF)" $(GLTF_FLAGS) "$(KEYS)" "$(OUT)/$(NAME)_"
 render: deps-render scenes
 	@$(call render_frames,$(OUT),$(WIDTH),$(HEIGHT))
 

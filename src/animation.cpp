@@ -233,7 +233,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   std::optional<GltfFile> gltf;
   if (!options.gltf_path.empty()) {
     gltf_channels.emplace(interpolator, *timing, options.camera.aspect(),
-                          options.camera.object_radius);
+                          options.camera.object_radius, options.gltf_bake);
     gltf.emplace(options.gltf_path, *gltf_format(options.gltf_path), options.gltf_mesh_path,
                  options.camera.object_radius);
   }
@@ -293,9 +293,11 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     messages << ")\n";
   }
   if (gltf) {
-    const GltfAnimation animation = gltf_channels->finish();
-    const WriteResult result = gltf->write(animation);
-    messages << "keyframe: glTF " << options.gltf_path << ": " << animation.describe() << " ("
+    GltfAnimation animation = gltf_channels->finish();
+    gltf_channels.reset();
+    const std::string channels = animation.describe();
+    const WriteResult result = gltf->write(std::move(animation));
+    messages << "keyframe: glTF " << options.gltf_path << ": " << channels << " ("
              << (result == WriteResult::written ? "written" : "unchanged") << ")\n";
   }
   return kExitSuccess;

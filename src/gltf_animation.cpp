@@ -77,7 +77,7 @@ std::string GltfAnimation::describe() const {
 }
 
 GltfRecorder::GltfRecorder(const Interpolator& interpolator, const FrameTiming& timing,
-                           double aspect, double object_radius)
+                           double aspect, double object_radius, bool bake)
     : object_radius_(object_radius) {
   animation_.aspect = aspect;
   // Frames apart at the end, where a float's step is largest, are apart everywhere:
@@ -114,7 +114,7 @@ GltfRecorder::GltfRecorder(const Interpolator& interpolator, const FrameTiming& 
   // u linear in t in every segment: the curves are then functions of t that glTF's
   // interpolation can be made to follow exactly.
   const bool linear_timing =
-      options.ease.is_linear() && options.speed == SpeedMode::keys && keys_apart;
+      options.ease.is_linear() && options.speed == SpeedMode::keys && keys_apart && !bake;
 
   GltfChannel& translation = animation_.object_translation;
   if (linear_timing) {

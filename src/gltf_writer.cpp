@@ -211,8 +211,9 @@ std::vector<double> first_value(const GltfChannel& channel) {
           channel.values.begin() + static_cast<std::ptrdiff_t>(start) + channel.width};
 }
 
-// `node` -1: `path` is a KHR_animation_pointer pointer.
-void add_channel(tinygltf::Animation& animation, BufferBuilder& buffer, const GltfChannel& channel,
+// `node` -1: `path` is a KHR_animation_pointer pointer. The channel's data is released
+// once copied.
+void add_channel(tinygltf::Animation& animation, BufferBuilder& buffer, GltfChannel& channel,
                  int node, const std::string& path) {
   tinygltf::AnimationSampler sampler;
   sampler.input = buffer.floats(channel.times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
@@ -223,6 +224,8 @@ void add_channel(tinygltf::Animation& animation, BufferBuilder& buffer, const Gl
   sampler.interpolation =
       channel.interpolation == GltfInterpolation::cubic_spline ? "CUBICSPLINE" : "LINEAR";
   animation.samplers.push_back(sampler);
+  std::vector<float>().swap(channel.times);
+  std::vector<float>().swap(channel.values);
 
   tinygltf::AnimationChannel target;
   target.sampler = static_cast<int>(animation.samplers.size() - 1);
@@ -252,6 +255,51 @@ void blank_unset_target_nodes(std::string& json, std::size_t begin, std::size_t 
                  ' ');
   }
 }
+
+// A .glb as tinygltf streams it, passed on to a staged file as it comes, except for
+// the JSON chunk: held until whole, for blank_unset_target_nodes. GLB: a 12-byte
+// header, the JSON chunk's length and type (8 bytes), the JSON, then the binary chunk.
+class GlbSink : public std::streambuf {
+ public:
+  explicit GlbSink(StagedFile& file) : file_(file) {}
+  // The JSON chunk was seen whole and passed on.
+  bool whole() const { return passed_head_; }
+
+ protected:
+  std::streamsize xsputn(const char* bytes, std::streamsize count) override {
+    std::string_view piece(bytes, static_cast<std::size_t>(count));
+    while (!passed_head_ && !piece.empty()) {
+      const std::size_t take = std::min(piece.size(), head_size_ - head_.size());
+      head_.append(piece.substr(0, take));
+      piece.remove_prefix(take);
+      if (head_.size() == kHeaderSize && head_size_ == kHeaderSize) {
+        std::uint32_t json_length = 0;
+        std::memcpy(&json_length, head_.data() + 12, 4);
+        head_size_ = kHeaderSize + json_length;
+      }
+      if (head_.size() == head_size_ && head_size_ > kHeaderSize) {
+        blank_unset_target_nodes(head_, kHeaderSize, head_.size());
+        file_.append(head_);
+        passed_head_ = true;
+      }
+    }
+    if (!piece.empty()) file_.append(piece);
+    return count;
+  }
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    const char byte = traits_type::to_char_type(c);
+    xsputn(&byte, 1);
+    return c;
+  }
+
+ private:
+  static constexpr std::size_t kHeaderSize = 20;
+  StagedFile& file_;
+  std::string head_;
+  std::size_t head_size_ = kHeaderSize;
+  bool passed_head_ = false;
+};
 
 std::string read_whole(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -326,7 +374,7 @@ GltfFile::GltfFile(const std::string& path, GltfFormat format, const std::string
 
 GltfFile::~GltfFile() = default;
 
-WriteResult GltfFile::write(const GltfAnimation& animation) {
+WriteResult GltfFile::write(GltfAnimation animation) {
   tinygltf::Model model = std::move(model_->base);
   merge_buffers(model);
   BufferBuilder buffer(model);
@@ -391,41 +439,37 @@ WriteResult GltfFile::write(const GltfAnimation& animation) {
   model.asset.minVersion.clear();
 
   tinygltf::TinyGLTF writer;
-  std::string file_bytes, buffer_bytes;
-  if (format_ == GltfFormat::binary) {
-    std::ostringstream out;
-    if (!writer.WriteGltfSceneToStream(&model, out, false, true)) {
-      throw GltfError("--gltf: tinygltf could not write '" + path_ + "'");
+  try {
+    if (format_ == GltfFormat::binary) {
+      // Straight into the staged file, the JSON chunk blanked on its way: the asset is
+      // never held whole a second time (a million frames are 40 MB).
+      GlbSink sink(*model_->file);
+      std::ostream out(&sink);
+      out.exceptions(std::ios::badbit);  // a failed write rethrows the file's error
+      if (!writer.WriteGltfSceneToStream(&model, out, false, true) || !sink.whole()) {
+        throw GltfError("--gltf: tinygltf could not write '" + path_ + "'");
+      }
+      return model_->file->commit();
     }
-    file_bytes = out.str();
-    // GLB: a 12-byte header, then the JSON chunk's length and type, then the JSON.
-    std::uint32_t json_length = 0;
-    if (file_bytes.size() >= 20) std::memcpy(&json_length, file_bytes.data() + 12, 4);
-    blank_unset_target_nodes(file_bytes, 20,
-                             std::min<std::size_t>(20 + json_length, file_bytes.size()));
-  } else {
-    // tinygltf names the buffer after the .gltf (NAME.bin) and writes both files; in
-    // a folder of our own, so that only whole files reach the output's folder.
+    // tinygltf names the buffer after the .gltf (NAME.bin) and writes both files; in a
+    // folder of our own, so that only whole files reach the output's folder.
     TemporaryFolder folder;
     const std::filesystem::path name = std::filesystem::path(path_).filename();
     const std::filesystem::path json = folder.path() / name;
     if (!writer.WriteGltfSceneToFile(&model, json.string(), true, false, true, false)) {
       throw GltfError("--gltf: tinygltf could not write '" + path_ + "'");
     }
-    file_bytes = read_whole(json);
-    blank_unset_target_nodes(file_bytes, 0, file_bytes.size());
-    buffer_bytes =
-        read_whole(folder.path() / std::filesystem::path(gltf_buffer_path(name.string())));
-  }
-  try {
-    WriteResult result = WriteResult::unchanged;
-    if (model_->buffer) {
-      model_->buffer->append(buffer_bytes);
-      if (model_->buffer->commit() == WriteResult::written) result = WriteResult::written;
-    }
-    model_->file->append(file_bytes);
-    if (model_->file->commit() == WriteResult::written) result = WriteResult::written;
-    return result;
+    model = tinygltf::Model();
+    std::string text = read_whole(json);
+    blank_unset_target_nodes(text, 0, text.size());
+    model_->buffer->append(
+        read_whole(folder.path() / std::filesystem::path(gltf_buffer_path(name.string()))));
+    model_->file->append(text);
+    const bool buffer_written = model_->buffer->commit() == WriteResult::written;
+    const bool file_written = model_->file->commit() == WriteResult::written;
+    return buffer_written || file_written ? WriteResult::written : WriteResult::unchanged;
+  } catch (const GltfError&) {
+    throw;
   } catch (const std::runtime_error& e) {
     throw GltfError(std::string("--gltf: ") + e.what());
   }

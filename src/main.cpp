@@ -353,6 +353,10 @@ int main(int argc, char** argv) {
                      "template's glider)")
           ->type_name("FILE.glb")
           ->check(CLI::Validator(CLI::ExistingFile).description(""));
+  CLI::Option* gltf_bake_option = app.add_flag(
+      "--gltf-bake", options.gltf_bake,
+      "In the --gltf asset, every channel one key a frame, also where glTF could hold the "
+      "curve itself: for importers that interpolate otherwise (Blender 3.4)");
   app.add_flag("--check", options.check,
                "Check the keyframe file, the options and the template; write nothing");
   app.add_flag("--quiet", options.quiet, "Print no warnings");
@@ -417,11 +421,13 @@ int main(int argc, char** argv) {
               << kUsageLine;
     return keyframe::kExitUsageError;
   }
-  if (gltf_mesh_option->count() > 0 && gltf_option->count() == 0) {
-    std::cerr << "keyframe: error: --gltf-mesh is the object's model in the --gltf asset: give "
-                 "--gltf FILE.glb too\n"
-              << kUsageLine;
-    return keyframe::kExitUsageError;
+  for (const CLI::Option* gltf_only : {gltf_mesh_option, gltf_bake_option}) {
+    if (gltf_only->count() > 0 && gltf_option->count() == 0) {
+      std::cerr << "keyframe: error: " << gltf_only->get_name()
+                << " shapes the --gltf asset: give --gltf FILE.glb too\n"
+                << kUsageLine;
+      return keyframe::kExitUsageError;
+    }
   }
   if (options.output_prefix.empty() && !options.check && options.gltf_path.empty()) {
     std::cerr << "keyframe: error: OUTPREFIX is required (unless --gltf or --check is given)\n"

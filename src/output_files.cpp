@@ -472,14 +472,18 @@ StagedFile::~StagedFile() {
 }
 
 void StagedFile::flush() {
-  if (!write_all(fd_, buffer_)) {
+  write_out(buffer_);
+  buffer_.clear();
+}
+
+void StagedFile::write_out(std::string_view text) {
+  if (!write_all(fd_, text)) {
     if (to_stdout_) {
       throw std::runtime_error(std::string("cannot write to standard output: ") +
                                std::strerror(errno));
     }
     throw system_error("cannot write", shown_);
   }
-  buffer_.clear();
 }
 
 WriteResult StagedFile::commit() {

@@ -80,14 +80,12 @@ std::string hex_byte(unsigned char c) {
 }
 
 // A line longer than any keyframe line could be: reported before anything else.
-bool check_line_length(std::string_view line, std::uint32_t line_number,
-                       Diagnostics& diagnostics) {
+bool check_line_length(std::string_view line, std::uint32_t line_number, Diagnostics& diagnostics) {
   if (line.size() <= kMaxLineBytes) return true;
-  diagnostics.error({line_number, 1}, "line " + std::to_string(line_number) + " is " +
-                                          std::to_string(line.size()) +
-                                          " bytes long, more than the limit of " +
-                                          std::to_string(kMaxLineBytes) +
-                                          ": this does not look like a text file of numbers");
+  diagnostics.error({line_number, 1},
+                    "line " + std::to_string(line_number) + " is " + std::to_string(line.size()) +
+                        " bytes long, more than the limit of " + std::to_string(kMaxLineBytes) +
+                        ": this does not look like a text file of numbers");
   return false;
 }
 
@@ -157,8 +155,7 @@ class LineParser {
       if (c == ',') {
         // A second comma after the last field: there is no next field to name.
         if (fields == count && after_comma) {
-          error(comma_at,
-                std::string("stray ',' after the last field (") + name(count - 1) + ")");
+          error(comma_at, std::string("stray ',' after the last field (") + name(count - 1) + ")");
           return false;
         }
         if (fields == 0 || after_comma) {
@@ -244,8 +241,9 @@ bool check_encoding(std::string_view text, Diagnostics& diagnostics) {
   const bool utf16 = text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') ||
                                           (text[0] == '\xFE' && text[1] == '\xFF'));
   if (utf16) {
-    diagnostics.error({1, 1}, "the file is UTF-16 text: expected UTF-8 (or ASCII); save it as "
-                              "UTF-8");
+    diagnostics.error({1, 1},
+                      "the file is UTF-16 text: expected UTF-8 (or ASCII); save it as "
+                      "UTF-8");
     return false;
   }
   return true;

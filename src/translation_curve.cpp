@@ -44,7 +44,7 @@ Vec3 catmull_rom_tangent(Vec3 p0, Vec3 p1, Vec3 p2, double alpha, bool at_end) {
 }  // namespace
 
 TranslationCurve::TranslationCurve(const Track& track, TranslationMode mode, TangentMode tangents)
-    : track_(track), mode_(mode), tangents_(tangents) {
+    : track_(track), mode_(mode) {
   const std::size_t n = track.size();
   auto key = [&](std::size_t i) { return track.position(i); };
   if (n == 1) {

@@ -60,8 +60,8 @@ void check_spin_sizes(const RawKeyframes& raw, const Track& track, Diagnostics& 
     diagnostics.error(raw.keys[i].position_of(kAngle),
                       "the keys on lines " + std::to_string(raw.keys[i - 1].line) + " and " +
                           std::to_string(raw.keys[i].line) + " are " + message_number(turns) +
-                          " turns apart: with --spins, at most " +
-                          std::to_string(kMaxSpinTurns) + " turns between two keys");
+                          " turns apart: with --spins, at most " + std::to_string(kMaxSpinTurns) +
+                          " turns between two keys");
   }
 }
 
@@ -92,10 +92,10 @@ std::optional<Track> build_track(const RawKeyframes& raw, const TrackOptions& op
                                  Diagnostics& diagnostics) {
   const std::size_t errors_before = diagnostics.error_count();
   if (raw.keys.empty()) {
-    diagnostics.error({1, 1}, std::string(raw.line_count == 0
-                                              ? "the input is empty"
-                                              : "no keyframes, only blank lines and comments") +
-                                  ": expected lines of 't, x, y, z, xa, ya, za, theta'");
+    diagnostics.error(
+        {1, 1}, std::string(raw.line_count == 0 ? "the input is empty"
+                                                : "no keyframes, only blank lines and comments") +
+                    ": expected lines of 't, x, y, z, xa, ya, za, theta'");
     return std::nullopt;
   }
   Track track;

@@ -514,8 +514,12 @@ kf_bad_test(gltf-mesh-no-mesh 1 "keyframe: error: --gltf-mesh: '[^']*no-mesh.glt
             --gltf @OUT@/a.glb --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(gltf-mesh-missing 2 "keyframe: error: --gltf-mesh: File does not exist: [^\n]*missing.glb"
             --gltf @OUT@/a.glb --gltf-mesh @OUT@/missing.glb ${KF_EXAMPLE} @OUT@/a_)
-kf_bad_test(gltf-mesh-without-gltf 2 "keyframe: error: --gltf-mesh is the object's model in the --gltf asset: give --gltf FILE.glb too"
+kf_bad_test(gltf-mesh-without-gltf 2 "keyframe: error: --gltf-mesh shapes the --gltf asset: give --gltf FILE.glb too"
             --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(gltf-bake-without-gltf 2 "keyframe: error: --gltf-bake shapes the --gltf asset: give --gltf FILE.glb too"
+            --gltf-bake ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(gltf-bake 0 "^keyframe: 121 frames[^\n]*\nkeyframe: glTF [^ ]*/a.glb: object translation baked \\(121 frames\\), rotation baked \\(121 frames\\). camera baked \\(121 frames\\), yfov baked \\(KHR_animation_pointer\\) \\(written\\)\n$"
+            --gltf @OUT@/a.glb --gltf-bake ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(gltf-over-mesh 2 "keyframe: error: --gltf: '[^']*no-mesh.gltf' would overwrite the --gltf-mesh model"
             --gltf ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(gltf-over-poses 2 "keyframe: error: --poses: '[^']*/a.glb' would overwrite the --gltf asset"

@@ -37,6 +37,7 @@ struct AnimationOptions {
   std::string keys_path;       // --keys: a CSV row a key ("-": standard output)
   std::string gltf_path;       // --gltf: the whole animation as one glTF asset (.glb, .gltf)
   std::string gltf_mesh_path;  // --gltf-mesh: the object's model in it ("": the glider)
+  bool gltf_bake = false;      // --gltf-bake: every channel one key a frame
 };
 
 // Exit statuses of the command.

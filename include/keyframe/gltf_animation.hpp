@@ -23,7 +23,8 @@
 //   - rotation: slerp on the shortest arc (without --spins) is glTF's LINEAR, the
 //     keys' quaternions in one hemisphere one after the other.
 // - Baked, everything else (Bezier and squad rotation, --spins, any --ease or ease
-//   scope, --speed constant, and the camera always): one LINEAR key per frame. The
+//   scope, --speed constant, and the camera always), and every channel with
+//   --gltf-bake: one LINEAR key per frame. The
 //   asset then equals the scenes at the frames, and between them is glTF's LINEAR
 //   (slerp for rotations).
 // - The camera's field of view: constant unless the camera zooms, then one key a
@@ -91,9 +92,12 @@ struct GltfError : std::runtime_error {
 // curves at once, the baked ones one frame at a time.
 class GltfRecorder {
  public:
-  // Throws GltfError when two frames' times would be one 32-bit float.
+  // `bake`: every channel one key a frame (--gltf-bake), for importers that do not
+  // interpolate as glTF says (Blender 3.4: LINEAR rotations by nlerp, CUBICSPLINE
+  // without its tangents). Throws GltfError when two frames' times would be one
+  // 32-bit float.
   GltfRecorder(const Interpolator& interpolator, const FrameTiming& timing, double aspect,
-               double object_radius);
+               double object_radius, bool bake = false);
 
   // Frames in order, every one of them.
   void add_frame(const FrameState& frame);

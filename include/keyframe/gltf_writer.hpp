@@ -43,7 +43,9 @@ class GltfFile {
   GltfFile(const GltfFile&) = delete;
   GltfFile& operator=(const GltfFile&) = delete;
 
-  WriteResult write(const GltfAnimation& animation);
+  // Consumes the animation: each channel's data is released once it is in the asset's
+  // buffer (a million frames are 40 MB of it).
+  WriteResult write(GltfAnimation animation);
 
  private:
   struct Model;

@@ -40,8 +40,14 @@ class StagedFile {
   StagedFile(const StagedFile&) = delete;
   StagedFile& operator=(const StagedFile&) = delete;
 
-  // Buffers `text`; written out a block at a time.
+  // Buffers `text`; written out a block at a time. A block or more is written as it
+  // is, not copied (a glTF asset of a million frames is one 40 MB piece).
   void append(std::string_view text) {
+    if (text.size() >= kBlock) {
+      flush();
+      write_out(text);
+      return;
+    }
     buffer_ += text;
     if (buffer_.size() >= kBlock) flush();
   }
@@ -50,6 +56,7 @@ class StagedFile {
  private:
   static constexpr std::size_t kBlock = 1 << 16;
   void flush();
+  void write_out(std::string_view text);
   bool to_stdout_;
   std::string shown_, name_, temporary_, buffer_;
   int directory_fd_ = -1, fd_ = -1;

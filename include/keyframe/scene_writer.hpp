@@ -16,7 +16,7 @@ struct SceneSettings {
   // --trail: the trail include (trail_writer.hpp), included just before the template
   // so the template can draw it; empty without --trail, and the frame is as before.
   std::string trail_include;
-  double aspect = 4.0 / 3.0;     // width / height: POV-Ray's `right`
+  double aspect = 4.0 / 3.0;  // width / height: POV-Ray's `right`
   double object_radius = 1;
   PathBounds path;
   Vec3 camera_min, camera_max;  // the box of the camera's locations over the clip

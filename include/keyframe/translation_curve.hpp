@@ -55,7 +55,6 @@ class TranslationCurve {
   };
   const Track& track_;
   TranslationMode mode_;
-  TangentMode tangents_;
   std::vector<Cubic> segments_;
 };
 

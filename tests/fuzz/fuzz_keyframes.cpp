@@ -1,7 +1,7 @@
 // Fuzz entry point for parsing and validation, and for everything a valid track
-// then goes through: interpolation in every mode, sampling, the camera and the scene
-// writer. The same bytes are also read as a timing table, as an --ease value and as
-// a camera path.
+// then goes through: interpolation in every mode, sampling, the camera, the scene
+// writer and the glTF channels. The same bytes are also read as a timing table, as an --ease value
+// and as a camera path.
 //
 // A crash is any of: a sanitizer report, an uncaught exception (write_scene throws
 // on a non-finite number), or a broken invariant checked below (__builtin_trap).
@@ -15,6 +15,7 @@
 
 #include "keyframe/camera.hpp"
 #include "keyframe/easing.hpp"
+#include "keyframe/gltf_animation.hpp"
 #include "keyframe/sampler.hpp"
 #include "keyframe/scene_writer.hpp"
 
@@ -76,6 +77,28 @@ void fuzz_camera_path(std::string_view text) {
   }
 }
 
+// What glTF requires of a channel: times that increase, from 0, a value (three for a
+// CUBICSPLINE) a time, unit quaternions; and every baked channel one key a frame.
+void check_gltf(const GltfAnimation& a, std::uint64_t frames) {
+  for (const GltfChannel* c :
+       {&a.object_translation, &a.object_rotation, &a.camera_translation, &a.camera_rotation}) {
+    require(!c->times.empty() && c->times[0] == 0);
+    for (std::size_t k = 1; k < c->times.size(); ++k) require(c->times[k] > c->times[k - 1]);
+    const std::size_t per_key = static_cast<std::size_t>(c->width) *
+                                (c->interpolation == GltfInterpolation::cubic_spline ? 3 : 1);
+    require(c->values.size() == per_key * c->times.size());
+    require(c->exact || c->times.size() == frames);
+    if (c->width == 4) {
+      for (std::size_t i = 0; i < c->values.size(); i += 4) {
+        const double n = std::hypot(std::hypot(c->values[i], c->values[i + 1]),
+                                    std::hypot(c->values[i + 2], c->values[i + 3]));
+        require(std::fabs(n - 1) < 1e-5);
+      }
+    }
+  }
+  require(a.znear > 0 && a.zfar > a.znear && a.yfov > 0 && a.yfov < kPi);
+}
+
 void fuzz_track(const Track& track, std::uint32_t h) {
   InterpolationOptions options;
   options.translation = static_cast<TranslationMode>((h >> 2) % 4);
@@ -114,6 +137,7 @@ void fuzz_track(const Track& track, std::uint32_t h) {
   scene.camera_min = planner.location_min();
   scene.camera_max = planner.location_max();
   std::string text;
+  GltfRecorder gltf(interpolator, *timing, camera.aspect(), camera.object_radius);
   for (std::uint64_t i = 0; i < timing->count; ++i) {
     FrameState frame;
     frame.index = i;
@@ -126,7 +150,9 @@ void fuzz_track(const Track& track, std::uint32_t h) {
             length(frame.camera.location - frame.pose.position) > camera.object_radius);
     require(frame.camera.angle_degrees > 0 && frame.camera.angle_degrees < 180);
     write_scene(text, scene, frame);  // throws on anything not finite
+    gltf.add_frame(frame);            // so does this
   }
+  check_gltf(gltf.finish(), timing->count);
   // Both ends and around every key, as the tests do.
   for (std::size_t k = 0; k < track.size(); ++k) {
     for (const double d : {-1e-9, 0.0, 1e-9}) {
