@@ -211,12 +211,27 @@ std::vector<double> first_value(const GltfChannel& channel) {
           channel.values.begin() + static_cast<std::ptrdiff_t>(start) + channel.width};
 }
 
+// The animation's samplers: channels with the same times (every baked one has the
+// frames') share one input accessor.
+struct SamplerInputs {
+  std::vector<std::pair<std::vector<float>, int>> known;  // times, accessor
+
+  int accessor(BufferBuilder& buffer, std::vector<float>& times) {
+    for (const auto& [seen, index] : known) {
+      if (seen == times) return index;
+    }
+    const int index = buffer.floats(times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
+    known.emplace_back(std::move(times), index);
+    return index;
+  }
+};
+
 // `node` -1: `path` is a KHR_animation_pointer pointer. The channel's data is released
 // once copied.
-void add_channel(tinygltf::Animation& animation, BufferBuilder& buffer, GltfChannel& channel,
-                 int node, const std::string& path) {
+void add_channel(tinygltf::Animation& animation, BufferBuilder& buffer, SamplerInputs& inputs,
+                 GltfChannel& channel, int node, const std::string& path) {
   tinygltf::AnimationSampler sampler;
-  sampler.input = buffer.floats(channel.times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
+  sampler.input = inputs.accessor(buffer, channel.times);
   const int type = channel.width == 4   ? TINYGLTF_TYPE_VEC4
                    : channel.width == 3 ? TINYGLTF_TYPE_VEC3
                                         : TINYGLTF_TYPE_SCALAR;
@@ -418,12 +433,13 @@ WriteResult GltfFile::write(GltfAnimation animation) {
 
   tinygltf::Animation motion;
   motion.name = "keyframe";
-  add_channel(motion, buffer, animation.object_translation, object_node, "translation");
-  add_channel(motion, buffer, animation.object_rotation, object_node, "rotation");
-  add_channel(motion, buffer, animation.camera_translation, camera_node, "translation");
-  add_channel(motion, buffer, animation.camera_rotation, camera_node, "rotation");
+  SamplerInputs inputs;
+  add_channel(motion, buffer, inputs, animation.object_translation, object_node, "translation");
+  add_channel(motion, buffer, inputs, animation.object_rotation, object_node, "rotation");
+  add_channel(motion, buffer, inputs, animation.camera_translation, camera_node, "translation");
+  add_channel(motion, buffer, inputs, animation.camera_rotation, camera_node, "rotation");
   if (animation.camera_yfov) {
-    add_channel(motion, buffer, *animation.camera_yfov, -1,
+    add_channel(motion, buffer, inputs, *animation.camera_yfov, -1,
                 "/cameras/" + std::to_string(camera.camera) + "/perspective/yfov");
     // Used, not required: a viewer without it shows the first frame's lens.
     auto& used = model.extensionsUsed;
