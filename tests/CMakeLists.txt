@@ -73,10 +73,15 @@ kf_add_test(fuzz.regressions 0 "[1-9][0-9]* inputs replayed" LABELS unit
                     ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 
 foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check png_pixels
-             trail_check poses_check)
+             trail_check poses_check gltf_check)
   add_executable(${tool} tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS})
 endforeach()
+# gltf_check reads the asset back with tinygltf (libtinygltf-dev, which holds the
+# implementation: no TINYGLTF_IMPLEMENTATION here) and its JSON with nlohmann-json.
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(gltf_check PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 
 # A regex here must not contain ';': CMake would split it into a list of regexes,
 # any one of which passes the test.
