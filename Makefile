@@ -76,13 +76,17 @@ build: deps-build
 
 # A skipped test fails the run under CI=true, and where make could have installed what
 # it needed; elsewhere the closing line counts the skips (tools/run-tests).
+# The Khronos glTF validator (npm, pinned in tests/gltf/package-lock.json) goes into
+# the build tree, where the tests look for it; installed again only when the lock changes.
 test: deps-test build
+	@tools/ensure-gltf-validator tests/gltf $(BUILD)/gltf-validator
 	@tools/run-tests $(BUILD) $(CTEST_JOBS) -- $(CTEST_ARGS)
 
 # The whole test suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps-test
 	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DKEYFRAME_SANITIZE=ON >/dev/null
 	@cmake --build $(SANITIZE_BUILD) -j $(CORES)
+	@tools/ensure-gltf-validator tests/gltf $(SANITIZE_BUILD)/gltf-validator
 	@tools/run-tests $(SANITIZE_BUILD) $(CTEST_JOBS) $(SANITIZE_ENV) -- $(CTEST_ARGS)
 
 # libFuzzer over parsing and validation for FUZZ_SECONDS, on FUZZ_JOBS cores; a crash
