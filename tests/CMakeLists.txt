@@ -534,6 +534,108 @@ kf_bad_test(gltf-buffer-over-keys 2 "keyframe: error: --keys: '[^']*/a.bin' woul
 kf_bad_test(trail-without-outprefix 2 "keyframe: error: --trail draws the path in the frames: give OUTPREFIX"
             --trail --gltf @OUT@/a.glb ${KF_EXAMPLE})
 
+# --gltf: one glTF 2.0 asset of the whole animation (tests/gltf/gltf-run). For each case
+# the Khronos validator (npm, installed by make test into the build tree) finds no
+# error and no warning, and tests/tools/gltf_check, sampling the asset by glTF's own
+# rules, finds every frame's pose in it; --exact and --baked say which channels must
+# hold the keys themselves and which one key a frame, --dense 10 checks the exact ones
+# against a pose table at 10 times the frame rate, between the frames.
+set(KF_GLTF_RUN ${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf-run)
+set(KF_GLTF_VALIDATOR ${CMAKE_BINARY_DIR}/gltf-validator/node_modules)
+set(KF_GLTF_VALIDATE_PASS "validate: 1 file, 0 errors, 0 warnings \\(gltf-validator 2.0.0-dev.3.10\\)")
+set(KF_GLTF_SUMMARY "gltf_check: [0-9]+ frames?, [45] channels \\(object translation [^\n]*largest error: position ")
+set(KF_GLTF_CHECK_PASS "(^|\n)${KF_GLTF_SUMMARY}")
+# kf_gltf_case(NAME KEYS ASSET "CASE OPTIONS" CHECK_REGEX KEYFRAME OPTIONS...)
+function(kf_gltf_case name keys asset case_options check_regex)
+  separate_arguments(case_args UNIX_COMMAND "${case_options}")
+  set(tools $<TARGET_FILE:keyframe> $<TARGET_FILE:gltf_check> ${KF_GLTF_VALIDATOR})
+  kf_add_test(gltf.validate-${name} 0 "${KF_GLTF_VALIDATE_PASS}" SKIPPABLE LABELS gltf
+              COMMAND ${KF_GLTF_RUN} validate ${tools} ${KF_WORK}/gltf/validate-${name} ${keys} ${asset}
+                      ${case_args} -- ${ARGN})
+  kf_add_test(gltf.check-${name} 0 "${check_regex}" LABELS gltf
+              COMMAND ${KF_GLTF_RUN} check ${tools} ${KF_WORK}/gltf/check-${name} ${keys} ${asset}
+                      ${case_args} -- ${ARGN})
+endfunction()
+# Every example as it is: linear and slerp at linear timing, so the object's channels
+# are the keys (tumble's last two keys are a half turn apart, which glTF's slerp cannot
+# say: no claim on its rotation).
+foreach(example ${KF_EXAMPLES})
+  get_filename_component(name ${example} NAME_WE)
+  set(claims "--exact translation,rotation --baked camera")
+  if(name STREQUAL "tumble")
+    set(claims "--exact translation --baked camera")
+  endif()
+  kf_gltf_case(example-${name} ${example} ${name}.glb "${claims}" "${KF_GLTF_CHECK_PASS}")
+endforeach()
+# Every mode. "NAME|EXAMPLE|CASE OPTIONS|KEYFRAME OPTIONS"
+set(KF_GLTF_EXACT "--exact translation,rotation --baked camera")
+set(KF_GLTF_CUBIC "--exact translation:cubic,rotation --baked camera --dense 10")
+foreach(case "linear|fly-by|${KF_GLTF_EXACT} --dense 10|"
+        "catmull-rom|zigzag|${KF_GLTF_CUBIC}|--translation catmull-rom"
+        "centripetal|fly-by|${KF_GLTF_CUBIC}|--translation centripetal"
+        "chordal|fly-by|${KF_GLTF_CUBIC}|--translation chordal"
+        "tangents-time|fly-by|${KF_GLTF_CUBIC}|--translation catmull-rom --tangents time"
+        "bezier|tumble|--exact translation --baked rotation,camera|--rotation bezier"
+        "squad|tumble|--exact translation --baked rotation,camera|--rotation squad"
+        "spins|spin|--exact translation --baked rotation,camera|--spins"
+        "spins-bezier|spin|--exact translation --baked rotation,camera|--spins --rotation bezier"
+        "ease-in-out|eased-stop|--baked translation,rotation,camera|--ease ease-in-out"
+        "ease-whole|fly-by|--baked translation,rotation,camera|--ease ease-in-out --ease-scope whole"
+        "speed-constant|zigzag|--baked translation,camera|--translation catmull-rom --speed constant"
+        "camera-chase|zigzag|${KF_GLTF_EXACT}|--camera chase"
+        "camera-fixed|fly-by|${KF_GLTF_EXACT}|--camera fixed"
+        "camera-path|fly-by|${KF_GLTF_EXACT}|--camera path:${KF_CAMERA_DIR}/over-the-top.txt")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 example)
+  list(GET fields 2 claims)
+  list(LENGTH fields n)
+  set(options)
+  if(n GREATER 3)
+    list(GET fields 3 option_text)
+    separate_arguments(options UNIX_COMMAND "${option_text}")
+  endif()
+  set(regex "${KF_GLTF_CHECK_PASS}")
+  if(claims MATCHES "--dense")
+    set(regex "${KF_GLTF_CHECK_PASS}[^\n]*between frames \\([0-9]+ rows\\)")
+  endif()
+  kf_gltf_case(${name} ${PROJECT_SOURCE_DIR}/examples/${example}.key a.glb "${claims}" "${regex}" ${options})
+endforeach()
+# track zooms: its yfov is animated through KHR_animation_pointer, one key a frame.
+kf_gltf_case(camera-track ${KF_EXAMPLE} a.glb "${KF_GLTF_EXACT} --baked yfov"
+             "(^|\n)gltf_check: [^\n]*camera yfov baked LINEAR 121 keys[)], axes z, largest error: [^\n]* [(]animated[)]"
+             --camera track)
+# .gltf with its .bin, and either kind written by a run without OUTPREFIX (nothing else).
+kf_gltf_case(gltf-file ${KF_EXAMPLE} a.gltf "${KF_GLTF_EXACT}" "${KF_GLTF_CHECK_PASS}")
+kf_gltf_case(alone ${KF_EXAMPLE} a.glb "--alone ${KF_GLTF_EXACT}"
+             "gltf-run: without OUTPREFIX keyframe wrote only a.glb \n${KF_GLTF_SUMMARY}")
+kf_gltf_case(alone-gltf ${KF_EXAMPLE} a.gltf "--alone ${KF_GLTF_EXACT}"
+             "gltf-run: without OUTPREFIX keyframe wrote only a.bin a.gltf \n${KF_GLTF_SUMMARY}")
+# The check fails on an axis left unconverted or mirrored the wrong way, naming the
+# first mismatch: the object's position, or with the object at the origin unturned in
+# the first frame, the camera's.
+foreach(case "unconverted|fly-by|--no-axis-conversion|object translation: expected <-2.5, 0, 1.5>, got <-2.5, 0, -1.5>|"
+        "mirror-x|fly-by|--mirror x|object translation: expected <-2.5, 0, 1.5>, got <2.5, 0, -1.5>|"
+        "camera-unconverted|tumble|--no-axis-conversion|camera translation: expected <[^>]*>, got <|--rotation bezier"
+        "camera-mirror-y|tumble|--mirror y|camera translation: expected <[^>]*>, got <|--rotation bezier")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 example)
+  list(GET fields 2 sabotage_text)
+  separate_arguments(sabotage UNIX_COMMAND "${sabotage_text}")
+  list(GET fields 3 message)
+  list(LENGTH fields n)
+  set(options)
+  if(n GREATER 4)
+    list(GET fields 4 option_text)
+    separate_arguments(options UNIX_COMMAND "${option_text}")
+  endif()
+  kf_add_test(gltf.axes-${name} 1 "(^|\n)gltf_check: frame 0 \\(t = 0\\): ${message}" LABELS gltf
+              COMMAND ${KF_GLTF_RUN} check $<TARGET_FILE:keyframe> $<TARGET_FILE:gltf_check> ${KF_GLTF_VALIDATOR}
+                      ${KF_WORK}/gltf/axes-${name} ${PROJECT_SOURCE_DIR}/examples/${example}.key a.glb
+                      ${sabotage} -- ${options})
+endforeach()
+
 # make plots' drawing: both files, the panels, refusals and a failing gnuplot.
 kf_add_test(plots.motion 0 "plot-check: wrote motion.png \\(1100x780\\).*refused, naming it.*nothing partial left"
             SKIPPABLE LABELS cli
