@@ -307,9 +307,10 @@ nlohmann::json asset_json(const std::string& path, bool binary) {
   }
 }
 
-// The numbers of an accessor, `components` per element, as doubles.
+// The numbers of an accessor, `components` per element, as doubles: floats, or
+// normalized integers; with `indices`, unsigned integers as they are.
 std::vector<double> read_accessor(const tinygltf::Model& model, int index, int type, int components,
-                                  const std::string& what) {
+                                  const std::string& what, bool indices = false) {
   if (index < 0 || index >= static_cast<int>(model.accessors.size())) {
     fail(what + ": no accessor " + std::to_string(index));
   }
@@ -332,10 +333,22 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int index, int t
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
       size = 2;
       break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      size = 4;
+      break;
     default:
       fail(what + ": an accessor of an unexpected component type");
   }
-  if (size != 4 && !a.normalized) fail(what + ": integer values that are not normalized");
+  const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  if (indices) {
+    if (is_float || a.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
+        a.componentType == TINYGLTF_COMPONENT_TYPE_SHORT || a.normalized) {
+      fail(what + ": indices that are not unsigned integers");
+    }
+  } else if (!is_float &&
+             (!a.normalized || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+    fail(what + ": integer values that are not normalized");
+  }
   const std::size_t element = size * components;
   const std::size_t stride = view.byteStride ? view.byteStride : element;
   const std::size_t start = view.byteOffset + a.byteOffset;
@@ -360,8 +373,14 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int index, int t
           v = std::max(static_cast<std::int8_t>(*p) / 127.0, -1.0);
           break;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-          v = *p / 255.0;
+          v = indices ? *p : *p / 255.0;
           break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+          std::uint32_t s;
+          std::memcpy(&s, p, 4);
+          v = s;
+          break;
+        }
         case TINYGLTF_COMPONENT_TYPE_SHORT: {
           std::int16_t s;
           std::memcpy(&s, p, 2);
@@ -371,7 +390,7 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int index, int t
         default: {
           std::uint16_t s;
           std::memcpy(&s, p, 2);
-          v = s / 65535.0;
+          v = indices ? s : s / 65535.0;
         }
       }
       out.push_back(v);
@@ -641,10 +660,32 @@ int run(int argc, char** argv) {
   const std::string yfov_pointer =
       "/cameras/" + std::to_string(camera.camera) + "/perspective/yfov";
 
-  // The animation's channels, from the JSON.
-  if (!json.contains("animations") || json["animations"].size() != 1)
-    fail("the asset needs exactly one animation");
+  // The animation's channels, from the JSON: the first animation is keyframe's. A
+  // --gltf-mesh's own animations may follow it, moving the mesh's nodes only.
+  if (!json.contains("animations") || json["animations"].empty())
+    fail("the asset has no animation");
   const nlohmann::json& animation = json["animations"][0];
+  const std::size_t other_animations = json["animations"].size() - 1;
+  for (std::size_t a = 1; a < json["animations"].size(); ++a) {
+    for (const nlohmann::json& c :
+         json["animations"][a].value("channels", nlohmann::json::array())) {
+      const nlohmann::json& target = c.at("target");
+      const int node = target.value("node", -1);
+      std::string pointer;
+      if (target.contains("extensions") && target["extensions"].contains("KHR_animation_pointer")) {
+        pointer = target["extensions"]["KHR_animation_pointer"].value("pointer", "");
+      }
+      const auto points_at = [&](const std::string& prefix) {
+        return pointer.rfind(prefix, 0) == 0;
+      };
+      if (node == object_node || node == camera_node ||
+          points_at("/nodes/" + std::to_string(object_node) + "/") ||
+          points_at("/nodes/" + std::to_string(camera_node) + "/") ||
+          points_at("/cameras/" + std::to_string(camera.camera) + "/")) {
+        fail("animation " + std::to_string(a) + " moves the object or the camera too");
+      }
+    }
+  }
   std::map<std::string, Channel> channels;  // by name
   bool pointer_used = false;
   for (const nlohmann::json& c : animation.at("channels")) {
@@ -870,6 +911,58 @@ int run(int argc, char** argv) {
     expect_ratio(0, "camera's static yfov", lens.perspective.yfov, yfov_of(f), ignored);
   }
 
+  // The object's triangles face the way their normals do: glTF's front faces wind
+  // counter-clockwise, so a mesh mirrored into glTF's axes must have had its winding
+  // flipped. Checked in each mesh's own space (a mirroring node transform flips the
+  // winding rule and the normals alike), over the object's node and its descendants.
+  std::size_t triangles = 0, facing_away = 0;
+  std::vector<int> subtree = {object_node};
+  for (std::size_t i = 0; i < subtree.size(); ++i) {
+    const tinygltf::Node& node = model.nodes.at(subtree[i]);
+    subtree.insert(subtree.end(), node.children.begin(), node.children.end());
+    if (subtree.size() > model.nodes.size()) fail("node object's children form a cycle");
+    if (node.mesh < 0) continue;
+    for (const tinygltf::Primitive& primitive : model.meshes.at(node.mesh).primitives) {
+      if (primitive.mode != TINYGLTF_MODE_TRIANGLES || !primitive.attributes.count("POSITION") ||
+          !primitive.attributes.count("NORMAL")) {
+        continue;
+      }
+      const std::string what = "mesh " + std::to_string(node.mesh);
+      const std::vector<double> p = read_accessor(model, primitive.attributes.at("POSITION"),
+                                                  TINYGLTF_TYPE_VEC3, 3, what + " POSITION");
+      const std::vector<double> n = read_accessor(model, primitive.attributes.at("NORMAL"),
+                                                  TINYGLTF_TYPE_VEC3, 3, what + " NORMAL");
+      if (n.size() != p.size()) fail(what + ": not one normal a vertex");
+      std::vector<double> index;
+      if (primitive.indices >= 0) {
+        index = read_accessor(model, primitive.indices, TINYGLTF_TYPE_SCALAR, 1, what + " indices",
+                              true);
+      } else {
+        for (std::size_t v = 0; v < p.size() / 3; ++v) index.push_back(static_cast<double>(v));
+      }
+      const auto vertex = [&](const std::vector<double>& data, double i) {
+        const std::size_t at = static_cast<std::size_t>(i) * 3;
+        if (at + 2 >= data.size()) fail(what + ": an index past its vertices");
+        return V3{data[at], data[at + 1], data[at + 2]};
+      };
+      for (std::size_t t = 0; t + 2 < index.size(); t += 3) {
+        const V3 a = vertex(p, index[t]), b = vertex(p, index[t + 1]), c = vertex(p, index[t + 2]);
+        const V3 wound = cross(b - a, c - a);
+        const V3 na = vertex(n, index[t]), nb = vertex(n, index[t + 1]),
+                 nc = vertex(n, index[t + 2]);
+        const V3 normal{na.x + nb.x + nc.x, na.y + nb.y + nc.y, na.z + nb.z + nc.z};
+        if (norm(wound) == 0 || norm(normal) == 0) continue;  // degenerate: no way to face
+        ++triangles;
+        if (dot(wound, normal) < 0) ++facing_away;
+      }
+    }
+  }
+  if (facing_away > 0) {
+    fail("object mesh: " + std::to_string(facing_away) + " of " + std::to_string(triangles) +
+         " triangles wind clockwise about their normals (glTF's front faces wind "
+         "counter-clockwise)");
+  }
+
   // Around every key and past both ends: finite, unit rotations.
   for (const auto& [name, ch] : channels) {
     std::vector<double> times = {ch.times.front() - 1, ch.times.back() + 1};
@@ -1013,8 +1106,10 @@ int run(int argc, char** argv) {
             << (ch.times.size() == 1 ? "" : "s");
     first = false;
   }
-  summary << "), axes " << axes_name << ", largest error: position "
-          << format_short(errors.position) << " relative, rotation "
+  summary << ")";
+  if (other_animations) summary << " and " << other_animations << " more animations of the mesh";
+  summary << ", " << triangles << " triangles facing their normals, axes " << axes_name
+          << ", largest error: position " << format_short(errors.position) << " relative, rotation "
           << format_short(errors.rotation) << ", camera " << format_short(errors.camera)
           << ", yfov " << format_short(errors.yfov)
           << (pointer_used ? " (animated)" : " (constant)");
