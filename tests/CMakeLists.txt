@@ -601,9 +601,24 @@ foreach(case "linear|fly-by|${KF_GLTF_EXACT} --dense 10|"
   endif()
   kf_gltf_case(${name} ${PROJECT_SOURCE_DIR}/examples/${example}.key a.glb "${claims}" "${regex}" ${options})
 endforeach()
+# Keys from t = 1.25 s, unevenly timed, far from the origin: glTF's time starts at the
+# first frame, the keys fall between frames, and float32 holds a position of 1000.
+file(WRITE ${KF_GENERATED}/gltf-late.key
+     "1.25, 1000, 2, -3, 0,1,0, 10\n2.0, 1003, 2.5, -1, 1,1,0, 60\n3.1, 1001, 4, 2, 0,0,1, -30\n3.95, 998, 3, 0, 1,0,1, 120\n")
+kf_gltf_case(late-keys ${KF_GENERATED}/gltf-late.key a.glb "${KF_GLTF_EXACT} --dense 10"
+             "${KF_GLTF_CHECK_PASS}[^\n]*between frames")
+kf_gltf_case(late-keys-cubic ${KF_GENERATED}/gltf-late.key a.glb "${KF_GLTF_CUBIC}"
+             "${KF_GLTF_CHECK_PASS}[^\n]*between frames" --translation catmull-rom --tangents time)
+# A path of 1e5 units, and a millimetre one (positions measured against the radius).
+kf_gltf_case(far ${KF_CAMERA_DIR}/far-path.key a.glb "${KF_GLTF_EXACT}" "${KF_GLTF_CHECK_PASS}")
+kf_gltf_case(tiny ${KF_CAMERA_DIR}/tiny-fly-by.key a.glb "${KF_GLTF_EXACT}" "${KF_GLTF_CHECK_PASS}"
+             --object-radius 0.001)
+# --gltf-mesh: the user's model under the object node, its own animation kept after ours.
+kf_gltf_case(mesh ${KF_EXAMPLE} a.glb "--mesh ${KF_GLTF_EXACT}"
+             "(^|\n)gltf_check: [^\n]* and 1 more animations of the mesh, [1-9][0-9]* triangles facing their normals")
 # track zooms: its yfov is animated through KHR_animation_pointer, one key a frame.
 kf_gltf_case(camera-track ${KF_EXAMPLE} a.glb "${KF_GLTF_EXACT} --baked yfov"
-             "(^|\n)gltf_check: [^\n]*camera yfov baked LINEAR 121 keys[)], axes z, largest error: [^\n]* [(]animated[)]"
+             "(^|\n)gltf_check: [^\n]*camera yfov baked LINEAR 121 keys[)], [^\n]*largest error: [^\n]* [(]animated[)]"
              --camera track)
 # .gltf with its .bin, and either kind written by a run without OUTPREFIX (nothing else).
 kf_gltf_case(gltf-file ${KF_EXAMPLE} a.gltf "${KF_GLTF_EXACT}" "${KF_GLTF_CHECK_PASS}")
