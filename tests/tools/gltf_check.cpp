@@ -14,8 +14,9 @@
 //   - the nodes' static translation and rotation (and the camera's static yfov) are the
 //     first frame's pose; znear and zfar hold the object's bounding sphere;
 //   - every channel sampled just before and after each of its keys and past both ends
-//     gives finite values and unit quaternions; no two LINEAR rotation keys are a half
-//     turn apart (glTF does not say which way slerp turns then).
+//     gives finite values and unit quaternions; consecutive rotation keys are on one
+//     side of the quaternion sphere, and not a half turn apart (glTF does not say which
+//     way slerp turns then).
 // Tolerances: positions 1e-5 of max(|expected|, KF_Object_Radius), directions and
 // matrix entries 1e-5, angles 1e-5 relative.
 //
@@ -767,15 +768,23 @@ int run(int argc, char** argv) {
     }
     // Keys a half turn apart (q . q' = 0) leave slerp's "shorter arc" undefined (the
     // spec's sign dot / |dot|): viewers may turn either way, and float32 rounding of a
-    // near tie picks one at random.
-    if (is_rotation && ch.interpolation == "LINEAR") {
-      for (std::size_t k = 0; k + 1 < ch.values.size(); ++k) {
-        const double d = quat_dot(ch.values[k], ch.values[k + 1]);
+    // near tie picks one at random. And each key on the side of the one before it
+    // (q . q' > 0): glTF's slerp would take the short way anyway, but a viewer that
+    // interpolates the components (an importer's curves) would turn the long way.
+    if (is_rotation && ch.interpolation != "STEP") {
+      for (std::size_t k = 0; k + 1 < ch.times.size(); ++k) {
+        const double d = quat_dot(ch.value(k), ch.value(k + 1));
+        const std::string keys = name + ": keys " + std::to_string(k) + " and " +
+                                 std::to_string(k + 1) + " (t = " + format(ch.times[k]) + " and " +
+                                 format(ch.times[k + 1]) + " s)";
         if (std::fabs(d) < kHalfTurnTie) {
-          fail(name + ": keys " + std::to_string(k) + " and " + std::to_string(k + 1) +
-               " (t = " + format(ch.times[k]) + " and " + format(ch.times[k + 1]) +
-               " s) are a half turn apart (q . q' = " + format_short(d) +
+          fail(keys + " are a half turn apart (q . q' = " + format_short(d) +
                "): glTF's LINEAR slerp does not say which way that turns");
+        }
+        if (d < 0) {
+          fail(keys +
+               " are on opposite sides of the quaternion sphere (q . q' = " + format_short(d) +
+               "): a viewer that does not pick the shorter arc turns the long way");
         }
       }
     }
