@@ -584,7 +584,10 @@ foreach(case "linear|fly-by|${KF_GLTF_EXACT} --dense 10|"
         "speed-constant|zigzag|--baked translation,camera|--translation catmull-rom --speed constant"
         "camera-chase|zigzag|${KF_GLTF_EXACT}|--camera chase"
         "camera-fixed|fly-by|${KF_GLTF_EXACT}|--camera fixed"
-        "camera-path|fly-by|${KF_GLTF_EXACT}|--camera path:${KF_CAMERA_DIR}/over-the-top.txt")
+        "camera-path|fly-by|${KF_GLTF_EXACT}|--camera path:${KF_CAMERA_DIR}/over-the-top.txt"
+        "bake|fly-by|--baked translation,rotation,camera,yfov|--gltf-bake"
+        "bake-catmull-rom|zigzag|--baked translation,rotation,camera,yfov|--gltf-bake --translation catmull-rom"
+        "bake-tumble|tumble|--baked translation,rotation,camera,yfov|--gltf-bake")
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)
   list(GET fields 1 example)
