@@ -14,6 +14,9 @@ namespace {
 // this share of it; below it a constant yfov is within glTF's float precision
 // (1.2e-7) of every frame's anyway.
 constexpr double kZoomTolerance = 1e-6;
+// |q . q'| below this is a half turn for glTF's slerp: within 0.11 degrees of it, far
+// beyond what rounding to floats (1e-7) could tip to the other side.
+constexpr double kHalfTurnDot = 1e-3;
 
 // glTF's floats. A value that is not finite is a bug upstream (as for a scene).
 float to_float(double v) {
@@ -144,13 +147,32 @@ GltfRecorder::GltfRecorder(const Interpolator& interpolator, const FrameTiming& 
   GltfChannel& rotation = animation_.object_rotation;
   rotation.width = 4;
   if (linear_timing && options.rotation == RotationMode::slerp && !options.spins) {
-    rotation.exact = true;
-    rotation.times = key_times;
     Quat previous;
-    for (std::size_t k = 0; k < track.size(); ++k) {
-      const Quat q = to_gltf(track.orientation(k));
-      previous = k == 0 ? q : same_hemisphere(q, previous);
+    const auto add_key = [&](float time, Quat q) {
+      previous = rotation.times.empty() ? q : same_hemisphere(q, previous);
+      rotation.times.push_back(time);
       append(rotation.values, previous);
+    };
+    for (std::size_t k = 0; k < track.size(); ++k) {
+      add_key(key_times[k], to_gltf(track.orientation(k)));
+      if (k + 1 == track.size()) break;
+      // Keys a half turn apart have no shorter arc: glTF's slerp turns by the sign of
+      // their dot product, which rounding to floats may give either way. The curve's
+      // own midpoint makes two quarter turns that say which way keyframe turns, and
+      // the channel stays exact (a slerp's sub-arcs are the slerps of their ends).
+      if (std::fabs(dot(track.orientation(k), track.orientation(k + 1))) < kHalfTurnDot) {
+        add_key(to_float((track.time(k) + track.time(k + 1)) / 2 - track.start_time()),
+                to_gltf(interpolator.orientation(k, 0.5)));
+      }
+    }
+    rotation.exact = true;
+    for (std::size_t k = 1; k < rotation.times.size(); ++k) {
+      rotation.exact = rotation.exact && rotation.times[k] > rotation.times[k - 1];
+    }
+    if (!rotation.exact) {
+      // A midpoint too close to its keys for floats: bake after all.
+      rotation.times.clear();
+      rotation.values.clear();
     }
   }
   animation_.camera_rotation.width = 4;

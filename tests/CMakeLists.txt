@@ -557,8 +557,8 @@ function(kf_gltf_case name keys asset case_options check_regex)
                       ${case_args} -- ${ARGN})
 endfunction()
 # Every example as it is: linear and slerp at linear timing, so the object's channels
-# are the keys (tumble's last two keys are a half turn apart, which glTF's slerp cannot
-# say: no claim on its rotation).
+# are the keys (tumble's last two keys are a half turn apart: the exporter adds the
+# curve's midpoint between them, so its rotation holds more than the keys).
 foreach(example ${KF_EXAMPLES})
   get_filename_component(name ${example} NAME_WE)
   set(claims "--exact translation,rotation --baked camera")

@@ -21,7 +21,9 @@
 //     second: the out-tangent of key k is dp/du(k, 0) / h_k and the in-tangent
 //     dp/du(k-1, 1) / h_{k-1}, h the segments' durations;
 //   - rotation: slerp on the shortest arc (without --spins) is glTF's LINEAR, the
-//     keys' quaternions in one hemisphere one after the other.
+//     keys' quaternions in one hemisphere one after the other; two keys a half turn
+//     apart get the curve's midpoint between them (otherwise glTF's slerp could turn
+//     either way).
 // - Baked, everything else (Bezier and squad rotation, --spins, any --ease or ease
 //   scope, --speed constant, and the camera always), and every channel with
 //   --gltf-bake: one LINEAR key per frame. The

@@ -186,6 +186,28 @@ TEST(GltfChannels, LinearAndSlerpAreTheKeysThemselves) {
   }
 }
 
+// Keys a half turn apart: glTF's slerp has no shorter arc to take, so the curve's own
+// midpoint goes between them, and glTF's interpolation then turns keyframe's way.
+TEST(GltfChannels, AHalfTurnGetsItsMidpoint) {
+  const Track track = make_track(
+      "0, 0,0,0, 0,1,0, 0\n"
+      "2, 1,0,0, 0,1,0, 180\n"
+      "3, 2,0,0, 0,1,0, 270\n");
+  const Interpolator interpolator(track, {});
+  const GltfAnimation a = record(interpolator, timing_of(track, 30));
+  const GltfChannel& r = a.object_rotation;
+  ASSERT_TRUE(r.exact);
+  EXPECT_EQ(r.times, (std::vector<float>{0, 1, 2, 3}));
+  Sampler sampler(interpolator);
+  for (double t = 0; t <= 3; t += 0.01) {
+    EXPECT_TRUE(
+        same_rotation(gltf_slerp(r, t), to_gltf(sampler.pose(t).orientation), kFloatTolerance))
+        << "t = " << t;
+  }
+  // A quarter turn is not split.
+  EXPECT_EQ(a.object_translation.key_count(), 3u);
+}
+
 // Every Catmull-Rom kind, with either tangents, is glTF's CUBICSPLINE exactly: at the
 // keys, just before and after them, and everywhere between.
 TEST(GltfChannels, EveryCatmullRomIsACubicSplineWithItsExactTangents) {
