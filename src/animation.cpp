@@ -209,6 +209,12 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   check_output_paths(options, template_copy_path);
 
   if (options.check) {
+    // What --gltf could refuse before writing: frames too close for its floats, and
+    // --gltf-mesh.
+    if (!options.gltf_path.empty()) {
+      GltfRecorder(interpolator, *timing, options.camera.aspect(), options.camera.object_radius);
+      if (!options.gltf_mesh_path.empty()) check_gltf_mesh(options.gltf_mesh_path);
+    }
     messages << "keyframe: " << diagnostics.source_name() << ": " << track->size()
              << (track->size() == 1 ? " key, " : " keys, ") << timing->count
              << (timing->count == 1 ? " frame" : " frames") << " at " << format_number(options.fps)

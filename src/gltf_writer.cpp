@@ -348,7 +348,18 @@ class TemporaryFolder {
   std::filesystem::path path_;
 };
 
+// --gltf-mesh, read and checked: a glTF asset with a mesh in its scene.
+tinygltf::Model load_checked_mesh(const std::string& path) {
+  tinygltf::Model model = load_mesh(path);
+  if (!shows_a_mesh(model, root_nodes(model))) {
+    throw GltfError("--gltf-mesh: '" + path + "' has no mesh in its scene");
+  }
+  return model;
+}
+
 }  // namespace
+
+void check_gltf_mesh(const std::string& mesh_path) { load_checked_mesh(mesh_path); }
 
 struct GltfFile::Model {
   tinygltf::Model base;    // --gltf-mesh's, or empty
@@ -373,11 +384,8 @@ GltfFile::GltfFile(const std::string& path, GltfFormat format, const std::string
     : path_(path), format_(format), model_(std::make_unique<Model>()) {
   model_->object_radius = object_radius;
   if (!mesh_path.empty()) {
-    model_->base = load_mesh(mesh_path);
+    model_->base = load_checked_mesh(mesh_path);
     model_->roots = root_nodes(model_->base);
-    if (!shows_a_mesh(model_->base, model_->roots)) {
-      throw GltfError("--gltf-mesh: '" + mesh_path + "' has no mesh in its scene");
-    }
   }
   try {
     model_->file.emplace(path);

@@ -515,6 +515,8 @@ kf_bad_test(gltf-unwritable 1 "keyframe: error: --gltf: cannot create a file bes
             --gltf /proc/a.glb ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(gltf-mesh-invalid 1 "keyframe: error: --gltf-mesh: '[^']*not-gltf.glb' is not a valid glTF asset: "
             --gltf @OUT@/a.glb --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/not-gltf.glb ${KF_EXAMPLE} @OUT@/a_)
+kf_cli_test(check-gltf-mesh 1 "keyframe: error: --gltf-mesh: '[^']*no-mesh.gltf' has no mesh in its scene"
+            --check --gltf @OUT@/a.glb --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE})
 kf_bad_test(gltf-mesh-no-mesh 1 "keyframe: error: --gltf-mesh: '[^']*no-mesh.gltf' has no mesh in its scene"
             --gltf @OUT@/a.glb --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(gltf-mesh-missing 2 "keyframe: error: --gltf-mesh: File does not exist: [^\n]*missing.glb"

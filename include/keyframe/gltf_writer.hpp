@@ -29,6 +29,9 @@ std::optional<GltfFormat> gltf_format(const std::string& path);
 // The buffer file of a .gltf: the same name with .bin for its extension.
 std::string gltf_buffer_path(const std::string& gltf_path);
 
+// Reads --gltf-mesh as GltfFile would, for --check: throws GltfError as it does.
+void check_gltf_mesh(const std::string& mesh_path);
+
 // One asset file, opened before the run makes any frame so that every error it can
 // have (a path that cannot be written, a --gltf-mesh that is no glTF or has no mesh)
 // stops the run first; like every output, it replaces the old file only when whole
