@@ -358,5 +358,67 @@ TEST(GltfChannels, DescribeSaysWhichAreExactAndWhichBaked) {
             "baked (41 frames), yfov constant (30.5369 degrees)");
 }
 
+// Keys that start late: the half turn's midpoint is at the middle of its keys' times,
+// counted from the first key like every other time of the asset.
+TEST(GltfChannels, AHalfTurnOfLateKeysGetsItsMidpointAtItsMiddle) {
+  const Track track = make_track(
+      "5, 0,0,0, 0,1,0, 0\n"
+      "7, 1,0,0, 0,1,0, 180\n"
+      "8, 2,0,0, 0,1,0, 270\n");
+  const Interpolator interpolator(track, {});
+  const GltfAnimation a = record(interpolator, timing_of(track, 30));
+  const GltfChannel& r = a.object_rotation;
+  ASSERT_TRUE(r.exact);
+  EXPECT_EQ(r.times, (std::vector<float>{0, 1, 2, 3}));
+  Sampler sampler(interpolator);
+  for (double t = 0; t <= 3; t += 0.01) {
+    EXPECT_TRUE(
+        same_rotation(gltf_slerp(r, t), to_gltf(sampler.pose(t + 5).orientation), kFloatTolerance))
+        << "t = " << t;
+  }
+}
+
+// A path from far away to close by the camera: the clip planes hold the object's
+// sphere at its nearest as at its farthest.
+TEST(GltfChannels, TheClipPlanesHoldTheObjectFromNearToFar) {
+  const Track track = make_track(
+      "0, 0,3,40, 0,1,0, 0\n"
+      "2, 0,3,-16, 0,1,0, 0\n");
+  const Interpolator interpolator(track, {});
+  const FrameTiming timing = timing_of(track, 30);
+  const GltfAnimation a = record(interpolator, timing);
+  Sampler sampler(interpolator);
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    const double d = length(Vec3{0, 3, -20} - sampler.pose(timing.time(i)).position);
+    EXPECT_GT(a.znear, 0);
+    EXPECT_LT(a.znear, d - 1) << "frame " << i;
+    EXPECT_GT(a.zfar, d + 1) << "frame " << i;
+  }
+}
+
+// A slight zoom, far below what the eye sees but far above float precision, is still a
+// zoom: a constant yfov would be off the frames by more than glTF's floats.
+TEST(GltfChannels, ASlightZoomIsStillAZoom) {
+  const Track track = make_track(kUneven);
+  const Interpolator interpolator(track, {});
+  const FrameTiming timing = timing_of(track, 30);
+  GltfRecorder recorder(interpolator, timing, 4.0 / 3, 1.0);
+  Sampler sampler(interpolator);
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    FrameState frame;
+    frame.index = i;
+    frame.time = timing.time(i);
+    frame.pose = sampler.pose(frame.time);
+    frame.camera.location = {0, 3, -20};
+    frame.camera.look_at = frame.pose.position;
+    frame.camera.sky = {0, 1, 0};
+    frame.camera.angle_degrees = 40 + 0.004 * static_cast<double>(i) / timing.count;
+    recorder.add_frame(frame);
+  }
+  const GltfAnimation a = recorder.finish();
+  ASSERT_TRUE(a.camera_yfov.has_value());
+  EXPECT_EQ(a.camera_yfov->key_count(), timing.count);
+}
+
 }  // namespace
 }  // namespace keyframe
