@@ -280,5 +280,59 @@ TEST_F(GltfWriter, ErrorsNameTheFileAndLeaveNothing) {
   }
 }
 
+// A --gltf-mesh with two buffers, the first 6 bytes long (not a multiple of 4), and a
+// camera of its own: the buffers merged with every view still on its data, and the
+// zoom pointing at keyframe's camera, not the model's.
+TEST_F(GltfWriter, AModelsBuffersAndCameraKeepTheirPlaces) {
+  const std::string model_file = path("two-buffers.gltf");
+  std::ofstream(model_file)
+      << R"({"asset": {"version": "2.0"},
+ "buffers": [{"uri": "data:application/octet-stream;base64,AAABAAIA", "byteLength": 6},
+             {"uri": "data:application/octet-stream;base64,)"
+         R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA", "byteLength": 36}],
+ "bufferViews": [{"buffer": 0, "byteLength": 6, "target": 34963},
+                 {"buffer": 1, "byteLength": 36, "target": 34962}],
+ "accessors": [{"bufferView": 0, "componentType": 5123, "count": 3, "type": "SCALAR"},
+               {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3",
+                "min": [0, 0, 0], "max": [1, 1, 0]}],
+ "meshes": [{"name": "triangle", "primitives": [{"attributes": {"POSITION": 1}, "indices": 0}]}],
+ "cameras": [{"type": "perspective", "perspective": {"yfov": 1.0, "znear": 0.1, "zfar": 100}}],
+ "nodes": [{"name": "triangle", "mesh": 0}, {"name": "own camera", "camera": 0}],
+ "scenes": [{"nodes": [0, 1]}], "scene": 0})";
+  const std::string file = path("with-buffers.glb");
+  GltfFile(file, GltfFormat::binary, model_file, 1.0).write(animation(false));
+  const tinygltf::Model model = load(file);
+  ASSERT_EQ(model.buffers.size(), 1u);
+  // Each of the model's buffers starts on a multiple of 4, as glTF's floats need.
+  for (const tinygltf::BufferView& view : model.bufferViews) EXPECT_EQ(view.byteOffset % 4, 0u);
+  const tinygltf::Primitive& triangle = model.meshes.at(0).primitives.at(0);
+  EXPECT_EQ(read_accessor<std::uint16_t>(model, triangle.indices),
+            (std::vector<std::uint16_t>{0, 1, 2}));
+  EXPECT_EQ(read_accessor<float>(model, triangle.attributes.at("POSITION")),
+            (std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}));
+
+  const std::string zoomed = path("with-buffers.gltf");
+  GltfFile(zoomed, GltfFormat::text, model_file, 1.0).write(animation(true));
+  const nlohmann::json json = nlohmann::json::parse(contents(zoomed));
+  ASSERT_EQ(json["cameras"].size(), 2u);
+  EXPECT_EQ(json["cameras"][1]["name"], "camera");
+  EXPECT_EQ(json["animations"][0]["channels"][4]["target"]["extensions"]["KHR_animation_pointer"]
+                ["pointer"],
+            "/cameras/1/perspective/yfov");
+}
+
+// A .gltf whose JSON is the same but whose buffer changed: written, not unchanged.
+TEST_F(GltfWriter, AChangeInTheBufferAloneIsWritten) {
+  const std::string file = path("b.gltf");
+  GltfFile(file, GltfFormat::text, "", 1.0).write(animation(false));
+  const std::string json = contents(file), buffer = contents(path("b.bin"));
+  GltfAnimation moved = animation(false);
+  moved.object_translation.values[4] = 7;  // the second key's y: in the .bin alone
+  EXPECT_EQ(GltfFile(file, GltfFormat::text, "", 1.0).write(std::move(moved)),
+            WriteResult::written);
+  EXPECT_EQ(contents(file), json);
+  EXPECT_NE(contents(path("b.bin")), buffer);
+}
+
 }  // namespace
 }  // namespace keyframe
