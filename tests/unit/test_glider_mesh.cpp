@@ -105,5 +105,24 @@ TEST(GliderMesh, FitsTheObjectRadiusAtEveryScale) {
   }
 }
 
+// Every vertex normal is near its triangle's own: smooth shading over the 32-gons and
+// the sphere's rings turns it by 8 degrees at most (measured: 7.9 in the sphere, 5.3 in
+// the nose cone), and a normal off the surface (a cone's slope the wrong way: 39
+// degrees on the nose) shades the glider wrong in every viewer.
+TEST(GliderMesh, VertexNormalsAreNearTheirFaces) {
+  const double cos_limit = std::cos(10.0 * kPi / 180);
+  for (const MeshPart& part : glider_mesh(1)) {
+    for (std::size_t i = 0; i < part.indices.size(); i += 3) {
+      const std::uint32_t a = part.indices[i], b = part.indices[i + 1], c = part.indices[i + 2];
+      const Vec3 pa = part.positions[a], pb = part.positions[b], pc = part.positions[c];
+      const Vec3 face = normalized(cross(pb - pa, pc - pa));
+      for (std::uint32_t v : {a, b, c}) {
+        EXPECT_GT(dot(face, part.normals[v]), cos_limit)
+            << part.name << " triangle " << i / 3 << " vertex " << v;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace keyframe
