@@ -2,13 +2,13 @@
 #include "keyframe/gltf_writer.hpp"
 
 #include <tiny_gltf.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
@@ -256,14 +256,17 @@ void add_channel(tinygltf::Animation& animation, BufferBuilder& buffer, SamplerI
   animation.channels.push_back(target);
 }
 
-// tinygltf 2.7 writes a channel's target node even when it has none (as -1), and
-// KHR_animation_pointer requires it absent. Such a "node": -1 is blanked out with
-// spaces of the same length, which leaves valid JSON of the same size (so a .glb's
-// chunk lengths still hold); no other key of glTF is "node".
-void blank_unset_target_nodes(std::string& json, std::size_t begin, std::size_t end) {
-  static const std::regex unset_node(R"("node"\s*:\s*-1\s*,)");
-  std::string part = json.substr(begin, end - begin);
-  for (auto it = std::sregex_iterator(part.begin(), part.end(), unset_node);
+// tinygltf 2.7 writes two optional fields even when they are unset: a channel's
+// target node as -1 (KHR_animation_pointer requires it absent) and a camera's zfar as
+// 0 (absent means an infinite projection; 0 is invalid). Each such field is blanked
+// out with spaces of the same length, which leaves valid JSON of the same size (so a
+// .glb's chunk lengths still hold). In glTF "node" and "zfar" are only ever those
+// fields, and a comma always follows them: "path" comes after "node", "znear" after
+// "zfar" (tinygltf writes keys in order).
+void blank_unset_fields(std::string& json, std::size_t begin, std::size_t end) {
+  static const std::regex unset(R"(("node"\s*:\s*-1|"zfar"\s*:\s*0(\.0)?)\s*,)");
+  const std::string part = json.substr(begin, end - begin);
+  for (auto it = std::sregex_iterator(part.begin(), part.end(), unset);
        it != std::sregex_iterator(); ++it) {
     json.replace(begin + static_cast<std::size_t>(it->position()),
                  static_cast<std::size_t>(it->length()), static_cast<std::size_t>(it->length()),
@@ -271,8 +274,43 @@ void blank_unset_target_nodes(std::string& json, std::size_t begin, std::size_t 
   }
 }
 
+// A buffer's file name as a URI reference: RFC 3986's unreserved characters as they
+// are, every other byte percent-encoded ("my anim.bin" -> "my%20anim.bin").
+std::string uri_of_file_name(const std::string& name) {
+  static const char* const hex = "0123456789ABCDEF";
+  std::string uri;
+  for (unsigned char c : name) {
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
+      uri += static_cast<char>(c);
+    } else {
+      uri += '%';
+      uri += hex[c >> 4];
+      uri += hex[c & 15];
+    }
+  }
+  return uri;
+}
+
+// A --gltf-mesh's buffer or image URI as the path of the file it names (nothing for
+// data: URIs), for the check that the asset does not overwrite it.
+std::string resource_path(const std::string& model_path, const std::string& uri) {
+  if (uri.empty() || uri.compare(0, 5, "data:") == 0) return {};
+  std::string decoded;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      decoded += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      decoded += uri[i];
+    }
+  }
+  return (std::filesystem::path(model_path).parent_path() / decoded).string();
+}
+
 // A .glb as tinygltf streams it, passed on to a staged file as it comes, except for
-// the JSON chunk: held until whole, for blank_unset_target_nodes. GLB: a 12-byte
+// the JSON chunk: held until whole, for blank_unset_fields. GLB: a 12-byte
 // header, the JSON chunk's length and type (8 bytes), the JSON, then the binary chunk.
 class GlbSink : public std::streambuf {
  public:
@@ -293,7 +331,7 @@ class GlbSink : public std::streambuf {
         head_size_ = kHeaderSize + json_length;
       }
       if (head_.size() == head_size_ && head_size_ > kHeaderSize) {
-        blank_unset_target_nodes(head_, kHeaderSize, head_.size());
+        blank_unset_fields(head_, kHeaderSize, head_.size());
         file_.append(head_);
         passed_head_ = true;
       }
@@ -316,41 +354,61 @@ class GlbSink : public std::streambuf {
   bool passed_head_ = false;
 };
 
-std::string read_whole(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw GltfError("--gltf: cannot read back '" + path.string() + "'");
-  return text.str();
-}
-
-// A private folder, removed with what is in it.
-class TemporaryFolder {
- public:
-  TemporaryFolder() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "keyframe-gltf-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) {
-      throw GltfError(std::string("--gltf: cannot make a temporary folder: ") +
-                      std::strerror(errno));
+// What tinygltf leaves unchecked and the asset builds on: glTF 2.x, every index in
+// range, and the nodes a forest (no node the child of two, or of itself, no cycle).
+void check_structure(const tinygltf::Model& model, const std::string& path) {
+  const auto invalid = [&](const std::string& why) {
+    return GltfError("--gltf-mesh: '" + path + "' is not a valid glTF asset: " + why);
+  };
+  if (model.asset.version.compare(0, 2, "2.") != 0) {
+    throw invalid("it is glTF " + model.asset.version + ", not 2.0");
+  }
+  const std::size_t nodes = model.nodes.size();
+  const auto check_node = [&](int n, const std::string& where) {
+    if (n < 0 || static_cast<std::size_t>(n) >= nodes) {
+      throw invalid(where + " names node " + std::to_string(n) + ", which does not exist");
     }
-    path_ = pattern;
+  };
+  std::vector<int> parent(nodes, -1);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const tinygltf::Node& node = model.nodes[i];
+    if (node.mesh >= static_cast<int>(model.meshes.size())) {
+      throw invalid("node " + std::to_string(i) + " names mesh " + std::to_string(node.mesh) +
+                    ", which does not exist");
+    }
+    for (int c : node.children) {
+      check_node(c, "node " + std::to_string(i));
+      if (parent[static_cast<std::size_t>(c)] >= 0 || c == static_cast<int>(i)) {
+        throw invalid("node " + std::to_string(c) + " has two parents, or is its own child");
+      }
+      parent[static_cast<std::size_t>(c)] = static_cast<int>(i);
+    }
   }
-  ~TemporaryFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
+  // One parent each: a cycle is a walk up that never reaches a root.
+  for (std::size_t i = 0; i < nodes; ++i) {
+    std::size_t steps = 0;
+    for (int n = static_cast<int>(i); n >= 0; n = parent[static_cast<std::size_t>(n)]) {
+      if (++steps > nodes) throw invalid("node " + std::to_string(i) + " is in a cycle");
+    }
   }
-  TemporaryFolder(const TemporaryFolder&) = delete;
-  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+  if (model.defaultScene >= static_cast<int>(model.scenes.size())) {
+    throw invalid("the default scene " + std::to_string(model.defaultScene) + " does not exist");
+  }
+  for (std::size_t s = 0; s < model.scenes.size(); ++s) {
+    for (int n : model.scenes[s].nodes) {
+      check_node(n, "scene " + std::to_string(s));
+      if (parent[static_cast<std::size_t>(n)] >= 0) {
+        throw invalid("scene " + std::to_string(s) + " names node " + std::to_string(n) +
+                      ", which is not a root");
+      }
+    }
+  }
+}
 
 // --gltf-mesh, read and checked: a glTF asset with a mesh in its scene.
 tinygltf::Model load_checked_mesh(const std::string& path) {
   tinygltf::Model model = load_mesh(path);
+  check_structure(model, path);
   if (!shows_a_mesh(model, root_nodes(model))) {
     throw GltfError("--gltf-mesh: '" + path + "' has no mesh in its scene");
   }
@@ -368,15 +426,21 @@ struct GltfFile::Model {
   std::optional<StagedFile> file, buffer;
 };
 
+namespace {
+bool ends_with(const std::string& text, const char* end) {
+  const std::size_t n = std::strlen(end);
+  return text.size() >= n && lower(text.substr(text.size() - n)) == end;
+}
+}  // namespace
+
 std::optional<GltfFormat> gltf_format(const std::string& path) {
-  const std::string extension = lower(std::filesystem::path(path).extension().string());
-  if (extension == ".glb") return GltfFormat::binary;
-  if (extension == ".gltf") return GltfFormat::text;
+  if (ends_with(path, ".glb")) return GltfFormat::binary;
+  if (ends_with(path, ".gltf")) return GltfFormat::text;
   return std::nullopt;
 }
 
 std::string gltf_buffer_path(const std::string& gltf_path) {
-  return std::filesystem::path(gltf_path).replace_extension(".bin").string();
+  return gltf_path.substr(0, gltf_path.size() - std::strlen(".gltf")) + ".bin";
 }
 
 GltfFile::GltfFile(const std::string& path, GltfFormat format, const std::string& mesh_path,
@@ -386,6 +450,21 @@ GltfFile::GltfFile(const std::string& path, GltfFormat format, const std::string
   if (!mesh_path.empty()) {
     model_->base = load_checked_mesh(mesh_path);
     model_->roots = root_nodes(model_->base);
+    // The model's own buffers and images are inputs too.
+    std::vector<std::string> resources;
+    for (const tinygltf::Buffer& b : model_->base.buffers) resources.push_back(b.uri);
+    for (const tinygltf::Image& i : model_->base.images) resources.push_back(i.uri);
+    for (const std::string& uri : resources) {
+      const std::string file = resource_path(mesh_path, uri);
+      if (file.empty()) continue;
+      for (const std::string& output :
+           {path, format == GltfFormat::text ? gltf_buffer_path(path) : std::string()}) {
+        if (!output.empty() && same_file(output, file)) {
+          throw GltfError("--gltf: '" + output + "' would overwrite '" + file +
+                          "', a file of the --gltf-mesh model");
+        }
+      }
+    }
   }
   try {
     model_->file.emplace(path);
@@ -475,20 +554,26 @@ WriteResult GltfFile::write(GltfAnimation animation) {
       }
       return model_->file->commit();
     }
-    // tinygltf names the buffer after the .gltf (NAME.bin) and writes both files; in a
-    // folder of our own, so that only whole files reach the output's folder.
-    TemporaryFolder folder;
-    const std::filesystem::path name = std::filesystem::path(path_).filename();
-    const std::filesystem::path json = folder.path() / name;
-    if (!writer.WriteGltfSceneToFile(&model, json.string(), true, false, true, false)) {
+    // The buffer goes to NAME.bin, written here; tinygltf writes the JSON without it
+    // (its stream form would embed the buffer as base64), and the buffer's entry is set
+    // afterwards through nlohmann::json, tinygltf's own JSON library.
+    std::vector<unsigned char> bin = std::move(model.buffers[0].data);
+    model.buffers[0].data.clear();
+    std::ostringstream out;
+    if (!writer.WriteGltfSceneToStream(&model, out, true, false)) {
       throw GltfError("--gltf: tinygltf could not write '" + path_ + "'");
     }
     model = tinygltf::Model();
-    std::string text = read_whole(json);
-    blank_unset_target_nodes(text, 0, text.size());
-    model_->buffer->append(
-        read_whole(folder.path() / std::filesystem::path(gltf_buffer_path(name.string()))));
-    model_->file->append(text);
+    std::string text = out.str();
+    blank_unset_fields(text, 0, text.size());
+    nlohmann::json json = nlohmann::json::parse(text);
+    json["buffers"][0] = {
+        {"byteLength", bin.size()},
+        {"uri",
+         uri_of_file_name(std::filesystem::path(gltf_buffer_path(path_)).filename().string())}};
+    model_->buffer->append(std::string_view(reinterpret_cast<const char*>(bin.data()), bin.size()));
+    std::vector<unsigned char>().swap(bin);
+    model_->file->append(json.dump(2) + "\n");
     const bool buffer_written = model_->buffer->commit() == WriteResult::written;
     const bool file_written = model_->file->commit() == WriteResult::written;
     return buffer_written || file_written ? WriteResult::written : WriteResult::unchanged;

@@ -18,7 +18,8 @@ namespace {
 using keyframe::AnimationOptions;
 
 constexpr const char* kUsageLine =
-    "usage: keyframe [options] INFILE OUTPREFIX ('keyframe --help' lists the options)\n";
+    "usage: keyframe [options] INFILE OUTPREFIX, or keyframe --gltf FILE.glb [options] INFILE "
+    "('keyframe --help' lists the options)\n";
 
 // The default template: installed beside the binary (PREFIX/bin/keyframe ->
 // PREFIX/share/keyframe/templates), else the source tree's, for a build tree.

@@ -5,7 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "keyframe/gltf_writer.hpp"
@@ -332,6 +334,109 @@ TEST_F(GltfWriter, AChangeInTheBufferAloneIsWritten) {
             WriteResult::written);
   EXPECT_EQ(contents(file), json);
   EXPECT_NE(contents(path("b.bin")), buffer);
+}
+
+}  // namespace
+}  // namespace keyframe
+
+namespace keyframe {
+namespace {
+
+// A model as keyframe writes it (a .gltf and its .bin), edited: a --gltf-mesh that is
+// broken in one way.
+class BrokenModel : public GltfWriter {
+ protected:
+  std::string model_with(const char* name, const std::function<void(nlohmann::json&)>& edit) {
+    const std::string base = path("base.gltf");
+    if (!fs::exists(base)) GltfFile(base, GltfFormat::text, "", 1.0).write(animation(false));
+    nlohmann::json json = nlohmann::json::parse(contents(base));
+    edit(json);
+    const std::string file = path(name);
+    std::ofstream(file) << json.dump(2);
+    return file;
+  }
+  std::string error_for(const std::string& model) {
+    try {
+      GltfFile(path("out.glb"), GltfFormat::binary, model, 1.0).write(animation(false));
+    } catch (const GltfError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+};
+
+TEST_F(BrokenModel, NodesOutOfRangeOrInACycleAreNamedNotFollowed) {
+  const struct {
+    const char* name;
+    std::function<void(nlohmann::json&)> edit;
+    const char* message;
+  } cases[] = {
+      {"cycle.gltf",
+       [](nlohmann::json& j) {
+         j["nodes"][0]["children"] = {1};
+         j["nodes"][1]["children"] = {0};
+         j["scenes"][0]["nodes"] = nlohmann::json::array();
+       },
+       "has two parents, or is its own child|is in a cycle"},
+      {"self.gltf", [](nlohmann::json& j) { j["nodes"][0]["children"] = {0}; },
+       "has two parents, or is its own child"},
+      {"child.gltf", [](nlohmann::json& j) { j["nodes"][0]["children"] = {9}; },
+       "node 0 names node 9, which does not exist"},
+      {"root.gltf", [](nlohmann::json& j) { j["scenes"][0]["nodes"] = {9}; },
+       "scene 0 names node 9, which does not exist"},
+      {"scene.gltf", [](nlohmann::json& j) { j["scene"] = 5; },
+       "the default scene 5 does not exist"},
+      {"nonroot.gltf",
+       [](nlohmann::json& j) {
+         j["nodes"][0]["children"] = {1};
+         j["scenes"][0]["nodes"] = {0, 1};
+       },
+       "scene 0 names node 1, which is not a root"},
+      {"version.gltf", [](nlohmann::json& j) { j["asset"]["version"] = "1.0"; },
+       "it is glTF 1.0, not 2.0"},
+  };
+  for (const auto& c : cases) {
+    const std::string message = error_for(model_with(c.name, c.edit));
+    EXPECT_NE(message.find("is not a valid glTF asset: "), std::string::npos) << message;
+    EXPECT_TRUE(std::regex_search(message, std::regex(c.message))) << c.name << ": " << message;
+  }
+  EXPECT_FALSE(fs::exists(path("out.glb")));
+}
+
+// The model's .bin is an input: an asset (or its .bin) written over it is refused.
+TEST_F(BrokenModel, TheAssetMayNotOverwriteTheModelsOwnFiles) {
+  const std::string model = model_with("model.gltf", [](nlohmann::json&) {});
+  const std::string bin_before = contents(path("base.bin"));
+  try {
+    GltfFile(path("base.gltf"), GltfFormat::text, model, 1.0);
+    ADD_FAILURE() << "no error";
+  } catch (const GltfError& e) {
+    EXPECT_NE(std::string(e.what()).find("base.bin', a file of the --gltf-mesh model"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(contents(path("base.bin")), bin_before);
+}
+
+// A model's camera without zfar (an infinite projection) keeps none: tinygltf would
+// write 0, which glTF forbids.
+TEST_F(BrokenModel, AnInfiniteCameraStaysInfinite) {
+  const std::string model = model_with(
+      "infinite.gltf", [](nlohmann::json& j) { j["cameras"][0]["perspective"].erase("zfar"); });
+  for (const char* name : {"with-infinite.gltf", "with-infinite.glb"}) {
+    const std::string file = path(name);
+    GltfFile(file, *gltf_format(file), model, 1.0).write(animation(false));
+    std::string text = contents(file);
+    if (gltf_format(file) == GltfFormat::binary) {
+      std::uint32_t length = 0;
+      std::memcpy(&length, text.data() + 12, 4);
+      text = text.substr(20, length);
+    }
+    const nlohmann::json json = nlohmann::json::parse(text);
+    ASSERT_EQ(json["cameras"].size(), 2u);
+    EXPECT_FALSE(json["cameras"][0]["perspective"].contains("zfar")) << name;
+    EXPECT_GT(json["cameras"][1]["perspective"]["zfar"], 0) << name;
+  }
 }
 
 }  // namespace
