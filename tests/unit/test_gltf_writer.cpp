@@ -64,6 +64,18 @@ class GltfWriter : public ::testing::Test {
     return model;
   }
 
+  // The asset's JSON: the whole .gltf, or a .glb's JSON chunk (after its 12-byte
+  // header and the chunk's length and type).
+  static nlohmann::json json_of(const std::string& file) {
+    std::string text = contents(file);
+    if (gltf_format(file) == GltfFormat::binary) {
+      std::uint32_t length = 0;
+      std::memcpy(&length, text.data() + 12, 4);
+      text = text.substr(20, length);
+    }
+    return nlohmann::json::parse(text);
+  }
+
   static std::string contents(const std::string& file) {
     std::ifstream in(file, std::ios::binary);
     std::stringstream s;
@@ -192,13 +204,7 @@ TEST_F(GltfWriter, TheZoomPointsAtTheLensWithNoTargetNode) {
   for (const char* name : {"z.gltf", "z.glb"}) {
     const std::string file = path(name);
     GltfFile(file, *gltf_format(file), "", 1.0).write(animation(true));
-    std::string text = contents(file);
-    if (gltf_format(file) == GltfFormat::binary) {
-      std::uint32_t length = 0;
-      std::memcpy(&length, text.data() + 12, 4);
-      text = text.substr(20, length);
-    }
-    const nlohmann::json json = nlohmann::json::parse(text);
+    const nlohmann::json json = json_of(file);
     EXPECT_EQ(json["extensionsUsed"], nlohmann::json::array({"KHR_animation_pointer"}));
     EXPECT_FALSE(json.contains("extensionsRequired"));
     const auto& channel = json["animations"][0]["channels"][4];
@@ -426,13 +432,7 @@ TEST_F(BrokenModel, AnInfiniteCameraStaysInfinite) {
   for (const char* name : {"with-infinite.gltf", "with-infinite.glb"}) {
     const std::string file = path(name);
     GltfFile(file, *gltf_format(file), model, 1.0).write(animation(false));
-    std::string text = contents(file);
-    if (gltf_format(file) == GltfFormat::binary) {
-      std::uint32_t length = 0;
-      std::memcpy(&length, text.data() + 12, 4);
-      text = text.substr(20, length);
-    }
-    const nlohmann::json json = nlohmann::json::parse(text);
+    const nlohmann::json json = json_of(file);
     ASSERT_EQ(json["cameras"].size(), 2u);
     EXPECT_FALSE(json["cameras"][0]["perspective"].contains("zfar")) << name;
     EXPECT_GT(json["cameras"][1]["perspective"]["zfar"], 0) << name;
