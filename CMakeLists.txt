@@ -61,6 +61,7 @@ add_library(keyframe_core STATIC
   src/trail_writer.cpp
   src/glider_mesh.cpp
   src/gltf_animation.cpp
+  src/gltf_mesh_input.cpp
   src/gltf_writer.cpp
   src/output_files.cpp
   src/timing_warnings.cpp
