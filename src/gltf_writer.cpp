@@ -49,7 +49,7 @@ void merge_buffers(tinygltf::Model& model) {
     view.byteOffset += offsets[static_cast<std::size_t>(view.buffer)];
     view.buffer = 0;
   }
-  model.buffers = {merged};
+  model.buffers = {std::move(merged)};
 }
 
 // Appends data to the asset's buffer, with a buffer view and an accessor over it.
@@ -57,13 +57,16 @@ class BufferBuilder {
  public:
   explicit BufferBuilder(tinygltf::Model& model) : model_(model) {}
 
-  int floats(const std::vector<float>& values, int type, int components, int target, bool bounds) {
+  // `components` floats an element: 1 (SCALAR), 3 (VEC3) or 4 (VEC4).
+  int floats(const std::vector<float>& values, int components, int target, bool bounds) {
     const int view = add_view(values.data(), values.size() * sizeof(float), target);
     tinygltf::Accessor accessor;
     accessor.bufferView = view;
     accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
     accessor.count = values.size() / static_cast<std::size_t>(components);
-    accessor.type = type;
+    accessor.type = components == 4   ? TINYGLTF_TYPE_VEC4
+                    : components == 3 ? TINYGLTF_TYPE_VEC3
+                                      : TINYGLTF_TYPE_SCALAR;
     if (bounds) {
       // glTF requires them for positions and for an animation's times.
       accessor.minValues.assign(values.begin(), values.begin() + components);
@@ -85,7 +88,7 @@ class BufferBuilder {
       values.insert(values.end(),
                     {static_cast<float>(g.x), static_cast<float>(g.y), static_cast<float>(g.z)});
     }
-    return floats(values, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, bounds);
+    return floats(values, 3, TINYGLTF_TARGET_ARRAY_BUFFER, bounds);
   }
 
   // Indices as 16-bit numbers when they fit, as most meshes' do.
@@ -176,7 +179,7 @@ struct SamplerInputs {
     for (const auto& [seen, index] : known) {
       if (seen == times) return index;
     }
-    const int index = buffer.floats(times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
+    const int index = buffer.floats(times, 1, 0, true);
     known.emplace_back(std::move(times), index);
     return index;
   }
@@ -188,10 +191,7 @@ void add_channel(tinygltf::Animation& animation, BufferBuilder& buffer, SamplerI
                  GltfChannel& channel, int node, const std::string& path) {
   tinygltf::AnimationSampler sampler;
   sampler.input = inputs.accessor(buffer, channel.times);
-  const int type = channel.width == 4   ? TINYGLTF_TYPE_VEC4
-                   : channel.width == 3 ? TINYGLTF_TYPE_VEC3
-                                        : TINYGLTF_TYPE_SCALAR;
-  sampler.output = buffer.floats(channel.values, type, channel.width, 0, false);
+  sampler.output = buffer.floats(channel.values, channel.width, 0, false);
   sampler.interpolation =
       channel.interpolation == GltfInterpolation::cubic_spline ? "CUBICSPLINE" : "LINEAR";
   animation.samplers.push_back(sampler);

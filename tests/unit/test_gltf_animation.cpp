@@ -187,25 +187,33 @@ TEST(GltfChannels, LinearAndSlerpAreTheKeysThemselves) {
 }
 
 // Keys a half turn apart: glTF's slerp has no shorter arc to take, so the curve's own
-// midpoint goes between them, and glTF's interpolation then turns keyframe's way.
+// midpoint goes between them, and glTF's interpolation then turns keyframe's way. The
+// midpoint is at the middle of its keys' times, counted from the first key like every
+// other time of the asset, also when the keys start late.
 TEST(GltfChannels, AHalfTurnGetsItsMidpoint) {
-  const Track track = make_track(
-      "0, 0,0,0, 0,1,0, 0\n"
-      "2, 1,0,0, 0,1,0, 180\n"
-      "3, 2,0,0, 0,1,0, 270\n");
-  const Interpolator interpolator(track, {});
-  const GltfAnimation a = record(interpolator, timing_of(track, 30));
-  const GltfChannel& r = a.object_rotation;
-  ASSERT_TRUE(r.exact);
-  EXPECT_EQ(r.times, (std::vector<float>{0, 1, 2, 3}));
-  Sampler sampler(interpolator);
-  for (double t = 0; t <= 3; t += 0.01) {
-    EXPECT_TRUE(
-        same_rotation(gltf_slerp(r, t), to_gltf(sampler.pose(t).orientation), kFloatTolerance))
-        << "t = " << t;
+  for (const char* keys : {"0, 0,0,0, 0,1,0, 0\n"
+                           "2, 1,0,0, 0,1,0, 180\n"
+                           "3, 2,0,0, 0,1,0, 270\n",
+                           "5, 0,0,0, 0,1,0, 0\n"
+                           "7, 1,0,0, 0,1,0, 180\n"
+                           "8, 2,0,0, 0,1,0, 270\n"}) {
+    const Track track = make_track(keys);
+    const Interpolator interpolator(track, {});
+    const GltfAnimation a = record(interpolator, timing_of(track, 30));
+    const GltfChannel& r = a.object_rotation;
+    ASSERT_TRUE(r.exact);
+    // The quarter turn from 180 to 270 degrees is not split.
+    EXPECT_EQ(r.times, (std::vector<float>{0, 1, 2, 3})) << keys;
+    Sampler sampler(interpolator);
+    for (double t = 0; t <= 3; t += 0.01) {
+      EXPECT_TRUE(same_rotation(gltf_slerp(r, t),
+                                to_gltf(sampler.pose(t + track.start_time()).orientation),
+                                kFloatTolerance))
+          << "t = " << t << " after " << track.start_time();
+    }
+    // The translation keeps only the keys.
+    EXPECT_EQ(a.object_translation.key_count(), 3u);
   }
-  // A quarter turn is not split.
-  EXPECT_EQ(a.object_translation.key_count(), 3u);
 }
 
 // Every Catmull-Rom kind, with either tangents, is glTF's CUBICSPLINE exactly: at the
@@ -356,26 +364,6 @@ TEST(GltfChannels, DescribeSaysWhichAreExactAndWhichBaked) {
   EXPECT_EQ(a.describe(),
             "object translation exact (CUBICSPLINE, 5 keys), rotation baked (41 frames); camera "
             "baked (41 frames), yfov constant (30.5369 degrees)");
-}
-
-// Keys that start late: the half turn's midpoint is at the middle of its keys' times,
-// counted from the first key like every other time of the asset.
-TEST(GltfChannels, AHalfTurnOfLateKeysGetsItsMidpointAtItsMiddle) {
-  const Track track = make_track(
-      "5, 0,0,0, 0,1,0, 0\n"
-      "7, 1,0,0, 0,1,0, 180\n"
-      "8, 2,0,0, 0,1,0, 270\n");
-  const Interpolator interpolator(track, {});
-  const GltfAnimation a = record(interpolator, timing_of(track, 30));
-  const GltfChannel& r = a.object_rotation;
-  ASSERT_TRUE(r.exact);
-  EXPECT_EQ(r.times, (std::vector<float>{0, 1, 2, 3}));
-  Sampler sampler(interpolator);
-  for (double t = 0; t <= 3; t += 0.01) {
-    EXPECT_TRUE(
-        same_rotation(gltf_slerp(r, t), to_gltf(sampler.pose(t + 5).orientation), kFloatTolerance))
-        << "t = " << t;
-  }
 }
 
 // A path from far away to close by the camera: the clip planes hold the object's
