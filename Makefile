@@ -10,6 +10,20 @@ WIDTH   ?= 640
 HEIGHT  ?= 480
 FPS     ?= 30
 KFLAGS  ?=
+# Motion blur (docs/motion-blur.md): MOTION_BLUR sub-frames a frame, averaged in linear
+# light, over a shutter open SHUTTER of the frame interval; 1 is none. make preview
+# leaves it out unless PREVIEW_MOTION_BLUR=yes.
+MOTION_BLUR ?= 1
+SHUTTER ?= 0.5
+PREVIEW_MOTION_BLUR ?= no
+ifneq ($(filter --motion-blur% --shutter%,$(KFLAGS)),)
+  $(error give the motion blur as MOTION_BLUR=N SHUTTER=S rather than in KFLAGS (make preview leaves it out unless PREVIEW_MOTION_BLUR=yes))
+endif
+ifeq ($(filter yes no,$(PREVIEW_MOTION_BLUR)),)
+  $(error PREVIEW_MOTION_BLUR must be yes or no, not '$(PREVIEW_MOTION_BLUR)')
+endif
+# blur_flags N: keyframe's options for N sub-frames (none for 1).
+blur_flags = $(if $(filter-out 1,$(1)),--motion-blur $(1) --shutter $(SHUTTER))
 CORES   := $(shell nproc 2>/dev/null || echo 2)
 # POV-Ray spends most of a small frame's wall time waiting, not computing: measured
 # on 2 cores (docs/rendering.md), 4 processes a core, each over a chunk of frames,
@@ -121,7 +135,7 @@ GLTF := $(OUT)/$(NAME).glb
 # GLTF_FLAGS= keeps the exact curves where glTF can hold them.
 GLTF_FLAGS ?= --gltf-bake
 scenes: deps-build build
-	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) \
+	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) $(call blur_flags,$(MOTION_BLUR)) \
 	  --poses "$(POSES)" --keys "$(KEYTABLE)" --gltf "$(GLTF)" $(GLTF_FLAGS) "$(KEYS)" "$(OUT)/$(NAME)_"
 render: deps-render scenes
 	@$(call render_frames,$(OUT),$(WIDTH),$(HEIGHT))
@@ -138,9 +152,11 @@ gif: deps-video render
 	@tools/encode gif "$(OUT)" "$(NAME)_" "$(OUT)/$(NAME).gif" $(FPS)
 
 # A draft in its own folder, OUT/preview/: half the size, no antialiasing, quick
-# quality; the frames of make render are not touched.
+# quality, no motion blur (unless PREVIEW_MOTION_BLUR=yes); the frames of make render
+# are not touched.
 preview: deps-render deps-video build
-	@$(KEYFRAME) --fps $(FPS) --width $(PREVIEW_WIDTH) --height $(PREVIEW_HEIGHT) $(KFLAGS) "$(KEYS)" "$(OUT)/preview/$(NAME)_"
+	@$(KEYFRAME) --fps $(FPS) --width $(PREVIEW_WIDTH) --height $(PREVIEW_HEIGHT) $(KFLAGS) \
+	  $(call blur_flags,$(if $(filter yes,$(PREVIEW_MOTION_BLUR)),$(MOTION_BLUR),1)) "$(KEYS)" "$(OUT)/preview/$(NAME)_"
 	@KF_QUALITY="$(PREVIEW_QUALITY)" $(call render_frames,$(OUT)/preview,$(PREVIEW_WIDTH),$(PREVIEW_HEIGHT))
 	@tools/encode gif "$(OUT)/preview" "$(NAME)_" "$(OUT)/$(NAME)-preview.gif" $(FPS)
 

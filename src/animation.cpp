@@ -187,6 +187,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   scene.aspect = options.camera.aspect();
   scene.object_radius = options.camera.object_radius;
   scene.frame_count = timing->count;
+  scene.blur = options.blur;
   scene.path = sample_path_bounds(interpolator, *timing);
   const auto plan_camera = [&] {
     try {
@@ -199,6 +200,10 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   CameraPlanner camera = plan_camera();
   scene.camera_min = camera.location_min();
   scene.camera_max = camera.location_max();
+  // The sub-frames walk the clip with a sampler and a camera of their own, each in
+  // increasing time as both expect (the sky carries over from view to view), so the
+  // frames' own views are those of a run without blur, byte for byte.
+  CameraPlanner subframe_camera = camera;
 
   const std::string template_copy_path =
       (std::filesystem::path(prefix_directory(options.output_prefix)) / include_name).string();
@@ -218,7 +223,11 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     messages << "keyframe: " << diagnostics.source_name() << ": " << track->size()
              << (track->size() == 1 ? " key, " : " keys, ") << timing->count
              << (timing->count == 1 ? " frame" : " frames") << " at " << format_number(options.fps)
-             << " fps; nothing written (--check)\n";
+             << " fps";
+    if (options.blur.enabled()) {
+      messages << ", " << options.blur.subframes << " sub-frames each (--motion-blur)";
+    }
+    messages << "; nothing written (--check)\n";
     return kExitSuccess;
   }
 
@@ -253,12 +262,13 @@ int run(const AnimationOptions& options, std::ostream& messages) {
       write_file_if_changed(template_copy_path, template_text);
     }
     if (options.trail) write_trail(options.output_prefix, interpolator, *timing);
-    frames.emplace(options.output_prefix, timing->count, digits);
+    frames.emplace(options.output_prefix, timing->count, digits, options.blur.subframes);
   }
 
-  Sampler sampler(interpolator);
+  Sampler sampler(interpolator), subframe_sampler(interpolator);
   std::string buffer;
-  std::uint64_t written = 0;
+  std::uint64_t written = 0, subframes_written = 0;
+  const bool blur = frames && options.blur.enabled();
   std::string row;
   std::optional<Progress> progress;
   progress.emplace(options.progress, timing->count, messages);
@@ -271,6 +281,16 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     if (frames) {
       write_scene(buffer, scene, frame);
       if (frames->write(i, buffer) == WriteResult::written) ++written;
+    }
+    for (int k = 0; blur && k < options.blur.subframes; ++k) {
+      FrameState sub;
+      sub.index = i;
+      sub.subframe = k;
+      sub.time = subframe_time(*timing, i, options.blur, k);
+      sub.pose = subframe_sampler.pose(sub.time);
+      sub.camera = subframe_camera.view(sub.time, sub.pose.position);
+      write_scene(buffer, scene, sub);
+      if (frames->write_subframe(i, k, buffer) == WriteResult::written) ++subframes_written;
     }
     if (poses) {
       row.clear();
@@ -285,7 +305,8 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   if (keys) keys->commit();
   if (write_frames) {
     // Only after every frame is in place: an interrupted run removes nothing.
-    const std::size_t removed = remove_stale_frames(options.output_prefix, timing->count, digits);
+    const std::size_t removed =
+        remove_stale_frames(options.output_prefix, timing->count, digits, options.blur.subframes);
     if (!options.trail) remove_stale_trail(options.output_prefix);
     messages << "keyframe: " << timing->count << (timing->count == 1 ? " frame, " : " frames, ")
              << format_number(track->end_time() - track->start_time()) << " s at "
@@ -297,6 +318,18 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     messages << " (" << written << " written, " << timing->count - written << " unchanged";
     if (removed > 0) messages << ", " << removed << " stale frame files removed";
     messages << ")\n";
+    if (blur) {
+      const std::uint64_t subframes =
+          timing->count * static_cast<std::uint64_t>(options.blur.subframes);
+      messages << "keyframe: motion blur: " << options.blur.subframes
+               << " sub-frames a frame, shutter " << format_number(options.blur.shutter) << " ("
+               << format_number(options.blur.shutter * 360)
+               << " degrees): " << subframe_path(options.output_prefix, 0, digits, 0) << " .. "
+               << subframe_path(options.output_prefix, timing->count - 1, digits,
+                                options.blur.subframes - 1)
+               << " (" << subframes_written << " written, " << subframes - subframes_written
+               << " unchanged)\n";
+    }
   }
   if (gltf) {
     GltfAnimation animation = gltf_channels->finish();

@@ -64,6 +64,12 @@ CLI::Validator open_unit_interval() {
                    "a number greater than 0 and less than 1");
 }
 
+// (0, 1]: --shutter, a share of the frame interval that may be all of it.
+CLI::Validator share_up_to_one() {
+  return number_in([](double v) { return v > 0 && v <= 1; },
+                   "a number greater than 0 and at most 1");
+}
+
 CLI::Validator zero_up_to(double highest) {
   return number_in([highest](double v) { return v >= 0 && v <= highest; },
                    "a number from 0 to " + keyframe::format_number(highest));
@@ -320,6 +326,20 @@ int main(int argc, char** argv) {
   add_choice(app, "--speed", options.interpolation.speed,
              {{"keys", keyframe::SpeedMode::keys}, {"constant", keyframe::SpeedMode::constant}},
              "keys: at each key at its time; constant: along the path at constant speed");
+  CLI::Option* blur_option =
+      app.add_option("--motion-blur", options.blur.subframes,
+                     "Motion blur: N sub-frame scenes a frame over the shutter, beside the "
+                     "frame's own; make render averages their images in linear light (1: none)")
+          ->type_name("N")
+          ->capture_default_str()
+          ->check(whole_number(1, keyframe::kMaxSubframes));
+  CLI::Option* shutter_option =
+      app.add_option("--shutter", options.blur.shutter,
+                     "With --motion-blur, the share of the frame interval the shutter is open, "
+                     "centred on the frame's time (0.5: a 180-degree shutter)")
+          ->type_name("S")
+          ->capture_default_str()
+          ->check(share_up_to_one());
   app.add_flag("--trail", options.trail,
                "Draw the path and the keys in every frame (one include beside the frames)");
   const CLI::Validator a_path(
@@ -412,6 +432,17 @@ int main(int argc, char** argv) {
         "--tangents time shapes a smooth curve: give --translation catmull-rom, centripetal or "
         "chordal, or --rotation bezier or squad (linear and slerp have no tangents)";
   }
+  if (misplaced.empty() && shutter_option->count() > 0 && !options.blur.enabled()) {
+    misplaced = "--shutter is the motion blur's: give --motion-blur N (2 to " +
+                std::to_string(keyframe::kMaxSubframes) + ") too";
+  }
+  if (misplaced.empty() && options.blur.enabled() && options.output_prefix.empty() &&
+      !options.check) {
+    misplaced =
+        "--motion-blur writes sub-frame scenes beside the frames: give OUTPREFIX (--poses "
+        "and --gltf take the frames' own times)";
+  }
+  (void)blur_option;
   if (!misplaced.empty()) {
     std::cerr << "keyframe: error: " << misplaced << '\n' << kUsageLine;
     return keyframe::kExitUsageError;

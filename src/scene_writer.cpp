@@ -34,12 +34,34 @@ void write_scene(std::string& out, const SceneSettings& settings, const FrameSta
   const CameraView& camera = frame.camera;
   const Quat& q = frame.pose.orientation;
 
+  const bool subframe = frame.subframe >= 0;
   out += "// Frame ";
   out += std::to_string(frame.index);
+  if (subframe) {
+    out += ", sub-frame ";
+    out += std::to_string(frame.subframe);
+    out += " of ";
+    out += std::to_string(settings.blur.subframes);
+    out += " (motion blur),";
+  }
   out += " of an animation made by keyframe; regenerate it rather than edit it.\n";
+  if (!subframe && settings.blur.enabled()) {
+    // The renderer finds the sub-frames by their names; this line is for the reader,
+    // and makes the scene change whenever the blur does.
+    out += "// Motion blur: its image is the mean of sub-frames _s00 .. _s";
+    out += std::to_string((settings.blur.subframes - 1) / 10);
+    out += std::to_string((settings.blur.subframes - 1) % 10);
+    out += " (shutter ";
+    append_number(out, settings.blur.shutter);
+    out += " of the frame interval), in linear light.\n";
+  }
   out += "#version 3.7;\n\n";
   append_declare(out, "KF_Frame", static_cast<double>(frame.index));
   append_declare(out, "KF_Frame_Count", static_cast<double>(settings.frame_count));
+  if (subframe) {
+    append_declare(out, "KF_Subframe", static_cast<double>(frame.subframe));
+    append_declare(out, "KF_Subframes", static_cast<double>(settings.blur.subframes));
+  }
   append_declare(out, "KF_Time", frame.time);
   append_declare(out, "KF_Position", frame.pose.position);
   out += "#declare KF_Orientation = <";

@@ -10,6 +10,7 @@ add_executable(keyframe_unit_tests
   unit/test_quaternion.cpp
   unit/test_interpolate.cpp
   unit/test_sampler.cpp
+  unit/test_motion_blur.cpp
   unit/test_parse.cpp
   unit/test_pose_table.cpp
   unit/test_validate.cpp
@@ -196,6 +197,17 @@ kf_add_test(cli.trail-files 0 "trail-files: one include, 14 points and 4 keys, i
                                ${KF_EXAMPLE} ${KF_WORK}/trail-files)
 kf_bad_test(trail-quote 1 "keyframe: error: trail file name 'a\"_trail.inc' must not contain"
             --trail ${KF_EXAMPLE} @OUT@/a\"_)
+
+# --motion-blur: the sub-frame scenes, their times, poses and cameras; no blur at N = 1;
+# tables and glTF at the frames' times; reruns and stale sub-frames.
+kf_add_test(cli.motion-blur-files 0 "motion-blur-files: 164 sub-frame times, 41 frames. N = 1 is no blur"
+            LABELS cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/motion-blur-files $<TARGET_FILE:keyframe>
+                               ${KF_EXAMPLE} ${KF_WORK}/motion-blur-files)
+# make takes the blur as MOTION_BLUR=N, so that make preview can leave it out.
+kf_add_test(cli.make-blur-in-kflags 2 "give the motion blur as MOTION_BLUR=N SHUTTER=S rather than in KFLAGS"
+            LABELS cli COMMAND make -C ${PROJECT_SOURCE_DIR} -n scenes BUILD=${CMAKE_BINARY_DIR} KFLAGS=--motion-blur=4)
+kf_cli_test(check-motion-blur 0 "4 keys, 121 frames at 30 fps, 8 sub-frames each \\(--motion-blur\\). nothing written"
+            --check --motion-blur 8 ${KF_EXAMPLE})
 
 # SIGKILL at many moments of a large run leaves only whole frames; a rerun repairs the set.
 kf_add_test(cli.kill 0 "[0-9]+ kills, [1-9][0-9]* while frames were being written, 0 failures"
@@ -676,7 +688,7 @@ kf_add_test(video.encode-failure 0 "encode-failure: a garbage and a cut frame na
 kf_add_test(video.sheet 0 "sheet-check: 12 frames with the keys, every frame of 5, 12 evenly spread of 100 beside 20 keys. 4x3 tiles. bad input named, nothing written"
             SKIPPABLE LABELS video
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/sheet-check ${PROJECT_SOURCE_DIR}/tools ${KF_WORK}/video-sheet)
-kf_add_test(video.make-targets 0 "make-targets: make video, gif, sheet and plots made their files. a second make video encoded nothing. make preview made 49 frames of 32x24 and its GIF, the full-quality frames untouched"
+kf_add_test(video.make-targets 0 "make-targets: make video, gif, sheet and plots made their files. a second make video encoded nothing. make preview made 49 frames of 32x24 and its GIF, the full-quality frames untouched, no blur unless asked"
             SKIPPABLE LABELS video render povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/make-targets ${PROJECT_SOURCE_DIR}
                     $<TARGET_FILE_DIR:keyframe> $<TARGET_FILE:png_pixels> ${KF_EXAMPLE} ${KF_WORK}/video-make-targets)

@@ -8,6 +8,7 @@
 
 #include "keyframe/camera.hpp"
 #include "keyframe/interpolate.hpp"
+#include "keyframe/motion_blur.hpp"
 #include "keyframe/track.hpp"
 
 namespace keyframe {
@@ -32,6 +33,7 @@ struct AnimationOptions {
   bool progress = false;               // show a progress line (standard error is a terminal)
   bool trail = false;                  // --trail: write the path's include, frames include it
   CameraSettings camera;
+  MotionBlur blur;             // --motion-blur, --shutter: sub-frame scenes beside the frames
   std::string camera_path;     // --camera path:FILE: the FILE
   std::string poses_path;      // --poses: a CSV row a frame ("-": standard output)
   std::string keys_path;       // --keys: a CSV row a key ("-": standard output)

@@ -6,6 +6,7 @@
 
 #include "keyframe/camera.hpp"
 #include "keyframe/interpolate.hpp"
+#include "keyframe/motion_blur.hpp"
 #include "keyframe/number_format.hpp"
 
 namespace keyframe {
@@ -21,16 +22,22 @@ struct SceneSettings {
   PathBounds path;
   Vec3 camera_min, camera_max;  // the box of the camera's locations over the clip
   std::uint64_t frame_count = 1;
+  // --motion-blur and --shutter (motion_blur.hpp). With sub-frames, each frame's own
+  // scene says so in a comment (so that it changes, and its image is rendered again,
+  // whenever the blur does); without, frames are as they always were.
+  MotionBlur blur;
 };
 
 struct FrameState {
   std::uint64_t index = 0;
-  double time = 0;  // s
+  double time = 0;  // s: the frame's time, or its sub-frame's
   Pose pose;
   CameraView camera;
+  int subframe = -1;  // which sub-frame of frame `index` this is; -1: the frame itself
 };
 
-// The whole scene file of one frame, replacing the contents of `out`.
+// The whole scene file of one frame, or of one of its sub-frames (which also declares
+// KF_Subframe and KF_Subframes), replacing the contents of `out`.
 void write_scene(std::string& out, const SceneSettings& settings, const FrameState& frame);
 
 // POV-Ray `matrix` triples for a pose: images of x, y, z, then the translation.

@@ -94,3 +94,22 @@ kf_bad_test(max-frames-zero 2 "keyframe: error: --max-frames: expected a whole n
             --max-frames 0 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(extra-argument 2 "keyframe: error: unexpected argument 'extra': expected only INFILE and OUTPREFIX"
             ${KF_EXAMPLE} @OUT@/a_ extra)
+# --motion-blur N: 1 to 64 sub-frames; --shutter S in (0, 1], and only with a blur.
+kf_bad_test(motion-blur-zero 2 "keyframe: error: --motion-blur: expected a whole number from 1 to 64, got '0'"
+            --motion-blur 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(motion-blur-too-many 2 "keyframe: error: --motion-blur: expected a whole number from 1 to 64, got '65'"
+            --motion-blur 65 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(motion-blur-fraction 2 "keyframe: error: --motion-blur: expected a whole number from 1 to 64, got '2.5'"
+            --motion-blur 2.5 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(shutter-zero 2 "keyframe: error: --shutter: expected a number greater than 0 and at most 1, got '0'"
+            --motion-blur 4 --shutter 0 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(shutter-over-one 2 "keyframe: error: --shutter: expected a number greater than 0 and at most 1, got '1.01'"
+            --motion-blur 4 --shutter 1.01 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(shutter-negative 2 "keyframe: error: --shutter: expected a number greater than 0 and at most 1, got '-0.5'"
+            --motion-blur 4 --shutter=-0.5 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(shutter-nan 2 "keyframe: error: --shutter: expected a number greater than 0 and at most 1, got 'nan'"
+            --motion-blur 4 --shutter nan ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(shutter-without-blur 2 "keyframe: error: --shutter is the motion blur's: give --motion-blur N \\(2 to 64\\) too"
+            --shutter 0.5 ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(motion-blur-without-frames 2 "keyframe: error: --motion-blur writes sub-frame scenes beside the frames: give OUTPREFIX"
+            --motion-blur 4 --gltf @OUT@/a.glb ${KF_EXAMPLE})

@@ -24,6 +24,15 @@ TEST(FrameNames, PadToFourDigitsOrMore) {
   EXPECT_EQ(frame_path("f", 12345, 5), "f12345.pov");
 }
 
+TEST(FrameNames, SubframesAreTheFrameNameAndTwoDigits) {
+  EXPECT_EQ(subframe_path("out/anim_", 7, 4, 0), "out/anim_0007_s00.pov");
+  EXPECT_EQ(subframe_path("f", 12345, 5, 63), "f12345_s63.pov");
+  EXPECT_TRUE(is_frame_file_name("out/anim_", "out/anim_0007_s03.pov"));
+  EXPECT_TRUE(is_frame_file_name("out/anim_", "out/anim_0007_s03.pov.tmp.Ab12yZ"));
+  EXPECT_FALSE(is_frame_file_name("out/anim_", "out/anim_0007_s3.pov"));
+  EXPECT_FALSE(is_frame_file_name("out/anim_", "out/anim_0007_s03.png"));
+}
+
 TEST(FrameNames, DirectoryOfThePrefix) {
   EXPECT_EQ(prefix_directory("out/anim_"), "out");
   EXPECT_EQ(prefix_directory("anim_"), ".");
@@ -176,6 +185,23 @@ TEST_F(WriteFile, FrameWriterWritesNewKeepsUnchangedAndReplacesChanged) {
   EXPECT_EQ(files_in_dir(), 4u);  // no temporary left
 }
 
+TEST_F(WriteFile, FrameWriterWritesSubframesAsItWritesFrames) {
+  write_file_if_changed(path("f_0001_s01.pov"), "one, one");
+  write_file_if_changed(path("f_0001_s02.pov"), "old");
+  const auto old_time = fs::last_write_time(path("f_0001_s01.pov")) - std::chrono::hours(1);
+  fs::last_write_time(path("f_0001_s01.pov"), old_time);
+  FrameWriter writer(path("f_"), 2, 4, 3);
+  EXPECT_EQ(writer.write(1, "one"), WriteResult::written);
+  EXPECT_EQ(writer.write_subframe(1, 0, "one, zero"), WriteResult::written);
+  EXPECT_EQ(writer.write_subframe(1, 1, "one, one"), WriteResult::unchanged);
+  EXPECT_EQ(writer.write_subframe(1, 2, "one, two"), WriteResult::written);
+  EXPECT_EQ(fs::last_write_time(path("f_0001_s01.pov")), old_time);
+  EXPECT_EQ(contents(path("f_0001_s00.pov")), "one, zero");
+  EXPECT_EQ(contents(path("f_0001_s02.pov")), "one, two");
+  EXPECT_EQ(contents(path("f_0001.pov")), "one");
+  EXPECT_EQ(files_in_dir(), 4u);  // no temporary left
+}
+
 TEST_F(WriteFile, FrameWriterReportsAMissingDirectory) {
   EXPECT_THROW(FrameWriter(path("missing/f_"), 2, 4), std::runtime_error);
 }
@@ -229,6 +255,31 @@ TEST_F(StaleFrames, RemovesFramesBeyondThisRunAndNothingElse) {
                               "a_0007.pov.tmp.Ab12yZ"}) {
     EXPECT_FALSE(exists(removed)) << removed;
   }
+}
+
+TEST_F(StaleFrames, RemovesSubframesBeyondThisRunsBlur) {
+  for (const char* name :
+       {"a_0000.pov", "a_0000_s00.pov", "a_0000_s01.pov", "a_0000_s02.pov", "a_0001_s00.pov",
+        "a_0005_s00.pov", "a_00000_s00.pov", "a_0000_s03.pov.tmp.Ab12yZ", "a_0000_s3.pov",
+        "a_0000_s100.pov", "a_0000_x00.pov", "a_0000_s00.png", "a_0000_s00.txt"}) {
+    touch(name);
+  }
+  // Two frames of two sub-frames: _s02, frame 5's and the wider name's go, and the
+  // killed run's temporary.
+  EXPECT_EQ(remove_stale_frames((dir_ / "a_").string(), 2, 4, 2), 4u);
+  for (const char* kept :
+       {"a_0000.pov", "a_0000_s00.pov", "a_0000_s01.pov", "a_0001_s00.pov", "a_0000_s3.pov",
+        "a_0000_s100.pov", "a_0000_x00.pov", "a_0000_s00.png", "a_0000_s00.txt"}) {
+    EXPECT_TRUE(exists(kept)) << kept;
+  }
+  for (const char* removed :
+       {"a_0000_s02.pov", "a_0005_s00.pov", "a_00000_s00.pov", "a_0000_s03.pov.tmp.Ab12yZ"}) {
+    EXPECT_FALSE(exists(removed)) << removed;
+  }
+  // Without blur, no sub-frame scene is this run's.
+  EXPECT_EQ(remove_stale_frames((dir_ / "a_").string(), 2, 4), 3u);
+  EXPECT_TRUE(exists("a_0000.pov"));
+  EXPECT_FALSE(exists("a_0000_s00.pov"));
 }
 
 }  // namespace

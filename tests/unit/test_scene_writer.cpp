@@ -82,6 +82,35 @@ TEST(WriteScene, DeclaresEveryNameOnceAndPlacesTheObject) {
   EXPECT_EQ(scene.find("nan"), std::string::npos);
 }
 
+TEST(WriteScene, SubframesSayWhichAndFramesSayTheyAreBlurred) {
+  SceneSettings settings;
+  settings.template_include = "t.inc";
+  FrameState frame;
+  frame.index = 7;
+  frame.time = 0.25;
+  std::string unblurred, blurred, subframe;
+  write_scene(unblurred, settings, frame);
+  settings.blur = {8, 0.5};
+  write_scene(blurred, settings, frame);
+  // The frame's own scene: one line more, the rest as without blur.
+  const std::string line =
+      "// Motion blur: its image is the mean of sub-frames _s00 .. _s07 (shutter 0.5 of the "
+      "frame interval), in linear light.\n";
+  const std::size_t second = unblurred.find('\n') + 1;
+  EXPECT_EQ(blurred, unblurred.substr(0, second) + line + unblurred.substr(second));
+  EXPECT_EQ(blurred.find("KF_Subframe"), std::string::npos);
+
+  frame.subframe = 3;
+  frame.time = 0.2421875;
+  write_scene(subframe, settings, frame);
+  EXPECT_EQ(subframe.rfind("// Frame 7, sub-frame 3 of 8 (motion blur), of an animation", 0), 0u);
+  EXPECT_NE(subframe.find("#declare KF_Frame = 7;\n"), std::string::npos);
+  EXPECT_NE(subframe.find("#declare KF_Subframe = 3;\n#declare KF_Subframes = 8;\n"),
+            std::string::npos);
+  EXPECT_NE(subframe.find("#declare KF_Time = 0.2421875;\n"), std::string::npos);
+  EXPECT_EQ(subframe.find("// Motion blur"), std::string::npos);
+}
+
 TEST(WriteScene, ReplacesTheBuffer) {
   SceneSettings settings;
   settings.template_include = "t.inc";
