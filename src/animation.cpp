@@ -192,7 +192,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   const auto plan_camera = [&] {
     try {
       return CameraPlanner(interpolator, *timing, options.camera, scene.path,
-                           keyed_camera ? &*keyed_camera : nullptr);
+                           keyed_camera ? &*keyed_camera : nullptr, options.blur);
     } catch (const CameraError& e) {
       throw RunError("--camera path:" + options.camera_path + ": " + e.what());
     }

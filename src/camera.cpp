@@ -74,7 +74,7 @@ std::optional<double> framing_angle_degrees(Vec3 location, Vec3 object,
 
 CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming& timing,
                              const CameraSettings& settings, const PathBounds& path,
-                             const CameraPath* keyed)
+                             const CameraPath* keyed, const MotionBlur& blur)
     : settings_(settings), path_(path), keyed_(keyed) {
   fixed_location_ = fixed_camera_location(path, settings);
   // A single frame shows no motion: nothing to smooth, no direction of travel (and a
@@ -95,21 +95,33 @@ CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming
   // One pass over the frames for the box of camera locations, and to check that a
   // keyed camera keeps out of the object (the planned modes keep out by construction).
   Sampler sampler(interpolator);
+  // `where`: "frame 7", or "frame 7, sub-frame 2", for the message.
+  const auto check_keyed = [&](double t, Vec3 object, Vec3 at, const std::string& where) {
+    if (settings.mode != CameraMode::path || framing_angle_degrees(at, object, settings)) return;
+    const double distance = length(object - at);
+    throw CameraError("the camera comes too close to the object at t = " + format_number(t) +
+                      " s (" + where + "): " + format_number(distance) + " from its origin, " +
+                      (distance <= settings.object_radius ? "inside" : "too near to frame") +
+                      " its bounding sphere of radius " + format_number(settings.object_radius) +
+                      " (--object-radius); move the camera keys farther from the object's path");
+  };
   for (std::uint64_t i = 0; i < timing.count; ++i) {
     const double t = timing.time(i);
     const Vec3 object = sampler.position(t);
     const Vec3 at = location(t, object);
-    if (settings.mode == CameraMode::path && !framing_angle_degrees(at, object, settings)) {
-      const double distance = length(object - at);
-      throw CameraError("the camera comes too close to the object at t = " + format_number(t) +
-                        " s (frame " + std::to_string(i) + "): " + format_number(distance) +
-                        " from its origin, " +
-                        (distance <= settings.object_radius ? "inside" : "too near to frame") +
-                        " its bounding sphere of radius " + format_number(settings.object_radius) +
-                        " (--object-radius); move the camera keys farther from the object's path");
-    }
+    check_keyed(t, object, at, "frame " + std::to_string(i));
+    // The box is the frames' alone, so that a blur leaves the frames' scenes as they were.
     location_min_ = i == 0 ? at : component_min(location_min_, at);
     location_max_ = i == 0 ? at : component_max(location_max_, at);
+  }
+  for (std::uint64_t i = 0; blur.enabled() && settings.mode == CameraMode::path && i < timing.count;
+       ++i) {
+    for (int k = 0; k < blur.subframes; ++k) {
+      const double t = subframe_time(timing, i, blur, k);
+      const Vec3 object = sampler.position(t);
+      check_keyed(t, object, location(t, object),
+                  "frame " + std::to_string(i) + ", sub-frame " + std::to_string(k));
+    }
   }
 }
 

@@ -264,6 +264,16 @@ include(bad/options.cmake)
 set(KF_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
 string(REPEAT "x" 1048576 kf_megabyte)
 file(WRITE ${KF_GENERATED}/long-line.key "0, 0,0,0, 0,1,0, 0\n1, 1,0,0, 0,1,0, 0 # ${kf_megabyte}\n")
+# A keyed camera clear of the object at every frame but not at a sub-frame between two
+# (it crosses a still object at t = 2.5 s, frames at 2 and 3): the sub-frame is named.
+file(WRITE ${KF_GENERATED}/still-at-origin.key "0, 0,0,0, 0,1,0, 0\n4, 0,0,0, 0,1,0, 0\n")
+file(WRITE ${KF_GENERATED}/crossing-camera.txt "0, -12.5, 0, 0\n4, 7.5, 0, 0\n")
+kf_bad_test(camera-path-close-at-a-subframe 1
+            "keyframe: error: --camera path:[^ ]*crossing-camera.txt: the camera comes too close to the object at t = 2.375 s \\(frame 2, sub-frame 3\\): 0.625 from its origin, inside"
+            --fps 1 --motion-blur 4 --shutter 1 --camera path:${KF_GENERATED}/crossing-camera.txt
+            ${KF_GENERATED}/still-at-origin.key @OUT@/a_)
+kf_cli_test(camera-path-clear-at-every-frame 0 "^keyframe: 5 frames"
+            --fps 1 --camera path:${KF_GENERATED}/crossing-camera.txt ${KF_GENERATED}/still-at-origin.key @OUT@/a_)
 kf_bad_test(long-line 1
             "long-line.key:2:1: error: line 2 is 1048597 bytes long, more than the limit of 65536: this does not look like a text file of numbers"
             ${KF_GENERATED}/long-line.key @OUT@/a_)

@@ -32,6 +32,7 @@
 #include "keyframe/camera_sky.hpp"
 #include "keyframe/interpolate.hpp"
 #include "keyframe/math.hpp"
+#include "keyframe/motion_blur.hpp"
 #include "keyframe/sampler.hpp"
 
 namespace keyframe {
@@ -96,9 +97,11 @@ struct CameraError : std::runtime_error {
 class CameraPlanner {
  public:
   // `keyed` is the camera path of CameraMode::path (and must then be given). Throws
-  // CameraError when a keyed camera comes within the object's radius at some frame.
+  // CameraError when a keyed camera comes within the object's radius at some frame,
+  // or at some sub-frame of `blur` (whose scenes are views too).
   CameraPlanner(const Interpolator& interpolator, const FrameTiming& timing,
-                const CameraSettings& settings, const PathBounds& path, const CameraPath* keyed);
+                const CameraSettings& settings, const PathBounds& path, const CameraPath* keyed,
+                const MotionBlur& blur = {});
 
   CameraView view(double t, Vec3 object_position);
 
