@@ -133,7 +133,12 @@ void fuzz_track(const Track& track, std::uint32_t h) {
   scene.template_include = "default.inc";
   scene.frame_count = timing->count;
   scene.path = sample_path_bounds(interpolator, *timing);
-  CameraPlanner planner(interpolator, *timing, camera, scene.path, nullptr);
+  // Half the inputs blurred, with a whole-interval shutter: sub-frames reach half a
+  // frame before the first frame and after the last.
+  if ((h >> 14) & 1) scene.blur = {3, 1.0};
+  CameraPlanner planner(interpolator, *timing, camera, scene.path, nullptr, scene.blur);
+  CameraPlanner subframe_planner = planner;
+  Sampler subframe_sampler(interpolator);
   scene.camera_min = planner.location_min();
   scene.camera_max = planner.location_max();
   std::string text;
@@ -151,6 +156,16 @@ void fuzz_track(const Track& track, std::uint32_t h) {
     require(frame.camera.angle_degrees > 0 && frame.camera.angle_degrees < 180);
     write_scene(text, scene, frame);  // throws on anything not finite
     gltf.add_frame(frame);            // so does this
+    for (int k = 0; scene.blur.enabled() && k < scene.blur.subframes; ++k) {
+      FrameState sub = frame;
+      sub.subframe = k;
+      sub.time = subframe_time(*timing, i, scene.blur, k);
+      sub.pose = subframe_sampler.pose(sub.time);
+      sub.camera = subframe_planner.view(sub.time, sub.pose.position);
+      require(camera.mode == CameraMode::fixed ||
+              length(sub.camera.location - sub.pose.position) > camera.object_radius);
+      write_scene(text, scene, sub);
+    }
   }
   check_gltf(gltf.finish(), timing->count);
   // Both ends and around every key, as the tests do.
