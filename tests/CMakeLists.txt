@@ -450,6 +450,23 @@ kf_add_test(render.render-frames 0 "broken template stopped cleanly" SKIPPABLE L
                     ${PROJECT_SOURCE_DIR}/tools/render-frames $<TARGET_FILE:png_pixels> ${KF_EXAMPLE}
                     ${PROJECT_SOURCE_DIR}/templates/default.inc ${KF_WORK}/render-frames)
 
+# make render with sub-frames (keyframe --motion-blur N): the frames, the mean in linear
+# light, and interrupts; three tests that run side by side (tests/render/blur-render-check).
+foreach(part frames linear interrupt)
+  if(part STREQUAL frames)
+    set(pass "blur-render-check: [0-9]+ frames of 4 sub-frames, one PNG each and no sub-frame PNG left. a rerun rendered none. a touched and a changed sub-frame re-rendered their frame alone. a missing and an extra sub-frame stopped the plan. --motion-blur 1 pixel-equal to no blur. copies of the frame averaged within")
+  elseif(part STREQUAL linear)
+    set(pass "blur-render-check: the mean in linear light within [0-9.]+ levels \\([0-9.]+ for the mean of sRGB values\\). averaged two at a time within 1 level. a failing sub-frame named. no ImageMagick refused")
+  else()
+    set(pass "blur-render-check: [0-9]+ frames of 4 sub-frames interrupted by SIGINT, SIGTERM and a group's SIGINT: [0-9]+, [0-9]+ and [0-9]+ whole PNGs kept, nothing partial. the rerun rendered the other [0-9]+")
+  endif()
+  kf_add_test(render.blur-${part} 0 "${pass}" SKIPPABLE LABELS render povray
+              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/blur-render-check ${part} $<TARGET_FILE:keyframe>
+                      ${PROJECT_SOURCE_DIR}/tools $<TARGET_FILE:png_pixels> ${KF_EXAMPLE}
+                      ${PROJECT_SOURCE_DIR}/templates/default.inc ${CMAKE_CURRENT_SOURCE_DIR}/render/ball.inc
+                      ${KF_WORK}/blur-${part})
+endforeach()
+
 # make render SCHEDULER=slurm on a private one-node Slurm cluster (tests/slurm/).
 kf_add_test(render.slurm 0 "slurm-render-check: [0-9]+ frames through a Slurm job array, pixel-equal to a local render. a rerun after deleting 2 PNGs rendered 2. a frame that fails was named"
             SKIPPABLE LABELS render povray slurm
