@@ -473,7 +473,7 @@ kf_add_test(render.slurm 0 "slurm-render-check: [0-9]+ frames through a Slurm jo
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm-render-check ${PROJECT_SOURCE_DIR}/tools
                     $<TARGET_FILE:keyframe> $<TARGET_FILE:png_pixels> ${KF_EXAMPLE}
                     ${PROJECT_SOURCE_DIR}/templates/default.inc ${KF_WORK}/slurm)
-set_tests_properties(render.slurm PROPERTIES COST 90)  # about 40 s, mostly sbatch --wait's polling
+set_tests_properties(render.slurm PROPERTIES COST 90)  # about 50 s, mostly sbatch --wait's polling
 
 # Editing one key re-renders only the frames whose scene changed.
 kf_add_test(render.incremental 0 "edited one key: [1-9][0-9]* of [0-9]+ frames rewritten and re-rendered"
