@@ -74,7 +74,7 @@ kf_add_test(fuzz.regressions 0 "[1-9][0-9]* inputs replayed" LABELS unit
                     ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 
 foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check png_pixels
-             trail_check poses_check gltf_check)
+             trail_check poses_check gltf_check blur_check)
   add_executable(${tool} tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS})
 endforeach()
