@@ -475,6 +475,12 @@ kf_add_test(render.slurm 0 "slurm-render-check: [0-9]+ frames through a Slurm jo
                     ${PROJECT_SOURCE_DIR}/templates/default.inc ${KF_WORK}/slurm)
 set_tests_properties(render.slurm PROPERTIES COST 90)  # about 50 s, mostly sbatch --wait's polling
 
+# --motion-blur: a fast ball's streak spans the shutter's poses and keeps the frame's
+# linear light, which averaging the sRGB values loses (tests/render/motion-blur-check).
+kf_add_test(render.motion-blur-ball 0 "(^|\n)blur_check: streak [^\n]*: ok\n" SKIPPABLE LABELS render povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/motion-blur-check $<TARGET_FILE:keyframe>
+                    ${PROJECT_SOURCE_DIR}/tools/render-frames $<TARGET_FILE:blur_check> ${KF_WORK}/motion-blur-ball)
+
 # Editing one key re-renders only the frames whose scene changed.
 kf_add_test(render.incremental 0 "edited one key: [1-9][0-9]* of [0-9]+ frames rewritten and re-rendered"
             SKIPPABLE LABELS render povray
