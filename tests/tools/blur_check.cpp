@@ -1,5 +1,5 @@
 // blur_check BLURRED.ppm UNBLURRED.ppm OPENING.ppm CLOSING.ppm SRGB_MEAN.ppm
-//            [THRESHOLD END_PX LIGHT_TOLERANCE MIN_LOSS MAX_LOSS]
+//            [THRESHOLD END_PX CENTRE_PX LIGHT_TOLERANCE MIN_LOSS MAX_LOSS]
 //
 // A fast bright ball on black (tests/render/bright-ball.inc), 8-bit sRGB images:
 //   BLURRED    the frame rendered with motion blur;
@@ -15,6 +15,11 @@
 //     linear light) has the bounding box of the two reference balls together within
 //     END_PX (2) on each of its four sides, and the references are far enough apart
 //     (4 END_PX) that a ball which did not streak would fail;
+//   - the centroid of the blurred frame's light is the unblurred frame's within
+//     CENTRE_PX (0.15): the shutter is centred on the frame's time, so the mean pose
+//     is the frame's. (The ball nears the camera and grows 5 % over the shutter,
+//     which moves the centroid about 0.05 px towards the closing; a sub-frame left
+//     out at one end of 16 moves it half a step, 0.35 px, too little for END_PX.)
 //   - the blurred frame's total linear light is the unblurred frame's within
 //     LIGHT_TOLERANCE (0.02): averaging in linear light keeps the light;
 //   - the sRGB-mean frame fails that light check, short by MIN_LOSS to MAX_LOSS
@@ -54,6 +59,21 @@ double total_light(const keyframe::test::Image& image) {
   return sum;
 }
 
+// The centroid of the image's linear light, in pixels (a pixel's centre at +0.5).
+void centroid(const keyframe::test::Image& image, double& cx, double& cy) {
+  double sum = 0, sx = 0, sy = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const double v = linear(image, static_cast<std::size_t>(y) * image.width + x);
+      sum += v;
+      sx += v * (x + 0.5);
+      sy += v * (y + 0.5);
+    }
+  }
+  cx = sum > 0 ? sx / sum : 0;
+  cy = sum > 0 ? sy / sum : 0;
+}
+
 Box extent(const keyframe::test::Image& image, double threshold) {
   Box box{image.width, image.height, -1, -1};
   for (int y = 0; y < image.height; ++y) {
@@ -77,16 +97,18 @@ std::string describe(const Box& box) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 6 && argc != 11) {
+  if (argc != 6 && argc != 12) {
     std::cerr << "usage: blur_check BLURRED.ppm UNBLURRED.ppm OPENING.ppm CLOSING.ppm SRGB_MEAN.ppm "
-                 "[THRESHOLD END_PX LIGHT_TOLERANCE MIN_LOSS MAX_LOSS]\n";
+                 "[THRESHOLD END_PX CENTRE_PX LIGHT_TOLERANCE MIN_LOSS MAX_LOSS]\n";
     return 2;
   }
-  const double threshold = argc == 11 ? std::atof(argv[6]) : 0.01;
-  const int end_px = argc == 11 ? std::atoi(argv[7]) : 2;
-  const double light_tolerance = argc == 11 ? std::atof(argv[8]) : 0.02;
-  const double min_loss = argc == 11 ? std::atof(argv[9]) : 0.15;
-  const double max_loss = argc == 11 ? std::atof(argv[10]) : 0.40;
+  const bool given = argc == 12;
+  const double threshold = given ? std::atof(argv[6]) : 0.01;
+  const int end_px = given ? std::atoi(argv[7]) : 2;
+  const double centre_px = given ? std::atof(argv[8]) : 0.15;
+  const double light_tolerance = given ? std::atof(argv[9]) : 0.02;
+  const double min_loss = given ? std::atof(argv[10]) : 0.15;
+  const double max_loss = given ? std::atof(argv[11]) : 0.40;
 
   keyframe::test::Image blurred, unblurred, opening, closing, srgb_mean;
   for (auto [path, image] : {std::pair{argv[1], &blurred}, {argv[2], &unblurred}, {argv[3], &opening},
@@ -133,6 +155,11 @@ int main(int argc, char** argv) {
     std::cout << "blur_check: " << argv[2] << " is black: FAIL\n";
     return 1;
   }
+  double bx, by, ux, uy;
+  centroid(blurred, bx, by);
+  centroid(unblurred, ux, uy);
+  const double centre_off = std::hypot(bx - ux, by - uy);
+  if (centre_off > centre_px) fail("the blurred frame's light is not centred on the unblurred ball");
   const double ratio = total_light(blurred) / light;
   const double srgb_ratio = total_light(srgb_mean) / light;
   if (std::fabs(ratio - 1) > light_tolerance) fail("the blurred frame's light differs from the unblurred frame's");
@@ -143,10 +170,12 @@ int main(int argc, char** argv) {
   }
 
   std::printf("blur_check: streak %s, shutter's poses %s (%d px apart): ends within %d px (at most %d); "
+              "its centroid %.3f px from the unblurred ball's (at most %g); "
               "light blurred/unblurred %.4f (within %g %%); sRGB-averaged/unblurred %.4f, loses %.1f %% "
               "(%s the light check; expected %g to %g %%)%s\n",
               streak.empty() ? "none" : describe(streak).c_str(), describe(reference).c_str(), apart,
-              worst_end, end_px, ratio, light_tolerance * 100, srgb_ratio, (1 - srgb_ratio) * 100,
+              worst_end, end_px, centre_off, centre_px, ratio, light_tolerance * 100, srgb_ratio,
+              (1 - srgb_ratio) * 100,
               srgb_caught ? "fails" : "PASSES", min_loss * 100, max_loss * 100,
               ok ? ": ok" : (": FAIL" + problems).c_str());
   return ok ? 0 : 1;
