@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "keyframe/gltf_animation.hpp"
 #include "test_support.hpp"
@@ -90,9 +91,14 @@ struct Run {
   GltfAnimation animation;
 };
 
-// Records every frame, with a camera that zooms when `zoom` and stands still otherwise.
+// The lens of frame i at time t, degrees.
+using Lens = std::function<double(std::uint64_t i, double t)>;
+const Lens kFixedLens = [](std::uint64_t, double) { return 40.0; };
+const Lens kZoomingLens = [](std::uint64_t, double t) { return 30 + 10 * std::sin(t); };
+
+// Records every frame, with a camera that stands still and has `lens`.
 GltfAnimation record(const Interpolator& interpolator, const FrameTiming& timing,
-                     bool zoom = false) {
+                     const Lens& lens = kFixedLens) {
   GltfRecorder recorder(interpolator, timing, 4.0 / 3, 1.0);
   Sampler sampler(interpolator);
   for (std::uint64_t i = 0; i < timing.count; ++i) {
@@ -103,7 +109,7 @@ GltfAnimation record(const Interpolator& interpolator, const FrameTiming& timing
     frame.camera.location = {0, 3, -20};
     frame.camera.look_at = frame.pose.position;
     frame.camera.sky = {0, 1, 0};
-    frame.camera.angle_degrees = zoom ? 30 + 10 * std::sin(frame.time) : 40;
+    frame.camera.angle_degrees = lens(i, frame.time);
     recorder.add_frame(frame);
   }
   return recorder.finish();
@@ -333,10 +339,10 @@ TEST(GltfChannels, TheLensZoomsOnlyWhenTheAngleChanges) {
   const Track track = make_track(kUneven);
   const Interpolator interpolator(track, {});
   const FrameTiming timing = timing_of(track, 30);
-  const GltfAnimation still = record(interpolator, timing, false);
+  const GltfAnimation still = record(interpolator, timing, kFixedLens);
   EXPECT_FALSE(still.camera_yfov.has_value());
   EXPECT_NEAR(still.yfov, 2 * std::atan(std::tan(degrees_to_radians(40) / 2) / (4.0 / 3)), 1e-15);
-  const GltfAnimation zoom = record(interpolator, timing, true);
+  const GltfAnimation zoom = record(interpolator, timing, kZoomingLens);
   ASSERT_TRUE(zoom.camera_yfov.has_value());
   ASSERT_EQ(zoom.camera_yfov->key_count(), timing.count);
   for (std::uint64_t i = 0; i < timing.count; ++i) {
@@ -390,20 +396,9 @@ TEST(GltfChannels, ASlightZoomIsStillAZoom) {
   const Track track = make_track(kUneven);
   const Interpolator interpolator(track, {});
   const FrameTiming timing = timing_of(track, 30);
-  GltfRecorder recorder(interpolator, timing, 4.0 / 3, 1.0);
-  Sampler sampler(interpolator);
-  for (std::uint64_t i = 0; i < timing.count; ++i) {
-    FrameState frame;
-    frame.index = i;
-    frame.time = timing.time(i);
-    frame.pose = sampler.pose(frame.time);
-    frame.camera.location = {0, 3, -20};
-    frame.camera.look_at = frame.pose.position;
-    frame.camera.sky = {0, 1, 0};
-    frame.camera.angle_degrees = 40 + 0.004 * static_cast<double>(i) / timing.count;
-    recorder.add_frame(frame);
-  }
-  const GltfAnimation a = recorder.finish();
+  const GltfAnimation a = record(interpolator, timing, [&](std::uint64_t i, double) {
+    return 40 + 0.004 * static_cast<double>(i) / timing.count;
+  });
   ASSERT_TRUE(a.camera_yfov.has_value());
   EXPECT_EQ(a.camera_yfov->key_count(), timing.count);
 }
