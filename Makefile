@@ -60,31 +60,48 @@ FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_JOBS    ?= $(CORES)
 
-.PHONY: all build test sanitize fuzz bench scenes render video gif preview sheet plots golden install \
-        clean distclean deps-build deps-test deps-render deps-video deps-sheet deps-plots deps-fuzz \
-        deps-bench
+.PHONY: all build build-tests test sanitize fuzz bench scenes render video gif preview sheet plots golden \
+        install fresh-check clean distclean deps-build deps-test deps-render deps-video deps-preview \
+        deps-sheet deps-plots deps-fuzz deps-bench deps-fresh-check
 
 all: build
 
+# Each target installs the packages it uses and no others (tools/ensure-packages):
+# the program's build, POV-Ray for make render, ImageMagick only when it averages
+# sub-frames (MOTION_BLUR above 1), ffmpeg for the videos; the test packages only for
+# make test.
+blur_group = $(if $(filter-out 1,$(1)),blur)
+PREVIEW_BLUR := $(if $(filter yes,$(PREVIEW_MOTION_BLUR)),$(MOTION_BLUR),1)
 deps-build:
 	@$(ENSURE) build
 deps-test:
 	@$(ENSURE) test
 deps-render:
-	@$(ENSURE) render
+	@$(ENSURE) render $(call blur_group,$(MOTION_BLUR))
 deps-video:
-	@$(ENSURE) video
+	@$(ENSURE) video $(call blur_group,$(MOTION_BLUR))
+deps-preview:
+	@$(ENSURE) video $(call blur_group,$(PREVIEW_BLUR))
 deps-sheet:
-	@$(ENSURE) sheet
+	@$(ENSURE) sheet $(call blur_group,$(MOTION_BLUR))
 deps-plots:
 	@$(ENSURE) plots
 deps-fuzz:
 	@$(ENSURE) fuzz
 deps-bench:
 	@$(ENSURE) bench
+deps-fresh-check:
+	@$(ENSURE) fresh-check
 
-# CMake decides what to rebuild; this target always asks it.
+# The program alone: the tests are neither configured nor built, so make render needs
+# none of their packages. CMake decides what to rebuild; this target always asks it.
+# make test configures the same folder with the tests; switching between the two
+# reconfigures (about a second) and rebuilds nothing.
 build: deps-build
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF >/dev/null
+	@cmake --build $(BUILD) -j $(CORES)
+# The program and every test.
+build-tests: deps-test
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON >/dev/null
 	@cmake --build $(BUILD) -j $(CORES)
 
@@ -92,7 +109,7 @@ build: deps-build
 # it needed; elsewhere the closing line counts the skips (tools/run-tests).
 # The Khronos glTF validator (npm, pinned in tests/gltf/package-lock.json) goes into
 # the build tree, where the tests look for it; installed again only when the lock changes.
-test: deps-test build
+test: deps-test build-tests
 	@tools/ensure-gltf-validator tests/gltf $(BUILD)/gltf-validator
 	@tools/run-tests $(BUILD) $(CTEST_JOBS) -- $(CTEST_ARGS)
 
@@ -154,9 +171,9 @@ gif: deps-video render
 # A draft in its own folder, OUT/preview/: half the size, no antialiasing, quick
 # quality, no motion blur (unless PREVIEW_MOTION_BLUR=yes); the frames of make render
 # are not touched.
-preview: deps-render deps-video build
+preview: deps-preview build
 	@$(KEYFRAME) --fps $(FPS) --width $(PREVIEW_WIDTH) --height $(PREVIEW_HEIGHT) $(KFLAGS) \
-	  $(call blur_flags,$(if $(filter yes,$(PREVIEW_MOTION_BLUR)),$(MOTION_BLUR),1)) "$(KEYS)" "$(OUT)/preview/$(NAME)_"
+	  $(call blur_flags,$(PREVIEW_BLUR)) "$(KEYS)" "$(OUT)/preview/$(NAME)_"
 	@KF_QUALITY="$(PREVIEW_QUALITY)" $(call render_frames,$(OUT)/preview,$(PREVIEW_WIDTH),$(PREVIEW_HEIGHT))
 	@tools/encode gif "$(OUT)/preview" "$(NAME)_" "$(OUT)/$(NAME)-preview.gif" $(FPS)
 
@@ -165,8 +182,14 @@ sheet: deps-sheet render
 	@tools/sheet "$(OUT)" "$(NAME)_" "$(KEYTABLE)" "$(POSES)" "$(OUT)/$(NAME)-sheet.png"
 
 # Regenerates tests/golden/ from the examples: only on purpose, then read the diff.
-golden: build
+golden: build-tests
 	@cmake --build $(BUILD) --target golden
+
+# The README's two commands on a new machine: a minimal Debian 12 made by debootstrap,
+# the project cloned into it, make render, then make test (root; about half an hour and
+# 6 GB of disk; not part of make test, it downloads a system; docs/testing.md).
+fresh-check: deps-fresh-check
+	@tools/fresh-check
 
 install: build
 	@cmake --install $(BUILD) --prefix "$(PREFIX)"
