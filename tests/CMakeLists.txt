@@ -74,7 +74,7 @@ kf_add_test(fuzz.regressions 0 "[1-9][0-9]* inputs replayed" LABELS unit
                     ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/bad ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 
 foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check png_pixels
-             trail_check poses_check gltf_check blur_check)
+             trail_check poses_check gltf_check blur_check frame_times_check)
   add_executable(${tool} tools/${tool}.cpp)
   target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS})
 endforeach()
@@ -208,6 +208,13 @@ kf_add_test(cli.make-blur-in-kflags 2 "give the motion blur as MOTION_BLUR=N SHU
             LABELS cli COMMAND make -C ${PROJECT_SOURCE_DIR} -n scenes BUILD=${CMAKE_BINARY_DIR} KFLAGS=--motion-blur=4)
 kf_cli_test(check-motion-blur 0 "4 keys, 121 frames at 30 fps, 8 sub-frames each \\(--motion-blur\\). nothing written"
             --check --motion-blur 8 ${KF_EXAMPLE})
+
+# Frame i at t_0 + i / fps over a long clip at 30 and 29.97 fps, sub-frames too: every
+# scene's time and position against the exact ones (tests/cli/frame-times).
+kf_add_test(cli.frame-times 0 "frame_times_check: 3001 frames at 30/1 fps, 3001 scenes[^\n]*\nframe_times_check: 2998 frames at 2997/100 fps, 8994 scenes"
+            LABELS cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/frame-times $<TARGET_FILE:keyframe>
+                               $<TARGET_FILE:frame_times_check> ${CMAKE_CURRENT_SOURCE_DIR}/cli/long-clip.key
+                               ${KF_WORK}/frame-times)
 
 # SIGKILL at many moments of a large run leaves only whole frames; a rerun repairs the set.
 kf_add_test(cli.kill 0 "[0-9]+ kills, [1-9][0-9]* while frames were being written, 0 failures"
