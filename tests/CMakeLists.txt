@@ -317,6 +317,8 @@ set(KF_GOLDEN_CASES
   "catmull-rom|zigzag|--translation catmull-rom"
   "centripetal|fly-by|--translation centripetal"
   "chordal|fly-by|--translation chordal"
+  "centripetal-time|fly-by|--translation centripetal --tangents time"
+  "chordal-time|fly-by|--translation chordal --tangents time"
   "bezier|tumble|--rotation bezier"
   "squad|tumble|--rotation squad"
   "spin-bezier|spin|--spins --rotation bezier"

@@ -293,5 +293,99 @@ TEST(TimeTangents, CatmullRomIsTheSplineWithTheKeysTimesAsKnots) {
   }
 }
 
+// The keys curve of --translation centripetal or chordal, written out independently: the
+// Catmull-Rom spline whose knots are the distances |p_{j+1} - p_j|^alpha (reflected
+// phantom keys at both ends), by the Barry-Goldman pyramid. Its tangent at key i in the
+// knot parameter s, dp/ds, by a central difference of the pyramid of the segment
+// starting there (a cubic in s, smooth through s_i), and the knot steps either side.
+struct KnotTangent {
+  Vec3 dp_ds;
+  double step_before = 0, step_after = 0;  // s_i - s_{i-1}, s_{i+1} - s_i
+};
+KnotTangent knot_tangent(const Track& track, std::size_t i, double alpha) {
+  const std::size_t n = track.size();
+  const auto key = [&](long j) {
+    if (j < 0) return track.position(0) * 2 - track.position(1);
+    if (j >= static_cast<long>(n)) return track.position(n - 1) * 2 - track.position(n - 2);
+    return track.position(static_cast<std::size_t>(j));
+  };
+  // The pyramid of segment s0 .. s0 + 1 (or of the last segment at the last key).
+  const long first = static_cast<long>(std::min(i, n - 2));
+  Vec3 p[4];
+  double knots[4];
+  for (int m = 0; m < 4; ++m) {
+    p[m] = key(first - 1 + m);
+    knots[m] = m == 0 ? 0 : knots[m - 1] + std::pow(length(p[m] - p[m - 1]), alpha);
+  }
+  const int at = i == static_cast<std::size_t>(first) ? 1 : 2;  // key i is p[at]
+  const double s = knots[at], h = 1e-5 * (knots[2] - knots[1]);
+  KnotTangent out;
+  out.dp_ds = (test::barry_goldman(p, knots, s + h) - test::barry_goldman(p, knots, s - h)) * (1 / (2 * h));
+  out.step_before = std::pow(length(key(static_cast<long>(i)) - key(static_cast<long>(i) - 1)), alpha);
+  out.step_after = std::pow(length(key(static_cast<long>(i) + 1) - key(static_cast<long>(i))), alpha);
+  return out;
+}
+
+// The documented velocity of --tangents time for centripetal and chordal
+// (docs/interpolation.md): at a key between two segments, the keys curve's tangent there
+// at the mean rate of its knot parameter over the two segments,
+//   v_i = dp/ds (s_{i+1} - s_{i-1}) / (t_{i+1} - t_{i-1}),
+// and at the first and last keys the keys curve's own velocity. Measured in time, from
+// the sampler's positions just before and just after each key (one-sided differences of
+// second order), so both sides of a key must have it.
+TEST(TimeTangents, CentripetalAndChordalVelocityIsTheKeysTangentAtTheMeanKnotRate) {
+  test::Random random;
+  double worst = 0, outgoing_alone = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Track track = test::make_track(uneven_track(random));
+    const std::size_t n = track.size();
+    for (const auto& [translation, alpha] : {std::pair{TranslationMode::centripetal, 0.5},
+                                             std::pair{TranslationMode::chordal, 1.0}}) {
+      InterpolationOptions options;
+      options.translation = translation;
+      options.tangents = TangentMode::time;
+      const Interpolator interpolator(track, options);
+      Sampler sampler(interpolator);
+      for (std::size_t i = 0; i < n; ++i) {
+        const KnotTangent k = knot_tangent(track, i, alpha);
+        const double t = track.time(i);
+        const double before = i > 0 ? t - track.time(i - 1) : 0;
+        const double after = i + 1 < n ? track.time(i + 1) - t : 0;
+        Vec3 expected;
+        if (i == 0) {
+          expected = k.dp_ds * (k.step_after / after);
+        } else if (i + 1 == n) {
+          expected = k.dp_ds * (k.step_before / before);
+        } else {
+          expected = k.dp_ds * ((k.step_before + k.step_after) / (before + after));
+          // What the outgoing side's tangent alone would give: the keys curve's rate on
+          // that segment. The tracks are uneven enough for the two to differ.
+          const Vec3 alone = k.dp_ds * (k.step_after / after);
+          outgoing_alone = std::max(outgoing_alone, length(alone - expected) / length(expected));
+        }
+        const double h = 1e-5;
+        const auto p = [&](double time) { return sampler.position(time); };
+        const double tolerance = 1e-6 * length(expected) + 1e-9;
+        if (i + 1 < n) {
+          const Vec3 right = (p(t) * -3 + p(t + h) * 4 - p(t + 2 * h)) * (1 / (2 * h));
+          worst = std::max(worst, length(right - expected) / length(expected));
+          EXPECT_TRUE(test::near_vec(right, expected, tolerance))
+              << "trial " << trial << " alpha " << alpha << " key " << i << " after";
+        }
+        if (i > 0) {
+          const Vec3 left = (p(t) * 3 - p(t - h) * 4 + p(t - 2 * h)) * (1 / (2 * h));
+          worst = std::max(worst, length(left - expected) / length(expected));
+          EXPECT_TRUE(test::near_vec(left, expected, tolerance))
+              << "trial " << trial << " alpha " << alpha << " key " << i << " before";
+        }
+      }
+    }
+  }
+  std::printf("--tangents time, centripetal and chordal: velocity at the keys within %.2g of the "
+              "keys curve's tangent at the mean knot rate (the outgoing side alone: up to %.2f off)\n",
+              worst, outgoing_alone);
+  EXPECT_GT(outgoing_alone, 0.2);
+}
+
 }  // namespace
 }  // namespace keyframe

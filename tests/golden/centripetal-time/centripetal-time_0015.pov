@@ -1,0 +1,38 @@
+// Frame 15 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 15;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 3.75;
+#declare KF_Position = <2.1759611778, 0.8465928115, 1.0827620212>;
+#declare KF_Orientation = <0.195090322, 0, 0.9807852804, 0>;
+#declare KF_Transform = transform { matrix <-0.9238795325, 0, -0.3826834324,  0, 1, 0,  0.3826834324, 0, -0.9238795325,  2.1759611778, 0.8465928115, 1.0827620212> }
+#declare KF_Camera_Location = <4.9225222953, 2.6635302526, -4.9944170535>;
+#declare KF_Camera_Look_At = <2.1759611778, 0.8465928115, 1.0827620212>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.9668387298;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.2089317683>;
+#declare KF_Camera_Max = <5.2474253945, 2.9443364966, -4.6053897656>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, -0.1986481459>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.6506759271>;
+#declare KF_Path_Radius = 2.7076468346;
+#declare KF_Path_Step = 0.5734819891;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

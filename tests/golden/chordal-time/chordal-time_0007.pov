@@ -1,0 +1,38 @@
+// Frame 7 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 7;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 1.75;
+#declare KF_Position = <-0.4778305766, 0.8975353746, -0.0944014127>;
+#declare KF_Orientation = <0.9565417637, 0.2599273064, 0.1321576696, 0>;
+#declare KF_Transform = transform { matrix <0.9650687007, 0.0687027742, -0.2528286607,  0.0687027742, 0.8648755907, 0.4972626483,  0.2528286607, -0.4972626483, 0.8299442915,  -0.4778305766, 0.8975353746, -0.0944014127> }
+#declare KF_Camera_Location = <2.2881033263, 2.7117211405, -6.1183882667>;
+#declare KF_Camera_Look_At = <-0.4778305766, 0.8975353746, -0.0944014127>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.2326849914;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.2046537953>;
+#declare KF_Camera_Max = <5.2474253945, 2.9438126254, -4.6053897656>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, -0.1916307512>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.6541846244>;
+#declare KF_Path_Radius = 2.7065482906;
+#declare KF_Path_Step = 0.5735389569;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,38 @@
+// Frame 10 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 10;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 2.5;
+#declare KF_Position = <0.5286521948, 1.1474973404, -0.1799865381>;
+#declare KF_Orientation = <0.8567165099, 0.1113278239, 0.5036297621, 0>;
+#declare KF_Transform = transform { matrix <0.4927141254, 0.112136011, -0.8629358642,  0.112136011, 0.9752122312, 0.1907527696,  0.8629358642, -0.1907527696, 0.4679263566,  0.5286521948, 1.1474973404, -0.1799865381> }
+#declare KF_Camera_Location = <3.2750669283, 2.9228898553, -6.1718698477>;
+#declare KF_Camera_Look_At = <0.5286521948, 1.1474973404, -0.1799865381>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.545368033;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.2046537953>;
+#declare KF_Camera_Max = <5.2474253945, 2.9438126254, -4.6053897656>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, -0.1916307512>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.6541846244>;
+#declare KF_Path_Radius = 2.7065482906;
+#declare KF_Path_Step = 0.5735389569;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

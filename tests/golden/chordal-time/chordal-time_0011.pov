@@ -1,0 +1,38 @@
+// Frame 11 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 11;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 2.75;
+#declare KF_Position = <0.8664870212, 1.1904026588, -0.1185216442>;
+#declare KF_Orientation = <0.7894654542, 0.056201664, 0.6112165489, 0>;
+#declare KF_Transform = transform { matrix <0.2528286607, 0.0687027742, -0.9650687007,  0.0687027742, 0.9936827459, 0.0887385443,  0.9650687007, -0.0887385443, 0.2465114067,  0.8664870212, 1.1904026588, -0.1185216442> }
+#declare KF_Camera_Location = <3.6082980973, 2.9438126254, -6.0771763709>;
+#declare KF_Camera_Look_At = <0.8664870212, 1.1904026588, -0.1185216442>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 52.7965082699;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.2046537953>;
+#declare KF_Camera_Max = <5.2474253945, 2.9438126254, -4.6053897656>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, -0.1916307512>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.6541846244>;
+#declare KF_Path_Radius = 2.7065482906;
+#declare KF_Path_Step = 0.5735389569;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,38 @@
+// Frame 13 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 13;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 3.25;
+#declare KF_Position = <1.527955166, 1.1398693511, 0.2481348989>;
+#declare KF_Orientation = <0.555570233, 0, 0.8314696123, 0>;
+#declare KF_Transform = transform { matrix <-0.3826834324, 0, -0.9238795325,  0, 1, 0,  0.9238795325, 0, -0.3826834324,  1.527955166, 1.1398693511, 0.2481348989> }
+#declare KF_Camera_Location = <4.2696239922, 2.87299046, -5.6682753768>;
+#declare KF_Camera_Look_At = <1.527955166, 1.1398693511, 0.2481348989>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 53.0889372935;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.2046537953>;
+#declare KF_Camera_Max = <5.2474253945, 2.9438126254, -4.6053897656>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, -0.1916307512>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.6541846244>;
+#declare KF_Path_Radius = 2.7065482906;
+#declare KF_Path_Step = 0.5735389569;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }

@@ -1,0 +1,38 @@
+// Frame 16 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 16;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 4;
+#declare KF_Position = <2.5, 0.7, 1.5>;
+#declare KF_Orientation = <0, 0, 1, 0>;
+#declare KF_Transform = transform { matrix <-1, 0, 0,  0, 1, 0,  0, 0, -1,  2.5, 0.7, 1.5> }
+#declare KF_Camera_Location = <5.2474253945, 2.5316169297, -4.6053897656>;
+#declare KF_Camera_Look_At = <2.5, 0.7, 1.5>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.7740087592;
+#declare KF_Camera_Min = <0.2474253945, 1.8316169297, -6.2046537953>;
+#declare KF_Camera_Max = <5.2474253945, 2.9438126254, -4.6053897656>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-2.5, 0, -0.1916307512>;
+#declare KF_Path_Max = <2.5, 1.2, 1.5>;
+#declare KF_Path_Center = <0, 0.6, 0.6541846244>;
+#declare KF_Path_Radius = 2.7065482906;
+#declare KF_Path_Step = 0.5735389569;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+object { KF_Object transform { KF_Transform } }
