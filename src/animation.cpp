@@ -194,6 +194,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
       return CameraPlanner(interpolator, *timing, options.camera, scene.path,
                            keyed_camera ? &*keyed_camera : nullptr, options.blur);
     } catch (const CameraError& e) {
+      if (options.camera.mode != CameraMode::path) throw RunError(e.what());
       throw RunError("--camera path:" + options.camera_path + ": " + e.what());
     }
   };

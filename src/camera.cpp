@@ -19,6 +19,22 @@ constexpr double kFixedMargin = 1.15;
 // smear, and POV-Ray refuses 180.
 constexpr double kWidestAngleDegrees = 179;
 
+const char* mode_name(CameraMode mode) {
+  switch (mode) {
+    case CameraMode::frame:
+      return "frame";
+    case CameraMode::chase:
+      return "chase";
+    case CameraMode::track:
+      return "track";
+    case CameraMode::fixed:
+      return "fixed";
+    case CameraMode::path:
+      break;
+  }
+  return "path";
+}
+
 double nominal_vertical_fov() { return degrees_to_radians(kNominalVerticalFovDegrees); }
 
 // The distance at which the nominal lens frames the object (frame and chase).
@@ -92,37 +108,57 @@ CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming
     default:
       break;
   }
-  // One pass over the frames for the box of camera locations, and to check that a
-  // keyed camera keeps out of the object (the planned modes keep out by construction).
-  Sampler sampler(interpolator);
-  // `where`: "frame 7", or "frame 7, sub-frame 2", for the message.
-  const auto check_keyed = [&](double t, Vec3 object, Vec3 at, const std::string& where) {
-    if (settings.mode != CameraMode::path || framing_angle_degrees(at, object, settings)) return;
-    const double distance = length(object - at);
-    throw CameraError("the camera comes too close to the object at t = " + format_number(t) +
-                      " s (" + where + "): " + format_number(distance) + " from its origin, " +
-                      (distance <= settings.object_radius ? "inside" : "too near to frame") +
-                      " its bounding sphere of radius " + format_number(settings.object_radius) +
-                      " (--object-radius); move the camera keys farther from the object's path");
+  // Every view is taken at a frame's time or, with a blur, at a sub-frame's (k >= 0):
+  // the frames, then the sub-frames, each in increasing time as the sampler expects
+  // (the shutters of two frames never overlap).
+  const auto each_view = [&](auto&& visit) {
+    for (std::uint64_t i = 0; i < timing.count; ++i) visit(timing.time(i), i, -1);
+    for (std::uint64_t i = 0; blur.enabled() && i < timing.count; ++i) {
+      for (int k = 0; k < blur.subframes; ++k) visit(subframe_time(timing, i, blur, k), i, k);
+    }
   };
-  for (std::uint64_t i = 0; i < timing.count; ++i) {
-    const double t = timing.time(i);
+  Sampler sampler(interpolator);
+  if (follow_) {
+    double largest = 0;
+    each_view([&](double t, std::uint64_t, int) {
+      largest = std::max(largest, follow_->smoothing_offset(t, sampler.position(t)));
+    });
+    follow_->hold_views_within_reach(largest);
+  }
+  // One pass over the views for the box of camera locations (the frames' alone, so
+  // that a blur leaves the frames' scenes as they were), and to check that the camera
+  // keeps out of the object: a keyed camera may come into it, and a planned one must
+  // not (its view would be an internal error), so a run is refused before it writes.
+  each_view([&](double t, std::uint64_t i, int k) {
     const Vec3 object = sampler.position(t);
     const Vec3 at = location(t, object);
-    check_keyed(t, object, at, "frame " + std::to_string(i));
-    // The box is the frames' alone, so that a blur leaves the frames' scenes as they were.
-    location_min_ = i == 0 ? at : component_min(location_min_, at);
-    location_max_ = i == 0 ? at : component_max(location_max_, at);
-  }
-  for (std::uint64_t i = 0; blur.enabled() && settings.mode == CameraMode::path && i < timing.count;
-       ++i) {
-    for (int k = 0; k < blur.subframes; ++k) {
-      const double t = subframe_time(timing, i, blur, k);
-      const Vec3 object = sampler.position(t);
-      check_keyed(t, object, location(t, object),
-                  "frame " + std::to_string(i) + ", sub-frame " + std::to_string(k));
+    if (k < 0) {
+      location_min_ = i == 0 ? at : component_min(location_min_, at);
+      location_max_ = i == 0 ? at : component_max(location_max_, at);
     }
-  }
+    const double distance = length(object - at);
+    const bool clear = settings.mode == CameraMode::fixed
+                           ? distance > settings.object_radius
+                           : framing_angle_degrees(at, object, settings).has_value();
+    if (clear) return;
+    const std::string where =
+        "frame " + std::to_string(i) + (k < 0 ? "" : ", sub-frame " + std::to_string(k));
+    const std::string how_close =
+        " at t = " + format_number(t) + " s (" + where + "): " + format_number(distance) +
+        " from its origin, " + (distance <= settings.object_radius ? "inside" : "too near to frame") +
+        " its bounding sphere of radius " + format_number(settings.object_radius) +
+        " (--object-radius)";
+    if (settings.mode == CameraMode::path) {
+      throw CameraError("the camera comes too close to the object" + how_close +
+                        "; move the camera keys farther from the object's path");
+    }
+    // Only a view between frames can come here: the planned places keep out of the path
+    // as the frames sample it.
+    throw CameraError(std::string("--camera ") + mode_name(settings.mode) +
+                      ": the object comes too close to the camera" + how_close +
+                      ": between two frames it passes where the camera stands; a higher --fps, a "
+                      "shorter --shutter or another --camera keeps it out");
+  });
 }
 
 Vec3 CameraPlanner::location(double t, Vec3 object_position) const {

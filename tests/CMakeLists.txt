@@ -206,6 +206,17 @@ kf_add_test(cli.motion-blur-files 0 "motion-blur-files: 164 sub-frame times, 41 
 # make takes the blur as MOTION_BLUR=N, so that make preview can leave it out.
 kf_add_test(cli.make-blur-in-kflags 2 "give the motion blur as MOTION_BLUR=N SHUTTER=S rather than in KFLAGS"
             LABELS cli COMMAND make -C ${PROJECT_SOURCE_DIR} -n scenes BUILD=${CMAKE_BINARY_DIR} KFLAGS=--motion-blur=4)
+# An overshooting whole-clip ease on a 0.056 s clip, framed close, blurred: between its
+# two frames the object strays from the smoothed path the frame camera follows (found by
+# make fuzz). Every scene, frames and sub-frames, keeps the camera outside the object,
+# aimed and framed as asked (camera_check --subframes).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/short-overshoot.key
+     "1.1    -3, 0.6, 12,  0, 0, 1,  20\n1.156   2, 0.1,  0,  0, 1, 0, -20\n")
+kf_add_test(cli.camera-clear-at-subframes 0 "aim: [^\n]*: ok\nframing: every frame within [^\n]* of 0.95: ok\n8 scenes checked\n"
+            LABELS cli camera COMMAND bash -c
+            "rm -rf \"$2\" && \"$0\" --ease-scope whole --ease 'cubic-bezier(0.3,-0.4,0.6,1.4)' --framing 0.95 --motion-blur 3 \"$1\" \"$2\"/f_ 2>/dev/null && \"$3\" \"$2\" f_ --subframes aim framing 0.95"
+            $<TARGET_FILE:keyframe> ${CMAKE_CURRENT_BINARY_DIR}/generated/short-overshoot.key
+            ${KF_WORK}/camera-clear-at-subframes $<TARGET_FILE:camera_check>)
 kf_cli_test(check-motion-blur 0 "4 keys, 121 frames at 30 fps, 8 sub-frames each \\(--motion-blur\\). nothing written"
             --check --motion-blur 8 ${KF_EXAMPLE})
 
@@ -279,6 +290,14 @@ kf_bad_test(camera-path-close-at-a-subframe 1
             "keyframe: error: --camera path:[^ ]*crossing-camera.txt: the camera comes too close to the object at t = 2.375 s \\(frame 2, sub-frame 3\\): 0.625 from its origin, inside"
             --fps 1 --motion-blur 4 --shutter 1 --camera path:${KF_GENERATED}/crossing-camera.txt
             ${KF_GENERATED}/still-at-origin.key @OUT@/a_)
+# The same for a planned camera that stands still: the object passes where `track` stands
+# between its two frames (at the frames it is at the origin), at a sub-frame of a whole
+# shutter; refused before anything is written, the options to change named.
+file(WRITE ${KF_GENERATED}/through-the-camera.key
+     "0, 0,0,0, 0,1,0, 0\n0.5, 1.3303, 0.8869, -2.9563, 0,1,0, 0\n1, 0,0,0, 0,1,0, 0\n")
+kf_bad_test(camera-track-close-at-a-subframe 1
+            "keyframe: error: --camera track: the object comes too close to the camera at t = 0.375 s \\(frame 0, sub-frame 3\\): 0.8416609443 from its origin, inside its bounding sphere of radius 1 \\(--object-radius\\): between two frames it passes where the camera stands. a higher --fps, a shorter --shutter or another --camera keeps it out"
+            --quiet --fps 1 --camera track --motion-blur 4 --shutter 1 ${KF_GENERATED}/through-the-camera.key @OUT@/a_)
 kf_cli_test(camera-path-clear-at-every-frame 0 "^keyframe: 5 frames"
             --fps 1 --camera path:${KF_GENERATED}/crossing-camera.txt ${KF_GENERATED}/still-at-origin.key @OUT@/a_)
 kf_bad_test(long-line 1

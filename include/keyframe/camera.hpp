@@ -96,9 +96,13 @@ struct CameraError : std::runtime_error {
 // asked for in increasing time: the sky carries over from one frame to the next.
 class CameraPlanner {
  public:
-  // `keyed` is the camera path of CameraMode::path (and must then be given). Throws
-  // CameraError when a keyed camera comes within the object's radius at some frame,
-  // or at some sub-frame of `blur` (whose scenes are views too).
+  // `keyed` is the camera path of CameraMode::path (and must then be given). Every
+  // view, at each frame and at each sub-frame of `blur` (whose scenes are views too),
+  // is checked before any is given: throws CameraError when a keyed camera comes so
+  // close to the object that no lens frames it (or into it), and when a planned one
+  // would (an object too fast for `track` between two frames, say: `frame` holds its
+  // camera back instead, camera_follow.hpp). `fixed`, whose lens is the nominal one,
+  // needs only to stay out of the object's sphere.
   CameraPlanner(const Interpolator& interpolator, const FrameTiming& timing,
                 const CameraSettings& settings, const PathBounds& path, const CameraPath* keyed,
                 const MotionBlur& blur = {});

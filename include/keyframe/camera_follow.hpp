@@ -13,7 +13,16 @@
 // - the view, which points along -(D d + k (s - p)), turns at most kFollowTurnRate:
 //   k |d(s - p)/dt| <= kFollowTurnRate (1 - kFollowReach) D.
 // Where the object moves fast for its size, k < 1 and the camera holds closer to the
-// rigid place: a steady view matters more than a calm camera path. With k = 1 (most
+// rigid place: a steady view matters more than a calm camera path. Both bounds are
+// measured at the smoothing's grid points, and between them the offset may be larger:
+// a clip shorter than a grid step lies wholly between its two points, which are its
+// ends, where s = p. So k is also held to
+//   k |s(t) - p(t)| <= kFollowViewReach D
+// at every time a view is taken (each frame, and each sub-frame of a motion blur): the
+// camera is then at least (1 - kFollowViewReach) D = D / 2 from the object, however fast
+// it moves between grid points. D frames the object with the nominal 40-degree lens, so
+// it is at least r / sin(20 degrees), 2.9 radii: half of it is still far outside the
+// object, and framed by a lens under 90 degrees high. With k = 1 (most
 // paths) the camera moves along the smoothed path: at a corner of a linear path its
 // second difference is the object's spread over about a second instead of one frame.
 // At the first and last key, and wherever the object moves in a straight line at
@@ -29,8 +38,10 @@
 
 namespace keyframe {
 
-// How far the camera may stray from its rigid place, as a share of the distance.
+// How far the camera may stray from its rigid place, as a share of the distance: at
+// the grid points (the plan), and at every view (the bound no view may pass).
 constexpr double kFollowReach = 0.25;
+constexpr double kFollowViewReach = 0.5;
 // How fast the view direction may turn, radians a second (60 degrees: 2 a frame at
 // 30 fps).
 constexpr double kFollowTurnRate = degrees_to_radians(60);
@@ -43,8 +54,15 @@ class FollowPlan {
   Vec3 location(double t, Vec3 object_position) const;
   double strength() const { return strength_; }  // k
 
+  // |s(t) - p(t)| for the object at `object_position` = p(t): 0 for the rigid camera.
+  double smoothing_offset(double t, Vec3 object_position) const;
+  // Holds k to the view bound above, `largest_view_offset` the largest smoothing_offset() over
+  // the times the views are taken at.
+  void hold_views_within_reach(double largest_view_offset);
+
  private:
   Vec3 offset_;  // D d
+  double distance_;  // D
   std::optional<SmoothedPath> smoothed_;
   double strength_ = 0;
 };

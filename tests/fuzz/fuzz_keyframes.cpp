@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -136,7 +137,17 @@ void fuzz_track(const Track& track, std::uint32_t h) {
   // Half the inputs blurred, with a whole-interval shutter: sub-frames reach half a
   // frame before the first frame and after the last.
   if ((h >> 14) & 1) scene.blur = {3, 1.0};
-  CameraPlanner planner(interpolator, *timing, camera, scene.path, nullptr, scene.blur);
+  // The planner checks every view, frames and sub-frames, before any is taken: `track`
+  // and `fixed` stand still and may refuse an object that comes too near (the run then
+  // says so and writes nothing); the cameras that travel with it never may.
+  std::optional<CameraPlanner> plan;
+  try {
+    plan.emplace(interpolator, *timing, camera, scene.path, nullptr, scene.blur);
+  } catch (const CameraError&) {
+    require(camera.mode == CameraMode::track || camera.mode == CameraMode::fixed);
+    return;
+  }
+  CameraPlanner& planner = *plan;
   CameraPlanner subframe_planner = planner;
   Sampler subframe_sampler(interpolator);
   scene.camera_min = planner.location_min();

@@ -1,9 +1,11 @@
-// camera_check DIR PREFIX CHECK...
+// camera_check DIR PREFIX [--subframes] CHECK...
 //
 // Reads the frames DIR/PREFIX<digits>.pov as POV-Ray would see them (the declared
 // numbers) and checks the camera against its definition, computing every expectation
 // here from the object's pose read back from KF_Transform, never from keyframe's
-// camera code. Checks (any number, each printing what it measured):
+// camera code. --subframes: the sub-frame scenes PREFIX<digits>_sKK.pov too (for the
+// checks of one scene at a time: aim, framing). Checks (any number, each printing what
+// it measured):
 //   aim               every frame looks at the object's origin (1e-9)
 //   fixed-aim         every frame looks at KF_Path_Center (1e-9)
 //   smoother RATIO    the camera location's largest second difference is at most RATIO
@@ -123,7 +125,21 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path dir = argv[1];
   const std::string prefix = argv[2];
-  const std::vector<std::filesystem::path> paths = keyframe::test::frame_files(dir, prefix);
+  std::vector<std::filesystem::path> paths = keyframe::test::frame_files(dir, prefix);
+  int first_check = 3;
+  if (std::string(argv[3]) == "--subframes") {
+    ++first_check;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      const std::size_t mark = name.size() - 8;  // _sKK.pov
+      if (name.size() > prefix.size() + 8 && name.compare(0, prefix.size(), prefix) == 0 &&
+          name.compare(mark, 2, "_s") == 0 && name.compare(name.size() - 4, 4, ".pov") == 0 &&
+          name.find_first_not_of("0123456789", prefix.size()) == mark) {
+        paths.push_back(entry.path());
+      }
+    }
+    std::sort(paths.begin(), paths.end());
+  }
   std::vector<Frame> frames(paths.size());
   for (std::size_t i = 0; i < paths.size(); ++i) {
     if (!read_frame(paths[i], frames[i])) return 1;
@@ -133,7 +149,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   bool ok = true;
-  for (int a = 3; a < argc; ++a) {
+  for (int a = first_check; a < argc; ++a) {
     const std::string check = argv[a];
     const char* arg = a + 1 < argc ? argv[a + 1] : "";
     if (check == "level") {
@@ -244,12 +260,14 @@ int main(int argc, char** argv) {
       // The sphere on the view axis at distance d, through a vertical half angle whose
       // tangent is POV-Ray's tan(angle / 2) / aspect: its silhouette cone has half
       // angle asin(r / d), so it spans tan(asin(r / d)) / tan(v / 2) of the height.
+      // A camera inside the sphere (d <= r) frames nothing: that fails too.
       double worst = 0;
       for (const Frame& f : frames) {
         const double d = norm(f.object - f.location);
         const double tan_half_vertical = std::tan(f.angle * M_PI / 360) / f.aspect;
         const double share = std::tan(std::asin(f.radius / d)) / tan_half_vertical;
-        worst = std::max(worst, std::fabs(share - limit));
+        worst = d > f.radius ? std::max(worst, std::fabs(share - limit)) : INFINITY;
+        if (std::isinf(worst)) break;
       }
       const bool pass = worst <= 1e-6;
       std::cout << "framing: every frame within " << worst << " of " << limit
@@ -260,6 +278,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::cout << frames.size() << " frames checked" << (ok ? "" : ", FAILED") << "\n";
+  std::cout << frames.size() << (first_check == 3 ? " frames" : " scenes") << " checked"
+            << (ok ? "" : ", FAILED") << "\n";
   return ok ? 0 : 1;
 }

@@ -257,6 +257,66 @@ TEST(Camera, AStillGetsACameraOutsideTheObjectInEveryMode) {
   }
 }
 
+// A 0.056 s clip under an overshooting whole-clip ease, framed close and blurred (found
+// by make fuzz): the smoothing's grid is the clip's two ends, where s = p, so the grid
+// bounds saw no offset at all, while between the frames the object runs out along the
+// segment and back. The sub-frames are views too: at every one the frame camera stays
+// within half its distance of its rigid place, outside the object and framing it.
+TEST(Camera, TheFrameCameraStaysClearAtEverySubframe) {
+  const Track track = track_from("1.1, -3,0.6,12, 0,0,1,20\n1.156, 2,0.1,0, 0,1,0,-20\n");
+  InterpolationOptions options;
+  options.ease_scope = EaseScope::whole;
+  options.ease = Ease::cubic_bezier(0.3, -0.4, 0.6, 1.4);
+  const Interpolator interpolator(track, options);
+  const FrameTiming timing = *frame_timing(track.start_time(), track.end_time(), 30, 100);
+  ASSERT_EQ(timing.count, 2u);
+  CameraSettings settings;
+  settings.framing = 0.95;
+  const MotionBlur blur{3, 0.5};
+  CameraPlanner planner(interpolator, timing, settings, sample_path_bounds(interpolator, timing),
+                        nullptr, blur);
+  // D, the rigid camera's distance: the nominal lens frames the sphere at 0.95 of the
+  // height (r / sqrt(d^2 - r^2) = 0.95 tan(20 degrees)).
+  const double rigid = std::sqrt(1 + 1 / std::pow(0.95 * std::tan(degrees_to_radians(20)), 2));
+  Sampler sampler(interpolator);
+  double nearest = INFINITY;
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    for (int k = 0; k < blur.subframes; ++k) {
+      const double t = subframe_time(timing, i, blur, k);
+      const Vec3 object = sampler.position(t);
+      const CameraView view = planner.view(t, object);  // the internal error it was
+      nearest = std::min(nearest, length(view.location - object));
+      EXPECT_NEAR(std::tan(std::asin(1 / length(view.location - object))) /
+                      (std::tan(degrees_to_radians(view.angle_degrees) / 2) / settings.aspect()),
+                  0.95, kShareTolerance);
+    }
+  }
+  EXPECT_GE(nearest, 0.5 * rigid - 1e-9);
+}
+
+// A camera that stands still (track, fixed) cannot step aside: an object that passes
+// where it stands between two frames (at a sub-frame) stops the run, naming the options.
+TEST(Camera, AStandingCameraTheObjectPassesThroughStopsTheRun) {
+  const Track track =
+      track_from("0, 0,0,0, 0,1,0,0\n0.5, 1.3303,0.8869,-2.9563, 0,1,0,0\n1, 0,0,0, 0,1,0,0\n");
+  const Interpolator interpolator(track, {});
+  const FrameTiming timing = *frame_timing(0, 1, 1, 100);
+  for (CameraMode mode : {CameraMode::track, CameraMode::fixed}) {
+    CameraSettings settings;
+    settings.mode = mode;
+    const PathBounds bounds = sample_path_bounds(interpolator, timing);
+    EXPECT_NO_THROW(CameraPlanner(interpolator, timing, settings, bounds, nullptr));
+    try {
+      CameraPlanner(interpolator, timing, settings, bounds, nullptr, MotionBlur{4, 1});
+      FAIL() << "no error";
+    } catch (const CameraError& e) {
+      EXPECT_NE(std::string(e.what()).find("(frame 0, sub-frame 3)"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("a higher --fps, a shorter --shutter"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(Camera, BoundsUseTheFarthestSampledPoint) {
   const Track track = track_from("0, -1,0,0, 0,1,0,0\n1, 1,0,0, 0,1,0,0\n2, 0,0.5,0, 0,1,0,0\n");
   const Interpolator interpolator(track, {});
