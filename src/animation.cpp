@@ -3,8 +3,10 @@
 #include <filesystem>
 #include <ostream>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 #include "keyframe/gltf_animation.hpp"
 #include "keyframe/gltf_writer.hpp"
@@ -232,114 +234,149 @@ int run(const AnimationOptions& options, std::ostream& messages) {
     return kExitSuccess;
   }
 
-  // Everything is known to be good: only now is anything written. The tables and the
-  // glTF asset are opened first, so that a path that cannot be written (or a
-  // --gltf-mesh that cannot be read) stops the run before anything else is; they
-  // replace the old ones only after every frame is whole.
-  std::optional<StagedFile> poses, keys;
-  if (!options.poses_path.empty()) {
-    poses.emplace(options.poses_path);
-    poses->append(pose_table_header());
-  }
-  if (!options.keys_path.empty()) {
-    keys.emplace(options.keys_path);
-    keys->append(key_table(*track, *timing));
-  }
-  std::optional<GltfRecorder> gltf_channels;
-  std::optional<GltfFile> gltf;
-  if (!options.gltf_path.empty()) {
-    gltf_channels.emplace(interpolator, *timing, options.camera.aspect(),
-                          options.camera.object_radius, options.gltf_bake);
-    gltf.emplace(options.gltf_path, *gltf_format(options.gltf_path), options.gltf_mesh_path,
-                 options.camera.object_radius);
-  }
-  const bool write_frames = !options.output_prefix.empty();
-  const int digits = frame_number_digits(timing->count);
+  // Everything is known to be good: only now is anything written. What the run makes
+  // is noted as it goes, and removed should it fail part-way (a full disk, an internal
+  // error): a failed run leaves no file of its own behind, and the frames it replaced
+  // hold this run's scenes, whole. The summary is printed once everything is written.
+  CreatedPaths created;
   std::optional<FrameWriter> frames;
-  if (write_frames) {
-    create_directories(prefix_directory(options.output_prefix));
-    std::error_code same_error;
-    if (!std::filesystem::equivalent(options.template_path, template_copy_path, same_error)) {
-      write_file_if_changed(template_copy_path, template_text);
+  std::ostringstream summary;
+  const auto write_outputs = [&] {
+    // The tables and the glTF asset are opened first, so that a path that cannot be
+    // written (or a --gltf-mesh that cannot be read) stops the run before anything else
+    // is; they replace the old ones only after every frame is whole.
+    const auto staged_directory = [&](const std::string& path) {
+      if (path != "-") created.create_directories(prefix_directory(path));
+    };
+    std::optional<StagedFile> poses, keys;
+    if (!options.poses_path.empty()) {
+      staged_directory(options.poses_path);
+      poses.emplace(options.poses_path);
+      poses->append(pose_table_header());
     }
-    if (options.trail) write_trail(options.output_prefix, interpolator, *timing);
-    frames.emplace(options.output_prefix, timing->count, digits, options.blur.subframes);
-  }
+    if (!options.keys_path.empty()) {
+      staged_directory(options.keys_path);
+      keys.emplace(options.keys_path);
+      keys->append(key_table(*track, *timing));
+    }
+    std::optional<GltfRecorder> gltf_channels;
+    std::optional<GltfFile> gltf;
+    if (!options.gltf_path.empty()) {
+      gltf_channels.emplace(interpolator, *timing, options.camera.aspect(),
+                            options.camera.object_radius, options.gltf_bake);
+      staged_directory(options.gltf_path);
+      gltf.emplace(options.gltf_path, *gltf_format(options.gltf_path), options.gltf_mesh_path,
+                   options.camera.object_radius);
+    }
+    const bool write_frames = !options.output_prefix.empty();
+    const int digits = frame_number_digits(timing->count);
+    if (write_frames) {
+      created.create_directories(prefix_directory(options.output_prefix));
+      std::error_code same_error;
+      if (!std::filesystem::equivalent(options.template_path, template_copy_path, same_error)) {
+        created.note_if_new(template_copy_path);
+        write_file_if_changed(template_copy_path, template_text);
+      }
+      if (options.trail) {
+        created.note_if_new(trail_path(options.output_prefix));
+        write_trail(options.output_prefix, interpolator, *timing);
+      }
+      frames.emplace(options.output_prefix, timing->count, digits, options.blur.subframes);
+    }
 
-  Sampler sampler(interpolator), subframe_sampler(interpolator);
-  std::string buffer;
-  std::uint64_t written = 0, subframes_written = 0;
-  const bool blur = frames && options.blur.enabled();
-  std::string row;
-  std::optional<Progress> progress;
-  progress.emplace(options.progress, timing->count, messages);
-  for (std::uint64_t i = 0; i < timing->count; ++i) {
-    FrameState frame;
-    frame.index = i;
-    frame.time = timing->time(i);
-    frame.pose = sampler.pose(frame.time);
-    frame.camera = camera.view(frame.time, frame.pose.position);
-    if (frames) {
-      write_scene(buffer, scene, frame);
-      if (frames->write(i, buffer) == WriteResult::written) ++written;
+    Sampler sampler(interpolator), subframe_sampler(interpolator);
+    std::string buffer;
+    std::uint64_t written = 0, subframes_written = 0;
+    const bool blur = frames && options.blur.enabled();
+    std::string row;
+    std::optional<Progress> progress;
+    progress.emplace(options.progress, timing->count, messages);
+    for (std::uint64_t i = 0; i < timing->count; ++i) {
+      FrameState frame;
+      frame.index = i;
+      frame.time = timing->time(i);
+      frame.pose = sampler.pose(frame.time);
+      frame.camera = camera.view(frame.time, frame.pose.position);
+      if (frames) {
+        write_scene(buffer, scene, frame);
+        if (frames->write(i, buffer) == WriteResult::written) ++written;
+      }
+      for (int k = 0; blur && k < options.blur.subframes; ++k) {
+        FrameState sub;
+        sub.index = i;
+        sub.subframe = k;
+        sub.time = subframe_time(*timing, i, options.blur, k);
+        sub.pose = subframe_sampler.pose(sub.time);
+        sub.camera = subframe_camera.view(sub.time, sub.pose.position);
+        write_scene(buffer, scene, sub);
+        if (frames->write_subframe(i, k, buffer) == WriteResult::written) ++subframes_written;
+      }
+      if (poses) {
+        row.clear();
+        append_pose_row(row, frame, sampler.rates(frame.time));
+        poses->append(row);
+      }
+      if (gltf_channels) gltf_channels->add_frame(frame);
+      progress->frame_done(i + 1);
     }
-    for (int k = 0; blur && k < options.blur.subframes; ++k) {
-      FrameState sub;
-      sub.index = i;
-      sub.subframe = k;
-      sub.time = subframe_time(*timing, i, options.blur, k);
-      sub.pose = subframe_sampler.pose(sub.time);
-      sub.camera = subframe_camera.view(sub.time, sub.pose.position);
-      write_scene(buffer, scene, sub);
-      if (frames->write_subframe(i, k, buffer) == WriteResult::written) ++subframes_written;
+    progress.reset();  // erase the line before the summary
+    for (const auto& [table, path] : {std::pair{&poses, &options.poses_path},
+                                      std::pair{&keys, &options.keys_path}}) {
+      if (!*table) continue;
+      if (*path != "-") created.note_if_new(*path);
+      (*table)->commit();
     }
-    if (poses) {
-      row.clear();
-      append_pose_row(row, frame, sampler.rates(frame.time));
-      poses->append(row);
+    if (write_frames) {
+      // Only after every frame is in place: an interrupted run removes nothing.
+      const std::size_t removed =
+          remove_stale_frames(options.output_prefix, timing->count, digits, options.blur.subframes);
+      if (!options.trail) remove_stale_trail(options.output_prefix);
+      summary << "keyframe: " << timing->count << (timing->count == 1 ? " frame, " : " frames, ")
+              << format_number(track->end_time() - track->start_time()) << " s at "
+              << format_number(options.fps)
+              << " fps: " << frame_path(options.output_prefix, 0, digits);
+      if (timing->count > 1) {
+        summary << " .. " << frame_path(options.output_prefix, timing->count - 1, digits);
+      }
+      summary << " (" << written << " written, " << timing->count - written << " unchanged";
+      if (removed > 0) summary << ", " << removed << " stale frame files removed";
+      summary << ")\n";
+      if (blur) {
+        const std::uint64_t subframes =
+            timing->count * static_cast<std::uint64_t>(options.blur.subframes);
+        summary << "keyframe: motion blur: " << options.blur.subframes
+                << " sub-frames a frame, shutter " << format_number(options.blur.shutter) << " ("
+                << format_number(options.blur.shutter * 360)
+                << " degrees): " << subframe_path(options.output_prefix, 0, digits, 0) << " .. "
+                << subframe_path(options.output_prefix, timing->count - 1, digits,
+                                 options.blur.subframes - 1)
+                << " (" << subframes_written << " written, " << subframes - subframes_written
+                << " unchanged)\n";
+      }
     }
-    if (gltf_channels) gltf_channels->add_frame(frame);
-    progress->frame_done(i + 1);
+    if (gltf) {
+      GltfAnimation animation = gltf_channels->finish();
+      gltf_channels.reset();
+      const std::string channels = animation.describe();
+      created.note_if_new(options.gltf_path);
+      if (gltf_format(options.gltf_path) == GltfFormat::text) {
+        created.note_if_new(gltf_buffer_path(options.gltf_path));
+      }
+      const WriteResult result = gltf->write(std::move(animation));
+      summary << "keyframe: glTF " << options.gltf_path << ": " << channels << " ("
+              << (result == WriteResult::written ? "written" : "unchanged") << ")\n";
+    }
+  };
+  try {
+    write_outputs();
+  } catch (...) {
+    // The tables' and the asset's temporaries went with them; the run's own frames and
+    // files go now.
+    if (frames) frames->remove_created();
+    created.remove();
+    throw;
   }
-  progress.reset();  // erase the line before the summary
-  if (poses) poses->commit();
-  if (keys) keys->commit();
-  if (write_frames) {
-    // Only after every frame is in place: an interrupted run removes nothing.
-    const std::size_t removed =
-        remove_stale_frames(options.output_prefix, timing->count, digits, options.blur.subframes);
-    if (!options.trail) remove_stale_trail(options.output_prefix);
-    messages << "keyframe: " << timing->count << (timing->count == 1 ? " frame, " : " frames, ")
-             << format_number(track->end_time() - track->start_time()) << " s at "
-             << format_number(options.fps)
-             << " fps: " << frame_path(options.output_prefix, 0, digits);
-    if (timing->count > 1) {
-      messages << " .. " << frame_path(options.output_prefix, timing->count - 1, digits);
-    }
-    messages << " (" << written << " written, " << timing->count - written << " unchanged";
-    if (removed > 0) messages << ", " << removed << " stale frame files removed";
-    messages << ")\n";
-    if (blur) {
-      const std::uint64_t subframes =
-          timing->count * static_cast<std::uint64_t>(options.blur.subframes);
-      messages << "keyframe: motion blur: " << options.blur.subframes
-               << " sub-frames a frame, shutter " << format_number(options.blur.shutter) << " ("
-               << format_number(options.blur.shutter * 360)
-               << " degrees): " << subframe_path(options.output_prefix, 0, digits, 0) << " .. "
-               << subframe_path(options.output_prefix, timing->count - 1, digits,
-                                options.blur.subframes - 1)
-               << " (" << subframes_written << " written, " << subframes - subframes_written
-               << " unchanged)\n";
-    }
-  }
-  if (gltf) {
-    GltfAnimation animation = gltf_channels->finish();
-    gltf_channels.reset();
-    const std::string channels = animation.describe();
-    const WriteResult result = gltf->write(std::move(animation));
-    messages << "keyframe: glTF " << options.gltf_path << ": " << channels << " ("
-             << (result == WriteResult::written ? "written" : "unchanged") << ")\n";
-  }
+  messages << summary.str();
   return kExitSuccess;
 }
 

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
@@ -388,6 +389,31 @@ void create_directories(const std::string& directory) {
   }
 }
 
+void CreatedPaths::create_directories(const std::string& directory) {
+  // The missing ancestors, outermost first.
+  std::vector<std::string> missing;
+  std::error_code error;
+  for (std::filesystem::path p = directory; !p.empty() && !std::filesystem::exists(p, error);
+       p = p.parent_path()) {
+    missing.push_back(p.string());
+    if (p == p.parent_path()) break;
+  }
+  keyframe::create_directories(directory);
+  directories_.insert(directories_.end(), missing.rbegin(), missing.rend());
+}
+
+void CreatedPaths::note_if_new(const std::string& path) {
+  struct stat info;
+  if (::lstat(path.c_str(), &info) != 0 && errno == ENOENT) files_.push_back(path);
+}
+
+void CreatedPaths::remove() noexcept {
+  for (const std::string& file : files_) ::unlink(file.c_str());
+  for (auto it = directories_.rbegin(); it != directories_.rend(); ++it) ::rmdir(it->c_str());
+  files_.clear();
+  directories_.clear();
+}
+
 std::string read_input(const std::string& path) {
   std::string text;
   if (path == "-") {
@@ -472,16 +498,36 @@ FrameWriter::FrameWriter(const std::string& prefix, std::uint64_t frame_count, i
 FrameWriter::~FrameWriter() { ::close(directory_fd_); }
 
 WriteResult FrameWriter::write(std::uint64_t index, std::string_view content) {
+  written_to_ = std::max(written_to_, index + 1);
   name_ = frame_path(stem_, index, digits_);
   return write_named(present_[index], content);
 }
 
 WriteResult FrameWriter::write_subframe(std::uint64_t index, int subframe,
                                         std::string_view content) {
+  written_to_ = std::max(written_to_, index + 1);
   name_ = subframe_path(stem_, index, digits_, subframe);
   return write_named(present_subframes_[index * static_cast<std::uint64_t>(subframes_) +
                                         static_cast<std::uint64_t>(subframe)],
                      content);
+}
+
+void FrameWriter::remove_created() noexcept {
+  for (std::uint64_t i = 0; i < written_to_; ++i) {
+    try {
+      if (!present_[i]) ::unlinkat(directory_fd_, frame_path(stem_, i, digits_).c_str(), 0);
+      for (int k = 0; k < subframes_; ++k) {
+        if (present_subframes_[i * static_cast<std::uint64_t>(subframes_) +
+                               static_cast<std::uint64_t>(k)]) {
+          continue;
+        }
+        ::unlinkat(directory_fd_, subframe_path(stem_, i, digits_, k).c_str(), 0);
+      }
+    } catch (...) {
+      return;  // no memory left for a name: what could not be removed stays
+    }
+  }
+  written_to_ = 0;
 }
 
 WriteResult FrameWriter::write_named(bool present, std::string_view content) {

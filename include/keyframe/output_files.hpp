@@ -86,6 +86,11 @@ class FrameWriter {
   // Sub-frame `subframe` (below the writer's `subframes`) of frame `index`.
   WriteResult write_subframe(std::uint64_t index, int subframe, std::string_view content);
 
+  // Removes every frame and sub-frame scene written so far that did not exist when the
+  // writer was made: a run that fails part-way leaves none of its own (those it
+  // replaced stay, whole). Failures to remove are ignored: the run is failing already.
+  void remove_created() noexcept;
+
  private:
   // Writes `content` under name_; `present`: the name existed when the writer was made.
   WriteResult write_named(bool present, std::string_view content);
@@ -99,6 +104,7 @@ class FrameWriter {
   int directory_fd_ = -1;
   std::vector<bool> present_;            // frames that existed when the writer was made
   std::vector<bool> present_subframes_;  // and sub-frames, frame * subframes_ + k
+  std::uint64_t written_to_ = 0;         // every frame written is below this
   bool link_new_files_ = true;           // O_TMPFILE works here (until shown otherwise)
   std::string name_, scratch_;
 };
@@ -125,6 +131,23 @@ bool same_file(const std::string& a, const std::string& b);
 
 // Creates a directory and its parents; throws std::runtime_error on failure.
 void create_directories(const std::string& directory);
+
+// The files and directories a run made that were not there before it, to remove should
+// it fail part-way, so that a failed run leaves nothing of its own behind. (The frames
+// are FrameWriter's to remove: a million names need not be kept.)
+class CreatedPaths {
+ public:
+  // create_directories(), noting each directory it makes.
+  void create_directories(const std::string& directory);
+  // Notes `path` as made by this run when it does not exist yet: call before making it.
+  void note_if_new(const std::string& path);
+  // Removes the files noted, then the directories, deepest first, each only while it is
+  // empty. Failures are ignored: the run is failing already.
+  void remove() noexcept;
+
+ private:
+  std::vector<std::string> files_, directories_;
+};
 
 // Whole contents of a file, or of standard input for "-"; throws std::runtime_error.
 std::string read_input(const std::string& path);

@@ -202,6 +202,42 @@ TEST_F(WriteFile, FrameWriterWritesSubframesAsItWritesFrames) {
   EXPECT_EQ(files_in_dir(), 4u);  // no temporary left
 }
 
+// A run that fails part-way: the frames and sub-frames it made go, those it found stay
+// (replaced or not, each whole).
+TEST_F(WriteFile, FrameWriterRemovesTheScenesItCreated) {
+  write_file_if_changed(path("f_0001.pov"), "old one");
+  write_file_if_changed(path("f_0002_s00.pov"), "old two, zero");
+  write_file_if_changed(path("keep.txt"), "not ours");
+  FrameWriter writer(path("f_"), 4, 4, 2);
+  writer.write(0, "zero");
+  writer.write_subframe(0, 0, "zero, zero");
+  writer.write_subframe(0, 1, "zero, one");
+  writer.write(1, "one");
+  writer.write(2, "two");
+  writer.write_subframe(2, 0, "two, zero");
+  writer.remove_created();
+  EXPECT_EQ(contents(path("f_0001.pov")), "one");
+  EXPECT_EQ(contents(path("f_0002_s00.pov")), "two, zero");
+  EXPECT_EQ(contents(path("keep.txt")), "not ours");
+  EXPECT_EQ(files_in_dir(), 3u);
+}
+
+TEST_F(WriteFile, CreatedPathsRemovesWhatTheRunMadeAndNothingElse) {
+  write_file_if_changed(path("old.txt"), "old");
+  CreatedPaths created;
+  created.create_directories(path("new/deeper"));
+  created.create_directories(path("new/other"));
+  created.note_if_new(path("old.txt"));
+  created.note_if_new(path("new/deeper/made.txt"));
+  write_file_if_changed(path("new/deeper/made.txt"), "made");
+  write_file_if_changed(path("old.txt"), "replaced");
+  fs::create_directories(dir_ / "new" / "other" / "theirs");  // not this run's: kept, and its parents
+  created.remove();
+  EXPECT_EQ(contents(path("old.txt")), "replaced");
+  EXPECT_FALSE(fs::exists(path("new/deeper")));
+  EXPECT_TRUE(fs::exists(path("new/other/theirs")));
+}
+
 TEST_F(WriteFile, FrameWriterReportsAMissingDirectory) {
   EXPECT_THROW(FrameWriter(path("missing/f_"), 2, 4), std::runtime_error);
 }
