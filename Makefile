@@ -186,8 +186,8 @@ golden: build-tests
 	@cmake --build $(BUILD) --target golden
 
 # The README's two commands on a new machine: a minimal Debian 12 made by debootstrap,
-# the project cloned into it, make render, then make test (root; about half an hour and
-# 6 GB of disk; not part of make test, it downloads a system; docs/testing.md).
+# the project cloned into it, make render, then make test (root; about a quarter of an
+# hour and 6 GB of disk; not part of make test, it downloads a system; docs/testing.md).
 fresh-check: deps-fresh-check
 	@tools/fresh-check
 
