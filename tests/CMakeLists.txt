@@ -478,6 +478,19 @@ kf_add_test(render.render-frames 0 "broken template stopped cleanly" SKIPPABLE L
                     ${PROJECT_SOURCE_DIR}/tools/render-frames $<TARGET_FILE:png_pixels> ${KF_EXAMPLE}
                     ${PROJECT_SOURCE_DIR}/templates/default.inc ${KF_WORK}/render-frames)
 
+# The plan's up-to-date rule and the chunks, with stand-ins for POV-Ray and ImageMagick
+# (tests/tools/fake/): on every machine, POV-Ray or not, beside the real renders above.
+foreach(part up-to-date chunks)
+  if(part STREQUAL up-to-date)
+    set(pass "fake-render-check: up to date: nothing rendered when nothing changed. a newer scene, a scene as old as its PNG, a missing PNG and a newer sub-frame rendered their frame alone. a newer template and a newer .inc beside it rendered all")
+  else()
+    set(pass "fake-render-check: chunks: 31 frames in 4 chunks \\(0-7 8-15 16-23 24-30\\), 14 with gaps in 2-4 10-10 17-20 21-24 25-26, 31 blurred frames")
+  endif()
+  kf_add_test(render.stand-ins-${part} 0 "${pass}" LABELS render
+              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/fake-render-check ${part} $<TARGET_FILE:keyframe>
+                      ${PROJECT_SOURCE_DIR}/tools ${KF_EXAMPLE} ${KF_WORK}/stand-ins-${part})
+endforeach()
+
 # make render with sub-frames (keyframe --motion-blur N): the frames, the mean in linear
 # light, and interrupts; three tests that run side by side (tests/render/blur-render-check).
 foreach(part frames linear interrupt)
@@ -742,6 +755,12 @@ kf_add_test(video.encode 0 "encode-check: 49 frames at 12 fps, h264 yuv420p with
             SKIPPABLE LABELS video render povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/encode-check $<TARGET_FILE:keyframe>
                     ${PROJECT_SOURCE_DIR}/tools ${KF_EXAMPLE} ${KF_WORK}/video-encode)
+# The frame rate ffmpeg reads the frames at, with stand-ins for ffmpeg and ffprobe
+# (tests/tools/fake/): on every machine, ffmpeg or not, beside video.encode.
+kf_add_test(video.encode-stand-ins 0 "fake-encode-check: 49 frames read at 12 and 29.97 fps \\(the image input's -framerate\\) for the MP4 and both GIF passes. a rerun ran no ffmpeg, a new rate encoded again"
+            LABELS video
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/fake-encode-check ${PROJECT_SOURCE_DIR}/tools
+                    ${KF_WORK}/video-encode-stand-ins)
 kf_add_test(video.encode-failure 0 "encode-failure: a garbage and a cut frame named, a missing frame named, an interrupt: nothing partial, the old video kept"
             SKIPPABLE LABELS video
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/encode-failure ${PROJECT_SOURCE_DIR}/tools
