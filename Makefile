@@ -62,7 +62,7 @@ FUZZ_JOBS    ?= $(CORES)
 
 .PHONY: all build build-tests test sanitize fuzz bench scenes render video gif preview sheet plots golden \
         install fresh-check clean distclean deps-build deps-test deps-render deps-video deps-preview \
-        deps-sheet deps-plots deps-fuzz deps-bench deps-fresh-check
+        deps-sheet deps-plots deps-golden deps-fuzz deps-bench deps-fresh-check
 
 all: build
 
@@ -90,6 +90,8 @@ deps-fuzz:
 	@$(ENSURE) fuzz
 deps-bench:
 	@$(ENSURE) bench
+deps-golden:
+	@$(ENSURE) golden
 deps-fresh-check:
 	@$(ENSURE) fresh-check
 
@@ -182,8 +184,9 @@ sheet: deps-sheet render
 	@tools/sheet "$(OUT)" "$(NAME)_" "$(KEYTABLE)" "$(POSES)" "$(OUT)/$(NAME)-sheet.png"
 
 # Regenerates tests/golden/ from the examples: only on purpose, then read the diff.
-golden: build-tests
-	@cmake --build $(BUILD) --target golden
+golden: deps-golden
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON >/dev/null
+	@cmake --build $(BUILD) -j $(CORES) --target golden
 
 # The README's two commands on a new machine: a minimal Debian 12 made by debootstrap,
 # the project cloned into it, make render, then make test (root; about a quarter of an
