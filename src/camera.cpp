@@ -118,11 +118,21 @@ CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming
     }
   };
   Sampler sampler(interpolator);
-  if (follow_) {
+  if (follow_ && moves) {
+    // The view bound (camera_follow.hpp) at every kFollowViewSamples-th of a frame from
+    // the first frame to half a frame past the last: wherever a sub-frame may be, for
+    // any --motion-blur and --shutter, and the same times without a blur, so that a
+    // blurred run's frames keep the camera of a run without. (Before the first key and
+    // after the last, object and smoothed path are both held: no offset there.) Each
+    // time from integers, t_first + m / (samples fps).
+    const std::uint64_t samples = kFollowViewSamples;
+    const std::uint64_t last = (timing.count - 1) * samples + samples / 2;
+    const double rate = static_cast<double>(samples) * timing.fps;
     double largest = 0;
-    each_view([&](double t, std::uint64_t, int) {
+    for (std::uint64_t m = 0; m <= last; ++m) {
+      const double t = timing.start + static_cast<double>(m) / rate;
       largest = std::max(largest, follow_->smoothing_offset(t, sampler.position(t)));
-    });
+    }
     follow_->hold_views_within_reach(largest);
   }
   // One pass over the views for the box of camera locations (the frames' alone, so
@@ -152,12 +162,17 @@ CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming
       throw CameraError("the camera comes too close to the object" + how_close +
                         "; move the camera keys farther from the object's path");
     }
-    // Only a view between frames can come here: the planned places keep out of the path
-    // as the frames sample it.
+    // `track` and `fixed` stand clear of the path as the frames sample it, so only a
+    // sub-frame between them comes here; `frame` and `chase` keep their distance by
+    // construction (camera_follow.hpp, camera_chase.hpp), so for them this is a guard.
+    const bool standing = settings.mode == CameraMode::track || settings.mode == CameraMode::fixed;
     throw CameraError(std::string("--camera ") + mode_name(settings.mode) +
                       ": the object comes too close to the camera" + how_close +
-                      ": between two frames it passes where the camera stands; a higher --fps, a "
-                      "shorter --shutter or another --camera keeps it out");
+                      (standing ? ": between two frames it passes where the camera stands; a higher "
+                                  "--fps, a shorter --shutter or another --camera keeps it out"
+                                : ": it moves too fast for the camera to keep its distance; a "
+                                  "shorter --shutter, --camera-smooth 0 or another --camera keeps "
+                                  "it out"));
   });
 }
 
@@ -184,8 +199,7 @@ CameraView CameraPlanner::view(double t, Vec3 object_position) {
     view.angle_degrees = horizontal_fov(nominal_vertical_fov(), settings_.aspect()) * (180 / kPi);
   } else {
     view.look_at = object_position;
-    // Every planned mode keeps the camera well outside the object, and the pass over
-    // the frames has checked a keyed one.
+    // The planner has checked every view, frames and sub-frames, in every mode.
     const std::optional<double> angle =
         framing_angle_degrees(view.location, object_position, settings_);
     if (!angle) throw std::logic_error("internal error: the camera came inside the object");

@@ -18,11 +18,14 @@
 // a clip shorter than a grid step lies wholly between its two points, which are its
 // ends, where s = p. So k is also held to
 //   k |s(t) - p(t)| <= kFollowViewReach D
-// at every time a view is taken (each frame, and each sub-frame of a motion blur): the
-// camera is then at least (1 - kFollowViewReach) D = D / 2 from the object, however fast
-// it moves between grid points. D frames the object with the nominal 40-degree lens, so
-// it is at least r / sin(20 degrees), 2.9 radii: half of it is still far outside the
-// object, and framed by a lens under 90 degrees high. With k = 1 (most
+// where views are taken: at every kFollowViewSamples-th of a frame, from the first frame
+// to half a frame past the last, which holds the frames and, within a sixteenth of a
+// frame, every sub-frame of any motion blur (the same times with a blur or without, so a
+// blurred run's frames have the camera of one without). The camera is then about
+// (1 - kFollowViewReach) D = D / 2 from the object at the nearest, however fast it moves
+// between grid points. D frames the object with the nominal 40-degree lens, so it is at
+// least r / sin(20 degrees), 2.9 radii: half of it is still far outside the object, and
+// framed by a lens under 90 degrees high. (The camera planner checks every view itself.) With k = 1 (most
 // paths) the camera moves along the smoothed path: at a corner of a linear path its
 // second difference is the object's spread over about a second instead of one frame.
 // At the first and last key, and wherever the object moves in a straight line at
@@ -42,6 +45,7 @@ namespace keyframe {
 // the grid points (the plan), and at every view (the bound no view may pass).
 constexpr double kFollowReach = 0.25;
 constexpr double kFollowViewReach = 0.5;
+constexpr int kFollowViewSamples = 8;  // a frame interval
 // How fast the view direction may turn, radians a second (60 degrees: 2 a frame at
 // 30 fps).
 constexpr double kFollowTurnRate = degrees_to_radians(60);
@@ -56,8 +60,8 @@ class FollowPlan {
 
   // |s(t) - p(t)| for the object at `object_position` = p(t): 0 for the rigid camera.
   double smoothing_offset(double t, Vec3 object_position) const;
-  // Holds k to the view bound above, `largest_view_offset` the largest smoothing_offset() over
-  // the times the views are taken at.
+  // Holds k to the view bound above, `largest_view_offset` the largest smoothing_offset()
+  // at the times above.
   void hold_views_within_reach(double largest_view_offset);
 
  private:

@@ -2,6 +2,7 @@
 // its size, and keeps it in view; expectations computed here, not by the camera code.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -261,7 +262,8 @@ TEST(Camera, AStillGetsACameraOutsideTheObjectInEveryMode) {
 // by make fuzz): the smoothing's grid is the clip's two ends, where s = p, so the grid
 // bounds saw no offset at all, while between the frames the object runs out along the
 // segment and back. The sub-frames are views too: at every one the frame camera stays
-// within half its distance of its rigid place, outside the object and framing it.
+// about half its distance from its rigid place or nearer, outside the object and
+// framing it; and the frames' views are those of the same clip without a blur.
 TEST(Camera, TheFrameCameraStaysClearAtEverySubframe) {
   const Track track = track_from("1.1, -3,0.6,12, 0,0,1,20\n1.156, 2,0.1,0, 0,1,0,-20\n");
   InterpolationOptions options;
@@ -273,13 +275,24 @@ TEST(Camera, TheFrameCameraStaysClearAtEverySubframe) {
   CameraSettings settings;
   settings.framing = 0.95;
   const MotionBlur blur{3, 0.5};
-  CameraPlanner planner(interpolator, timing, settings, sample_path_bounds(interpolator, timing),
-                        nullptr, blur);
+  const PathBounds bounds = sample_path_bounds(interpolator, timing);
+  CameraPlanner planner(interpolator, timing, settings, bounds, nullptr, blur);
+  CameraPlanner unblurred(interpolator, timing, settings, bounds, nullptr);
+  CameraPlanner frames = planner;
   // D, the rigid camera's distance: the nominal lens frames the sphere at 0.95 of the
   // height (r / sqrt(d^2 - r^2) = 0.95 tan(20 degrees)).
   const double rigid = std::sqrt(1 + 1 / std::pow(0.95 * std::tan(degrees_to_radians(20)), 2));
   Sampler sampler(interpolator);
   double nearest = INFINITY;
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    const double t = timing.time(i);
+    const Vec3 object = sampler.position(t);
+    const CameraView with = frames.view(t, object), without = unblurred.view(t, object);
+    EXPECT_EQ(with.location.x, without.location.x);
+    EXPECT_EQ(with.location.y, without.location.y);
+    EXPECT_EQ(with.location.z, without.location.z);
+    EXPECT_EQ(with.angle_degrees, without.angle_degrees);
+  }
   for (std::uint64_t i = 0; i < timing.count; ++i) {
     for (int k = 0; k < blur.subframes; ++k) {
       const double t = subframe_time(timing, i, blur, k);
@@ -291,7 +304,9 @@ TEST(Camera, TheFrameCameraStaysClearAtEverySubframe) {
                   0.95, kShareTolerance);
     }
   }
-  EXPECT_GE(nearest, 0.5 * rigid - 1e-9);
+  std::printf("the frame camera at the sub-frames: at least %.3f of its distance from the object\n",
+              nearest / rigid);
+  EXPECT_GE(nearest, 0.5 * rigid);
 }
 
 // A camera that stands still (track, fixed) cannot step aside: an object that passes
