@@ -236,8 +236,9 @@ int run(const AnimationOptions& options, std::ostream& messages) {
 
   // Everything is known to be good: only now is anything written. What the run makes
   // is noted as it goes, and removed should it fail part-way (a full disk, an internal
-  // error): a failed run leaves no file of its own behind, and the frames it replaced
-  // hold this run's scenes, whole. The summary is printed once everything is written.
+  // error): a failed run leaves no file of its own behind, and what it had replaced (its
+  // frames, and a table or the asset already put in place) holds this run's own, whole.
+  // The summary is printed once everything is written.
   CreatedPaths created;
   std::optional<FrameWriter> frames;
   std::ostringstream summary;
@@ -320,6 +321,22 @@ int run(const AnimationOptions& options, std::ostream& messages) {
       progress->frame_done(i + 1);
     }
     progress.reset();  // erase the line before the summary
+    // What is put in place only now, every frame being whole: the asset first (the
+    // likeliest to fail: it is written whole here), then the tables, and last the stale
+    // frames removed, so that a failure on the way keeps an earlier run's files.
+    std::string gltf_line;
+    if (gltf) {
+      GltfAnimation animation = gltf_channels->finish();
+      gltf_channels.reset();
+      const std::string channels = animation.describe();
+      created.note_if_new(options.gltf_path);
+      if (gltf_format(options.gltf_path) == GltfFormat::text) {
+        created.note_if_new(gltf_buffer_path(options.gltf_path));
+      }
+      const WriteResult result = gltf->write(std::move(animation));
+      gltf_line = "keyframe: glTF " + options.gltf_path + ": " + channels + " (" +
+                  (result == WriteResult::written ? "written" : "unchanged") + ")\n";
+    }
     for (const auto& [table, path] : {std::pair{&poses, &options.poses_path},
                                       std::pair{&keys, &options.keys_path}}) {
       if (!*table) continue;
@@ -354,18 +371,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
                 << " unchanged)\n";
       }
     }
-    if (gltf) {
-      GltfAnimation animation = gltf_channels->finish();
-      gltf_channels.reset();
-      const std::string channels = animation.describe();
-      created.note_if_new(options.gltf_path);
-      if (gltf_format(options.gltf_path) == GltfFormat::text) {
-        created.note_if_new(gltf_buffer_path(options.gltf_path));
-      }
-      const WriteResult result = gltf->write(std::move(animation));
-      summary << "keyframe: glTF " << options.gltf_path << ": " << channels << " ("
-              << (result == WriteResult::written ? "written" : "unchanged") << ")\n";
-    }
+    summary << gltf_line;
   };
   try {
     write_outputs();
