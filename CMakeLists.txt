@@ -96,4 +96,9 @@ endif()
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+else()
+  # The folder configured with the tests before (make test, then make render): their
+  # CTest files would go on listing test programs no longer built here, so ctest would
+  # run stale ones. Without them it says there are no tests (make test builds them).
+  file(REMOVE ${PROJECT_BINARY_DIR}/CTestTestfile.cmake ${PROJECT_BINARY_DIR}/tests/CTestTestfile.cmake)
 endif()
