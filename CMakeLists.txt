@@ -36,48 +36,68 @@ find_package(TinyGLTF REQUIRED)
 # Warnings are errors on our own code only (not on CLI11's or GoogleTest's headers).
 set(KEYFRAME_WARNINGS -Wall -Wextra -Werror -Wshadow -Wconversion -Wno-sign-conversion)
 
-add_library(keyframe_core STATIC
-  src/number_format.cpp
-  src/diagnostics.cpp
-  src/parse.cpp
-  src/validate.cpp
-  src/quaternion.cpp
-  src/slerp.cpp
-  src/interpolate.cpp
-  src/translation_curve.cpp
-  src/rotation_curve.cpp
-  src/easing.cpp
-  src/arc_length.cpp
-  src/sampler.cpp
-  src/framing.cpp
-  src/path_smoothing.cpp
-  src/camera_follow.cpp
-  src/camera_chase.cpp
-  src/camera_sky.cpp
-  src/camera_path.cpp
-  src/camera.cpp
-  src/pose_table.cpp
-  src/scene_writer.cpp
-  src/trail_writer.cpp
-  src/glider_mesh.cpp
-  src/gltf_animation.cpp
-  src/gltf_mesh_input.cpp
-  src/gltf_writer.cpp
-  src/output_files.cpp
-  src/timing_warnings.cpp
-  src/progress.cpp
-  src/report.cpp
-  src/animation.cpp)
-target_include_directories(keyframe_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_compile_options(keyframe_core PRIVATE ${KEYFRAME_WARNINGS})
-target_link_libraries(keyframe_core PRIVATE TinyGLTF::TinyGLTF)
+# One static library a stage, each in its folder of src/ with its headers in
+# include/keyframe/<stage>/ (docs/architecture.md). A stage links the stages below it,
+# and sees only their headers and its own: kf_stage gives each library an include
+# folder of its own, build/stage-include/<stage>/keyframe/, holding links to those
+# stages' header folders and no others, so a lower stage that includes a higher one's
+# header fails to compile ("No such file or directory").
+set(KF_STAGE_INCLUDE ${PROJECT_BINARY_DIR}/stage-include)
+# kf_stage(NAME [BELOW stage...] SOURCES file... [LINK library...])
+function(kf_stage name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "BELOW;SOURCES;LINK")
+  set(visible ${name})
+  foreach(lower ${arg_BELOW})
+    get_property(lower_visible GLOBAL PROPERTY KF_STAGE_VISIBLE_${lower})
+    list(APPEND visible ${lower_visible})
+  endforeach()
+  list(REMOVE_DUPLICATES visible)
+  set_property(GLOBAL PROPERTY KF_STAGE_VISIBLE_${name} ${visible})
+  set(view ${KF_STAGE_INCLUDE}/${name}/keyframe)
+  file(REMOVE_RECURSE ${view})
+  file(MAKE_DIRECTORY ${view})
+  foreach(stage ${visible})
+    if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/include/keyframe/${stage})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/keyframe/${stage} ${view}/${stage} SYMBOLIC)
+    endif()
+  endforeach()
+  # A header that no source of its stage includes first is compiled alone here, in the
+  # stage's view: it must hold everything it needs, and only from its stage and below.
+  set(header_checks)
+  file(GLOB headers RELATIVE ${PROJECT_SOURCE_DIR}/include/keyframe/${name}
+       ${PROJECT_SOURCE_DIR}/include/keyframe/${name}/*.hpp)
+  foreach(header ${headers})
+    get_filename_component(stem ${header} NAME_WE)
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stem}.cpp)
+      set(check ${PROJECT_BINARY_DIR}/header-checks/${name}/${stem}.cpp)
+      file(CONFIGURE OUTPUT ${check} CONTENT "#include \"keyframe/${name}/${header}\"\n")
+      list(APPEND header_checks ${check})
+    endif()
+  endforeach()
+  add_library(keyframe_${name} STATIC ${arg_SOURCES} ${header_checks})
+  target_include_directories(keyframe_${name} PUBLIC ${KF_STAGE_INCLUDE}/${name})
+  target_compile_options(keyframe_${name} PRIVATE ${KEYFRAME_WARNINGS})
+  foreach(lower ${arg_BELOW})
+    target_link_libraries(keyframe_${name} PUBLIC keyframe_${lower})
+  endforeach()
+  if(arg_LINK)
+    target_link_libraries(keyframe_${name} PRIVATE ${arg_LINK})
+  endif()
+endfunction()
 
-add_executable(keyframe src/main.cpp)
-target_link_libraries(keyframe PRIVATE keyframe_core CLI11::CLI11)
-target_compile_options(keyframe PRIVATE ${KEYFRAME_WARNINGS})
-target_compile_definitions(keyframe PRIVATE
-  KEYFRAME_VERSION="${PROJECT_VERSION}"
-  KEYFRAME_SOURCE_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
+add_subdirectory(src/base)
+add_subdirectory(src/input)
+add_subdirectory(src/motion)
+add_subdirectory(src/camera)
+add_subdirectory(src/load)
+add_subdirectory(src/output)
+add_subdirectory(src/gltf)
+add_subdirectory(src/run)
+add_subdirectory(src/cli)
+
+# Everything below the command line, for the tests, the benchmarks and the fuzzer.
+add_library(keyframe_core INTERFACE)
+target_link_libraries(keyframe_core INTERFACE keyframe_run)
 
 install(TARGETS keyframe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/keyframe/templates)

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_support.hpp"
-#include "keyframe/camera.hpp"
+#include "keyframe/camera/camera.hpp"
 
 namespace keyframe {
 namespace {

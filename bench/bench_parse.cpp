@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-#include "keyframe/track.hpp"
+#include "keyframe/input/track.hpp"
 
 namespace keyframe {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "bench_support.hpp"
-#include "keyframe/sampler.hpp"
+#include "keyframe/motion/sampler.hpp"
 
 namespace keyframe {
 namespace {

@@ -4,7 +4,7 @@
 #include <random>
 #include <string>
 
-#include "keyframe/track.hpp"
+#include "keyframe/input/track.hpp"
 
 namespace keyframe::bench {
 

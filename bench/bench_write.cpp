@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "keyframe/animation.hpp"
+#include "keyframe/run/run_animation.hpp"
 
 namespace keyframe {
 namespace {

@@ -14,11 +14,12 @@
 #include <string>
 #include <string_view>
 
-#include "keyframe/camera.hpp"
-#include "keyframe/easing.hpp"
-#include "keyframe/gltf_animation.hpp"
-#include "keyframe/sampler.hpp"
-#include "keyframe/scene_writer.hpp"
+#include "keyframe/camera/camera.hpp"
+#include "keyframe/input/camera_keys.hpp"
+#include "keyframe/motion/easing.hpp"
+#include "keyframe/gltf/gltf_animation.hpp"
+#include "keyframe/motion/sampler.hpp"
+#include "keyframe/output/scene_writer.hpp"
 
 namespace {
 
@@ -47,10 +48,14 @@ void check_diagnostics(const Diagnostics& diagnostics) {
 
 void fuzz_ease(std::string_view text) {
   Diagnostics diagnostics("table");
-  const std::optional<Ease> table = parse_ease_table(text, diagnostics);
+  std::optional<EaseTable> points = parse_ease_table(text, diagnostics);
   check_diagnostics(diagnostics);
+  const std::optional<Ease> table =
+      points ? std::optional<Ease>(make_ease(std::move(*points))) : std::nullopt;
   std::string error;
-  const std::optional<Ease> spec = parse_ease_spec(text, error);
+  const std::optional<EaseSpec> parsed = parse_ease_spec(text, error);
+  const std::optional<Ease> spec =
+      parsed ? std::optional<Ease>(make_ease(*parsed)) : std::nullopt;
   for (const std::optional<Ease>* ease : {&table, &spec}) {
     if (!*ease) continue;
     require((**ease)(0) == 0 && (**ease)(1) == 1);

@@ -8,9 +8,7 @@
 #include <random>
 #include <string>
 
-#include "keyframe/math.hpp"
-#include "keyframe/raw_keyframes.hpp"
-#include "keyframe/track.hpp"
+#include "keyframe/base/math.hpp"
 
 namespace keyframe::test {
 
@@ -46,13 +44,6 @@ inline ::testing::AssertionResult near_vec(Vec3 a, Vec3 b, double tolerance) {
          << b.z << "> are " << d << " apart";
 }
 
-// The track of a keyframe text that is known to be good (a test's own keys).
-inline Track make_track(const std::string& text, TrackOptions options = {}) {
-  Diagnostics diagnostics("test");
-  auto track = build_track(parse_keyframes(text, diagnostics), options, diagnostics);
-  EXPECT_TRUE(track.has_value()) << text;
-  return *track;
-}
 
 // The Barry-Goldman pyramid, as published: three levels of linear blends of p0..p3
 // over the knots t0..t3, evaluated at t in [t1, t2]. The Catmull-Rom spline with those
@@ -82,13 +73,6 @@ struct Random {
   Quat rotation() { return quat_from_axis_angle(unit_vector(), uniform(-2 * kPi, 2 * kPi)); }
 };
 
-// A track from keyframe text that must be valid.
-inline Track track_from(const std::string& text) {
-  Diagnostics diagnostics("test");
-  std::optional<Track> track = build_track(parse_keyframes(text, diagnostics), {}, diagnostics);
-  EXPECT_TRUE(track.has_value()) << text;
-  return *track;
-}
 
 // The share of the image height filled by a sphere of radius r whose centre lies on
 // the view axis at distance d > r, for a lens whose vertical half angle has tangent

@@ -1,0 +1,129 @@
+// The camera stage: where the camera stands in every frame, what it looks at, and the
+// lens that keeps the object at its size on screen. docs/camera.md has each mode's
+// definition and guarantees.
+//
+// In every mode but `fixed` the camera looks at the object's origin, so the object
+// is at the centre of every frame, and `angle` is chosen from the actual distance so
+// that the object's bounding sphere (--object-radius) fills --framing of the image
+// height (framing.hpp: the exact size, not the small-angle one).
+// - frame: travels with the object, seen from --camera-direction at the distance the
+//   nominal 40-degree lens needs; its own path is the object's smoothed over the clip
+//   (camera_follow.hpp), so it does not shake at corners.
+// - chase: behind and above the object's direction of travel, world up, no roll;
+//   the heading is smoothed over the clip and turns at a bounded rate
+//   (camera_chase.hpp).
+// - track: stands at one place for the whole clip (the fixed location below) and
+//   turns and zooms to keep the object framed.
+// - fixed: the same place, looking at the path's centre with the nominal lens: the
+//   whole path in view, a locked-off shot. The path's bounding sphere, grown by the
+//   object's radius, lies inside the cone inscribed in the image, with a margin.
+// - path: a camera path keyed by the user (camera_path.hpp), looking at the object.
+// The sky never flips between frames (camera_sky.hpp).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "keyframe/camera/camera_chase.hpp"
+#include "keyframe/camera/camera_follow.hpp"
+#include "keyframe/camera/camera_path.hpp"
+#include "keyframe/camera/camera_sky.hpp"
+#include "keyframe/motion/interpolate.hpp"
+#include "keyframe/base/math.hpp"
+#include "keyframe/motion/motion_blur.hpp"
+#include "keyframe/motion/sampler.hpp"
+
+namespace keyframe {
+
+enum class CameraMode { frame, chase, track, fixed, path };
+
+struct CameraSettings {
+  CameraMode mode = CameraMode::frame;
+  int width = 640;             // pixels: only the aspect ratio matters here
+  int height = 480;            // pixels
+  double object_radius = 1.0;  // bounding radius of the template's object
+  double framing = 0.4;        // share of the image height the object's sphere fills
+  // Where the camera is seen from the object (frame), or from the path's centre
+  // (track, fixed): in front (-z), a little to the right and above, so that motion in
+  // x, y and z all show. Any length but zero.
+  Vec3 direction{0.45, 0.3, -1.0};
+  double smooth_seconds = 0.5;  // frame, chase: the smoothing's standard deviation, s
+
+  double aspect() const { return static_cast<double>(width) / height; }
+};
+
+// The object's path as sampled at the frame times.
+struct PathBounds {
+  Vec3 min, max;            // its bounding box
+  Vec3 center;              // the box's centre
+  double radius = 0;        // the farthest sampled position from the centre
+  double largest_step = 0;  // the farthest the object moves from one frame to the next
+};
+
+// Two passes over the positions at the frame times: the box for the centre, then the
+// radius (tighter than the box's half diagonal) and the largest step.
+PathBounds sample_path_bounds(const Interpolator& interpolator, const FrameTiming& timing);
+
+// What one frame's camera block says.
+struct CameraView {
+  Vec3 location;
+  Vec3 look_at;
+  Vec3 sky;
+  double angle_degrees = 0;  // POV-Ray's `angle`: the horizontal field of view
+};
+
+// `track` and `fixed` stand here: the path's centre plus the unit direction times
+// D = 1.15 (R_path + r) / sin(c), c the half angle of the cone inscribed in the
+// nominal lens's image. Seen from there with that lens, the object is wholly in view
+// anywhere on its path.
+Vec3 fixed_camera_location(const PathBounds& path, const CameraSettings& settings);
+
+// The lens for a camera at `location` looking at the object's origin at `object`:
+// the horizontal angle (degrees) at which the object's sphere fills the framing.
+// Nothing when the camera is inside the sphere, or so near it that no lens of less
+// than 179 degrees frames it.
+std::optional<double> framing_angle_degrees(Vec3 location, Vec3 object,
+                                            const CameraSettings& settings);
+
+// A camera too close to the object (a keyed path): the run stops with this message.
+struct CameraError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Plans the camera over the whole clip once, then gives each frame's view. Views are
+// asked for in increasing time: the sky carries over from one frame to the next.
+class CameraPlanner {
+ public:
+  // `keyed` is the camera path of CameraMode::path (and must then be given). Every
+  // view, at each frame and at each sub-frame of `blur` (whose scenes are views too),
+  // is checked before any is given: throws CameraError when a keyed camera comes so
+  // close to the object that no lens frames it (or into it), and when a planned one
+  // would (an object too fast for `track` between two frames, say: `frame` holds its
+  // camera back instead, camera_follow.hpp). `fixed`, whose lens is the nominal one,
+  // needs only to stay out of the object's sphere.
+  CameraPlanner(const Interpolator& interpolator, const FrameTiming& timing,
+                const CameraSettings& settings, const PathBounds& path, const CameraPath* keyed,
+                const MotionBlur& blur = {});
+
+  CameraView view(double t, Vec3 object_position);
+
+  // The box of the camera's locations over all frames (KF_Camera_Min, KF_Camera_Max).
+  Vec3 location_min() const { return location_min_; }
+  Vec3 location_max() const { return location_max_; }
+
+ private:
+  Vec3 location(double t, Vec3 object_position) const;
+
+  CameraSettings settings_;
+  PathBounds path_;
+  const CameraPath* keyed_;
+  Vec3 fixed_location_;
+  std::optional<FollowPlan> follow_;
+  std::optional<ChasePlan> chase_;
+  SkyKeeper sky_;
+  Vec3 location_min_, location_max_;
+};
+
+}  // namespace keyframe

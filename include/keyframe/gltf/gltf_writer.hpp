@@ -1,0 +1,60 @@
+// glTF export, second half: the asset file of a GltfAnimation (gltf_animation.hpp),
+// with tinygltf. docs/gltf.md has the mapping.
+//
+// The asset's default scene has two root nodes: `object`, the default glider (the
+// template's shapes and colours as triangles and PBR materials, fitting the object
+// radius) or the root nodes of --gltf-mesh's scene, and `camera`, a perspective camera
+// (yfov, aspectRatio = width / height, znear, zfar). Both stand at the first frame's
+// pose, and one animation, the first, moves them.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "keyframe/gltf/gltf_animation.hpp"
+#include "keyframe/base/file_io.hpp"
+
+namespace keyframe {
+
+enum class GltfFormat {
+  binary,  // .glb: one file
+  text,    // .gltf: JSON, with its buffer in a .bin beside it
+};
+
+// The format a path's extension asks for (.glb or .gltf, in any case); nothing for
+// any other.
+std::optional<GltfFormat> gltf_format(const std::string& path);
+
+// The buffer file of a .gltf: the same name with .bin for its extension.
+std::string gltf_buffer_path(const std::string& gltf_path);
+
+// Reads --gltf-mesh as GltfFile would, for --check: throws GltfError as it does.
+void check_gltf_mesh(const std::string& mesh_path);
+
+// One asset file, opened before the run makes any frame so that every error it can
+// have (a path that cannot be written, a --gltf-mesh that is no glTF or has no mesh)
+// stops the run first; like every output, it replaces the old file only when whole
+// (base/file_io.hpp's StagedFile), and keeps it, with its time, when unchanged.
+class GltfFile {
+ public:
+  // `mesh_path`: --gltf-mesh, or "" for the glider at `object_radius`. Throws
+  // GltfError, naming the file, on any failure.
+  GltfFile(const std::string& path, GltfFormat format, const std::string& mesh_path,
+           double object_radius);
+  ~GltfFile();
+  GltfFile(const GltfFile&) = delete;
+  GltfFile& operator=(const GltfFile&) = delete;
+
+  // Consumes the animation: each channel's data is released once it is in the asset's
+  // buffer (a million frames are 40 MB of it).
+  WriteResult write(GltfAnimation animation);
+
+ private:
+  struct Model;
+  std::string path_;
+  GltfFormat format_;
+  std::unique_ptr<Model> model_;  // keeps tiny_gltf.h out of this header
+};
+
+}  // namespace keyframe

@@ -1,0 +1,81 @@
+// Load: from the input files and the options to a planned animation, written nowhere:
+// the keys read and checked (input/), the curves through them and the frames' times
+// (motion/), the camera planned over every frame and sub-frame (camera/), and what
+// every scene shares. The writers (output/, gltf/) and any other consumer start here.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "keyframe/camera/camera.hpp"
+#include "keyframe/camera/camera_path.hpp"
+#include "keyframe/input/track.hpp"
+#include "keyframe/load/animation_options.hpp"
+#include "keyframe/motion/interpolate.hpp"
+#include "keyframe/motion/motion_blur.hpp"
+#include "keyframe/motion/sampler.hpp"
+
+namespace keyframe {
+
+// A failure reported as "keyframe: error: ..." (not tied to a line of a file): exit
+// status 1.
+struct RunError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// The same for a bad option value: exit status 2.
+struct UsageError : RunError {
+  using RunError::RunError;
+};
+
+// What stays the same in every frame of an animation.
+struct SceneSettings {
+  std::string template_include;  // as written in #include "...", relative to the frame
+  // --trail: the trail include (trail_writer.hpp), included just before the template
+  // so the template can draw it; empty without --trail, and the frame is as before.
+  std::string trail_include;
+  double aspect = 4.0 / 3.0;  // width / height: POV-Ray's `right`
+  double object_radius = 1;
+  PathBounds path;
+  Vec3 camera_min, camera_max;  // the box of the camera's locations over the clip
+  std::uint64_t frame_count = 1;
+  // --motion-blur and --shutter (motion_blur.hpp). With sub-frames, each frame's own
+  // scene says so in a comment (so that it changes, and its image is rendered again,
+  // whenever the blur does); without, frames are as they always were.
+  MotionBlur blur;
+};
+
+// Everything a run knows before it writes. It refers to itself (the interpolator to
+// the track, the camera to both), so it stays where load_animation() made it.
+struct PlannedAnimation {
+  PlannedAnimation() = default;
+  PlannedAnimation(const PlannedAnimation&) = delete;
+  PlannedAnimation& operator=(const PlannedAnimation&) = delete;
+
+  std::string source_name;  // the keyframe file as messages name it ("<stdin>")
+  std::optional<Track> track;
+  std::optional<Interpolator> interpolator;  // over *track
+  FrameTiming timing;
+  std::optional<CameraPath> keyed_camera;  // --camera path:FILE
+  std::optional<CameraPlanner> camera;     // every view of the clip, checked
+  SceneSettings scene;                     // its trail_include is the writers' to set
+  std::string template_text;               // --template, which declares KF_Object
+};
+
+// Reads every input the options name (the keyframes, an --ease table, a --camera path,
+// the template), checks them and plans the animation. Diagnostics go to `messages`,
+// as --quiet and --werror ask; nothing is returned when an input has errors (each
+// reported at its line). Throws RunError (UsageError) for what is not tied to a line:
+// a file that cannot be read, a template without KF_Object, too many frames, a camera
+// that cannot keep clear of the object.
+std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& options,
+                                                       std::ostream& messages);
+
+// The file name `path` is included under from a scene ("template", "trail": `what`,
+// for the message); RunError when POV-Ray's string literal cannot hold it.
+std::string include_file_name(const std::string& path, const char* what);
+
+}  // namespace keyframe

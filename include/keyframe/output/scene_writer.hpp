@@ -1,0 +1,26 @@
+// POV-Ray scene text for one frame.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "keyframe/camera/camera.hpp"
+#include "keyframe/camera/frame_state.hpp"
+#include "keyframe/load/planned_animation.hpp"
+#include "keyframe/motion/interpolate.hpp"
+#include "keyframe/motion/motion_blur.hpp"
+#include "keyframe/base/number_format.hpp"
+
+namespace keyframe {
+
+// The whole scene file of one frame, or of one of its sub-frames (which also declares
+// KF_Subframe and KF_Subframes), replacing the contents of `out`.
+void write_scene(std::string& out, const SceneSettings& settings, const FrameState& frame);
+
+// POV-Ray `matrix` triples for a pose: images of x, y, z, then the translation.
+struct PovMatrix {
+  double v[12];
+};
+PovMatrix pov_matrix(const Pose& pose);
+
+}  // namespace keyframe

@@ -1,0 +1,1 @@
+kf_stage(load BELOW camera SOURCES planned_animation.cpp)

@@ -1,0 +1,172 @@
+// Load: text to a planned animation. The order of the checks is the order of the
+// messages a user sees: the --ease spec, the keyframes, the template, the frame count,
+// the camera path, the camera plan.
+#include "keyframe/load/planned_animation.hpp"
+
+#include <filesystem>
+#include <ostream>
+#include <regex>
+#include <string>
+#include <utility>
+
+#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/number_format.hpp"
+#include "keyframe/base/report.hpp"
+#include "keyframe/input/camera_keys.hpp"
+#include "keyframe/input/ease_spec.hpp"
+#include "keyframe/input/ease_table.hpp"
+#include "keyframe/input/raw_keyframes.hpp"
+#include "keyframe/motion/easing.hpp"
+#include "keyframe/motion/timing_warnings.hpp"
+
+namespace keyframe {
+
+namespace {
+
+// --ease SPEC: a CSS timing, or table:FILE, read and checked like the keyframes.
+std::optional<Ease> resolve_ease(const std::string& spec, std::ostream& messages) {
+  const std::string table_prefix = "table:";
+  if (spec.compare(0, table_prefix.size(), table_prefix) == 0) {
+    const std::string path = spec.substr(table_prefix.size());
+    std::string text;
+    try {
+      text = read_input(path);
+    } catch (const std::runtime_error& e) {
+      throw RunError(std::string("--ease table: ") + e.what());
+    }
+    Diagnostics diagnostics(path);
+    std::optional<EaseTable> table = parse_ease_table(text, diagnostics);
+    for (const Diagnostic& d : diagnostics.items()) messages << diagnostics.format(d) << '\n';
+    if (!table) return std::nullopt;
+    return make_ease(std::move(*table));
+  }
+  std::string error;
+  const std::optional<EaseSpec> ease = parse_ease_spec(spec, error);
+  if (!ease) throw UsageError("--ease: " + error);
+  return make_ease(*ease);
+}
+
+std::string read_template(const std::string& path) {
+  std::string text;
+  try {
+    text = read_input(path);
+  } catch (const std::runtime_error& e) {
+    throw RunError(std::string("template: ") + e.what());
+  }
+  // Without it every frame would fail in POV-Ray, one by one, long after this run.
+  static const std::regex declares_object(R"(#[ \t]*declare[ \t]+KF_Object\b)");
+  if (!std::regex_search(text, declares_object)) {
+    throw RunError("template '" + path +
+                   "' declares no KF_Object (expected '#declare KF_Object = ...')");
+  }
+  return text;
+}
+
+// --camera path:FILE: read, parsed and checked like the keyframes, and against the
+// object's path (no key inside the object). False after reporting its errors.
+bool load_camera_path(const AnimationOptions& options, PlannedAnimation& plan,
+                      std::ostream& messages) {
+  std::string text;
+  try {
+    text = read_input(options.camera_path);
+  } catch (const std::runtime_error& e) {
+    throw RunError(std::string("--camera path: ") + e.what());
+  }
+  Diagnostics diagnostics(options.camera_path);
+  const RawKeyframes raw = parse_camera_keys(text, diagnostics);
+  // Validating what failed to parse would only add confusing follow-on errors.
+  if (!diagnostics.has_errors()) {
+    std::optional<CameraPath> path =
+        build_camera_path(raw, options.interpolation.translation, diagnostics);
+    if (path) plan.keyed_camera.emplace(std::move(*path));
+  }
+  if (plan.keyed_camera) {
+    check_camera_keys_clear(raw, *plan.keyed_camera, *plan.interpolator,
+                            options.camera.object_radius, diagnostics);
+  }
+  return !report(diagnostics, {options.quiet, options.werror}, messages) && plan.keyed_camera;
+}
+
+// The keyframe file, parsed and validated, with its timing warnings. False after
+// reporting its errors.
+bool load_track(const AnimationOptions& options, PlannedAnimation& plan, std::ostream& messages) {
+  const bool from_stdin = options.input_path == "-";
+  Diagnostics diagnostics(from_stdin ? "<stdin>" : options.input_path);
+  plan.source_name = diagnostics.source_name();
+  std::string text;
+  try {
+    text = read_input(options.input_path);
+  } catch (const std::runtime_error& e) {
+    throw RunError(e.what());
+  }
+  const RawKeyframes raw = parse_keyframes(text, diagnostics);
+  // Validating what failed to parse would only add confusing follow-on errors.
+  if (!diagnostics.has_errors()) plan.track = build_track(raw, options.track, diagnostics);
+  if (plan.track) {
+    warn_about_close_keys(raw, *plan.track, options.fps, diagnostics);
+    warn_about_last_key(raw, *plan.track, options.fps, diagnostics);
+  }
+  return !report(diagnostics, {options.quiet, options.werror}, messages) && plan.track;
+}
+
+FrameTiming checked_timing(const AnimationOptions& options, const Track& track) {
+  const auto timing =
+      frame_timing(track.start_time(), track.end_time(), options.fps, options.max_frames);
+  if (!timing) {
+    throw RunError(
+        "the animation would have " +
+        format_number(unlimited_frame_count(track.start_time(), track.end_time(), options.fps)) +
+        " frames (" + format_number(track.end_time() - track.start_time()) + " s at " +
+        format_number(options.fps) + " fps), more than the limit of " +
+        std::to_string(options.max_frames) + "; raise it with --max-frames if that is meant");
+  }
+  return *timing;
+}
+
+}  // namespace
+
+std::string include_file_name(const std::string& path, const char* what) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  // It is written inside a POV-Ray string literal, which has no escape for these.
+  if (name.find_first_of("\"\\") != std::string::npos) {
+    throw RunError(std::string(what) + " file name '" + name + "' must not contain '\"' or '\\'");
+  }
+  return name;
+}
+
+std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& options,
+                                                       std::ostream& messages) {
+  auto plan = std::make_unique<PlannedAnimation>();
+  InterpolationOptions interpolation = options.interpolation;
+  const std::optional<Ease> ease = resolve_ease(options.ease_spec, messages);
+  if (!ease) return nullptr;
+  interpolation.ease = *ease;
+  if (!load_track(options, *plan, messages)) return nullptr;
+
+  plan->template_text = read_template(options.template_path);
+  plan->scene.template_include = include_file_name(options.template_path, "template");
+  plan->timing = checked_timing(options, *plan->track);
+  plan->interpolator.emplace(*plan->track, interpolation);
+  if (options.camera.mode == CameraMode::path && !load_camera_path(options, *plan, messages)) {
+    return nullptr;
+  }
+
+  SceneSettings& scene = plan->scene;
+  scene.aspect = options.camera.aspect();
+  scene.object_radius = options.camera.object_radius;
+  scene.frame_count = plan->timing.count;
+  scene.blur = options.blur;
+  scene.path = sample_path_bounds(*plan->interpolator, plan->timing);
+  try {
+    plan->camera.emplace(*plan->interpolator, plan->timing, options.camera, scene.path,
+                         plan->keyed_camera ? &*plan->keyed_camera : nullptr, options.blur);
+  } catch (const CameraError& e) {
+    if (options.camera.mode != CameraMode::path) throw RunError(e.what());
+    throw RunError("--camera path:" + options.camera_path + ": " + e.what());
+  }
+  scene.camera_min = plan->camera->location_min();
+  scene.camera_max = plan->camera->location_max();
+  return plan;
+}
+
+}  // namespace keyframe

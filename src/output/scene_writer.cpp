@@ -1,0 +1,114 @@
+// Writing stage: one frame's POV-Ray scene.
+#include "keyframe/output/scene_writer.hpp"
+
+namespace keyframe {
+
+PovMatrix pov_matrix(const Pose& pose) {
+  const Mat3 r = rotation_matrix(pose.orientation);
+  const Vec3 ix = r.column(0), iy = r.column(1), iz = r.column(2);
+  // POV-Ray multiplies row vectors by the matrix: its first three triples are the
+  // images of x, y and z, the columns of our column-vector matrix.
+  return {{ix.x, ix.y, ix.z, iy.x, iy.y, iy.z, iz.x, iz.y, iz.z, pose.position.x, pose.position.y,
+           pose.position.z}};
+}
+
+namespace {
+
+void append_value(std::string& out, double v) { append_number(out, v); }
+
+void append_value(std::string& out, Vec3 v) { append_vector(out, v); }
+
+template <typename Value>
+void append_declare(std::string& out, const char* name, Value value) {
+  out += "#declare ";
+  out += name;
+  out += " = ";
+  append_value(out, value);
+  out += ";\n";
+}
+
+}  // namespace
+
+void write_scene(std::string& out, const SceneSettings& settings, const FrameState& frame) {
+  out.clear();
+  const CameraView& camera = frame.camera;
+  const Quat& q = frame.pose.orientation;
+
+  const bool subframe = frame.subframe >= 0;
+  out += "// Frame ";
+  out += std::to_string(frame.index);
+  if (subframe) {
+    out += ", sub-frame ";
+    out += std::to_string(frame.subframe);
+    out += " of ";
+    out += std::to_string(settings.blur.subframes);
+    out += " (motion blur),";
+  }
+  out += " of an animation made by keyframe; regenerate it rather than edit it.\n";
+  if (!subframe && settings.blur.enabled()) {
+    // The renderer finds the sub-frames by their names; this line is for the reader,
+    // and makes the scene change whenever the blur does.
+    out += "// Motion blur: its image is the mean of sub-frames _s00 .. _s";
+    out += std::to_string((settings.blur.subframes - 1) / 10);
+    out += std::to_string((settings.blur.subframes - 1) % 10);
+    out += " (shutter ";
+    append_number(out, settings.blur.shutter);
+    out += " of the frame interval), in linear light.\n";
+  }
+  out += "#version 3.7;\n\n";
+  append_declare(out, "KF_Frame", static_cast<double>(frame.index));
+  append_declare(out, "KF_Frame_Count", static_cast<double>(settings.frame_count));
+  if (subframe) {
+    append_declare(out, "KF_Subframe", static_cast<double>(frame.subframe));
+    append_declare(out, "KF_Subframes", static_cast<double>(settings.blur.subframes));
+  }
+  append_declare(out, "KF_Time", frame.time);
+  append_declare(out, "KF_Position", frame.pose.position);
+  out += "#declare KF_Orientation = <";
+  append_number(out, q.w);
+  for (double c : {q.x, q.y, q.z}) {
+    out += ", ";
+    append_number(out, c);
+  }
+  out += ">;\n";
+  out += "#declare KF_Transform = transform { matrix <";
+  const PovMatrix m = pov_matrix(frame.pose);
+  for (int i = 0; i < 12; ++i) {
+    if (i > 0) out += i % 3 == 0 ? ",  " : ", ";
+    append_number(out, m.v[i]);
+  }
+  out += "> }\n";
+  append_declare(out, "KF_Camera_Location", camera.location);
+  append_declare(out, "KF_Camera_Look_At", camera.look_at);
+  append_declare(out, "KF_Camera_Sky", camera.sky);
+  append_declare(out, "KF_Camera_Angle", camera.angle_degrees);
+  append_declare(out, "KF_Camera_Min", settings.camera_min);
+  append_declare(out, "KF_Camera_Max", settings.camera_max);
+  append_declare(out, "KF_Object_Radius", settings.object_radius);
+  append_declare(out, "KF_Path_Min", settings.path.min);
+  append_declare(out, "KF_Path_Max", settings.path.max);
+  append_declare(out, "KF_Path_Center", settings.path.center);
+  append_declare(out, "KF_Path_Radius", settings.path.radius);
+  append_declare(out, "KF_Path_Step", settings.path.largest_step);
+
+  out += '\n';
+  if (!settings.trail_include.empty()) {
+    out += "#include \"";
+    out += settings.trail_include;
+    out += "\"\n";
+  }
+  out += "#include \"";
+  out += settings.template_include;
+  out += "\"\n";
+  out += "#ifndef (KF_Object)\n  #error \"the template ";
+  out += settings.template_include;
+  out += " declares no KF_Object\"\n#end\n\n";
+
+  out += "camera {\n  perspective\n  location KF_Camera_Location\n  sky KF_Camera_Sky\n";
+  out += "  up y\n  right x * ";
+  append_number(out, settings.aspect);
+  out += "\n  angle KF_Camera_Angle\n  look_at KF_Camera_Look_At\n}\n\n";
+  out += "object { KF_Object transform { KF_Transform } }\n";
+}
+
+}  // namespace keyframe

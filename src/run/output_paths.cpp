@@ -1,0 +1,65 @@
+// Output paths: checked before the run writes anything.
+#include "keyframe/run/output_paths.hpp"
+
+#include <filesystem>
+
+#include "keyframe/base/file_io.hpp"
+#include "keyframe/gltf/gltf_writer.hpp"
+#include "keyframe/load/planned_animation.hpp"
+#include "keyframe/output/frame_files.hpp"
+#include "keyframe/output/trail_writer.hpp"
+
+namespace keyframe {
+
+std::string table_path_clash(const std::string& path, const std::string& prefix,
+                             const std::vector<RunFile>& others) {
+  if (path == "-") return {};
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) return "'" + path + "' is a folder";
+  for (const RunFile& other : others) {
+    if (!other.path.empty() && other.path != "-" && same_file(path, other.path)) {
+      return "'" + path + "' would overwrite " + other.what;
+    }
+  }
+  if (!prefix.empty() && is_frame_file_name(prefix, path)) {
+    return "'" + path +
+           "' is named as a frame (OUTPREFIX + digits + .pov or .png), which the run writes "
+           "or removes";
+  }
+  return {};
+}
+
+// An output written over a file the run reads or writes would destroy it silently.
+void check_output_paths(const AnimationOptions& options, const std::string& template_copy_path) {
+  const std::string ease_table =
+      options.ease_spec.compare(0, 6, "table:") == 0 ? options.ease_spec.substr(6) : "";
+  const std::string gltf_buffer =
+      gltf_format(options.gltf_path) == GltfFormat::text ? gltf_buffer_path(options.gltf_path) : "";
+  const std::vector<RunFile> outputs{{options.poses_path, "the --poses table"},
+                                     {options.keys_path, "the --keys table"},
+                                     {options.gltf_path, "the --gltf asset"},
+                                     {gltf_buffer, "the --gltf asset's buffer"}};
+  const char* const names[] = {"--poses", "--keys", "--gltf", "--gltf"};
+  const bool frames = !options.output_prefix.empty();
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    if (outputs[i].path.empty()) continue;
+    std::vector<RunFile> others{
+        {options.input_path, "the keyframe file"},
+        {options.camera_path, "the camera path file"},
+        {ease_table, "the --ease table"},
+        {options.gltf_mesh_path, "the --gltf-mesh model"},
+    };
+    if (frames) {
+      others.push_back({options.template_path, "the template"});
+      others.push_back({template_copy_path, "the template's copy beside the frames"});
+      others.push_back({trail_path(options.output_prefix), "the trail include (--trail)"});
+    }
+    for (std::size_t j = 0; j < outputs.size(); ++j) {
+      if (j != i) others.push_back(outputs[j]);
+    }
+    const std::string clash = table_path_clash(outputs[i].path, options.output_prefix, others);
+    if (!clash.empty()) throw UsageError(std::string(names[i]) + ": " + clash);
+  }
+}
+
+}  // namespace keyframe

@@ -1,0 +1,154 @@
+// The run's writers: POV-Ray scenes, the trail, CSV tables and the glTF asset.
+#include "run_outputs.hpp"
+
+#include <filesystem>
+#include <sstream>
+#include <utility>
+
+#include "keyframe/base/number_format.hpp"
+#include "keyframe/output/pose_table.hpp"
+#include "keyframe/output/scene_writer.hpp"
+#include "keyframe/output/trail_writer.hpp"
+
+namespace keyframe {
+
+void RunOutputs::open() {
+  open_tables();
+  open_gltf();
+  open_frames();
+}
+
+void RunOutputs::open_tables() {
+  const auto staged = [&](std::optional<StagedFile>& table, const std::string& path) {
+    if (path != "-") created_.create_directories(prefix_directory(path));
+    table.emplace(path);
+  };
+  if (!options_.poses_path.empty()) {
+    staged(poses_, options_.poses_path);
+    poses_->append(pose_table_header());
+  }
+  if (!options_.keys_path.empty()) {
+    staged(keys_, options_.keys_path);
+    keys_->append(key_table(*plan_.track, plan_.timing));
+  }
+}
+
+void RunOutputs::open_gltf() {
+  if (options_.gltf_path.empty()) return;
+  gltf_channels_.emplace(*plan_.interpolator, plan_.timing, options_.camera.aspect(),
+                         options_.camera.object_radius, options_.gltf_bake);
+  created_.create_directories(prefix_directory(options_.gltf_path));
+  gltf_.emplace(options_.gltf_path, *gltf_format(options_.gltf_path), options_.gltf_mesh_path,
+                options_.camera.object_radius);
+}
+
+void RunOutputs::open_frames() {
+  digits_ = frame_number_digits(plan_.timing.count);
+  const std::string& prefix = options_.output_prefix;
+  if (prefix.empty()) return;
+  created_.create_directories(prefix_directory(prefix));
+  const std::string template_copy =
+      (std::filesystem::path(prefix_directory(prefix)) / scene_.template_include).string();
+  std::error_code same_error;
+  if (!std::filesystem::equivalent(options_.template_path, template_copy, same_error)) {
+    created_.note_if_new(template_copy);
+    write_file_if_changed(template_copy, plan_.template_text);
+  }
+  if (options_.trail) {
+    created_.note_if_new(trail_path(prefix));
+    write_trail(prefix, *plan_.interpolator, plan_.timing);
+  }
+  frames_.emplace(prefix, plan_.timing.count, digits_, options_.blur.subframes);
+}
+
+void RunOutputs::write_frame(const FrameState& frame, const MotionRates& rates) {
+  if (frames_) {
+    write_scene(buffer_, scene_, frame);
+    if (frames_->write(frame.index, buffer_) == WriteResult::written) ++written_;
+  }
+  if (poses_) {
+    row_.clear();
+    append_pose_row(row_, frame, rates);
+    poses_->append(row_);
+  }
+  if (gltf_channels_) gltf_channels_->add_frame(frame);
+}
+
+void RunOutputs::write_subframe(const FrameState& sub) {
+  write_scene(buffer_, scene_, sub);
+  if (frames_->write_subframe(sub.index, sub.subframe, buffer_) == WriteResult::written) {
+    ++subframes_written_;
+  }
+}
+
+std::string RunOutputs::put_gltf_in_place() {
+  if (!gltf_) return {};
+  GltfAnimation animation = gltf_channels_->finish();
+  gltf_channels_.reset();
+  const std::string channels = animation.describe();
+  created_.note_if_new(options_.gltf_path);
+  if (gltf_format(options_.gltf_path) == GltfFormat::text) {
+    created_.note_if_new(gltf_buffer_path(options_.gltf_path));
+  }
+  const WriteResult result = gltf_->write(std::move(animation));
+  return "keyframe: glTF " + options_.gltf_path + ": " + channels + " (" +
+         (result == WriteResult::written ? "written" : "unchanged") + ")\n";
+}
+
+void RunOutputs::commit_tables() {
+  for (const auto& [table, path] : {std::pair{&poses_, &options_.poses_path},
+                                    std::pair{&keys_, &options_.keys_path}}) {
+    if (!*table) continue;
+    if (*path != "-") created_.note_if_new(*path);
+    (*table)->commit();
+  }
+}
+
+std::string RunOutputs::tidy_frames() {
+  if (!frames_) return {};
+  const std::string& prefix = options_.output_prefix;
+  const std::uint64_t count = plan_.timing.count;
+  // Only after every frame is in place: an interrupted run removes nothing.
+  const std::size_t removed = remove_stale_frames(prefix, count, digits_, options_.blur.subframes);
+  if (!options_.trail) remove_stale_trail(prefix);
+  const Track& track = *plan_.track;
+  std::ostringstream summary;
+  summary << "keyframe: " << count << (count == 1 ? " frame, " : " frames, ")
+          << format_number(track.end_time() - track.start_time()) << " s at "
+          << format_number(options_.fps) << " fps: " << frame_path(prefix, 0, digits_);
+  if (count > 1) summary << " .. " << frame_path(prefix, count - 1, digits_);
+  summary << " (" << written_ << " written, " << count - written_ << " unchanged";
+  if (removed > 0) summary << ", " << removed << " stale frame files removed";
+  summary << ")\n";
+  if (blurs()) {
+    const int n = options_.blur.subframes;
+    const std::uint64_t subframes = count * static_cast<std::uint64_t>(n);
+    summary << "keyframe: motion blur: " << n << " sub-frames a frame, shutter "
+            << format_number(options_.blur.shutter) << " ("
+            << format_number(options_.blur.shutter * 360)
+            << " degrees): " << subframe_path(prefix, 0, digits_, 0) << " .. "
+            << subframe_path(prefix, count - 1, digits_, n - 1) << " (" << subframes_written_
+            << " written, " << subframes - subframes_written_ << " unchanged)\n";
+  }
+  return summary.str();
+}
+
+std::string RunOutputs::finish() {
+  const std::string gltf_line = put_gltf_in_place();
+  commit_tables();
+  return tidy_frames() + gltf_line;
+}
+
+void RunOutputs::remove_created() noexcept {
+  // The staged tables and asset go first: each takes its temporary with it, which
+  // leaves their folders empty for created_ to remove.
+  poses_.reset();
+  keys_.reset();
+  gltf_.reset();
+  gltf_channels_.reset();
+  if (frames_) frames_->remove_created();
+  frames_.reset();
+  created_.remove();
+}
+
+}  // namespace keyframe

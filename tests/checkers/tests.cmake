@@ -1,0 +1,10 @@
+foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check png_pixels
+             trail_check poses_check gltf_check blur_check frame_times_check)
+  add_executable(${tool} checkers/${tool}.cpp)
+  target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS})
+endforeach()
+# gltf_check reads the asset back with tinygltf (libtinygltf-dev, which holds the
+# implementation: no TINYGLTF_IMPLEMENTATION here) and its JSON with nlohmann-json.
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(gltf_check PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
