@@ -64,6 +64,7 @@ add_library(keyframe_core STATIC
   src/gltf_mesh_input.cpp
   src/gltf_writer.cpp
   src/output_files.cpp
+  src/frame_manifest.cpp
   src/timing_warnings.cpp
   src/progress.cpp
   src/report.cpp

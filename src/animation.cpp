@@ -8,6 +8,7 @@
 #include <tuple>
 #include <utility>
 
+#include "keyframe/frame_manifest.hpp"
 #include "keyframe/gltf_animation.hpp"
 #include "keyframe/gltf_writer.hpp"
 #include "keyframe/output_files.hpp"
@@ -348,6 +349,16 @@ int run(const AnimationOptions& options, std::ostream& messages) {
       const std::size_t removed =
           remove_stale_frames(options.output_prefix, timing->count, digits, options.blur.subframes);
       if (!options.trail) remove_stale_trail(options.output_prefix);
+      // Last: the tools trust it to describe frames that are all in place.
+      std::vector<std::string> includes{include_name};
+      if (options.trail) includes.push_back(trail_name);
+      const std::string manifest = frame_manifest_path(options.output_prefix);
+      created.note_if_new(manifest);
+      write_file_if_changed(
+          manifest, frame_manifest_text({options.output_prefix, timing->count, digits,
+                                         options.blur.subframes, options.blur.shutter, options.fps,
+                                         timing->start, options.camera.width,
+                                         options.camera.height, includes}));
       summary << "keyframe: " << timing->count << (timing->count == 1 ? " frame, " : " frames, ")
               << format_number(track->end_time() - track->start_time()) << " s at "
               << format_number(options.fps)

@@ -25,6 +25,7 @@ add_executable(keyframe_unit_tests
   unit/test_scene_writer.cpp
   unit/test_trail_writer.cpp
   unit/test_output_files.cpp
+  unit/test_frame_manifest.cpp
   unit/test_translation_curve.cpp
   unit/test_rotation_curve.cpp
   unit/test_easing.cpp
