@@ -495,6 +495,10 @@ foreach(part up-to-date chunks interrupt)
                       ${PROJECT_SOURCE_DIR}/tools ${KF_EXAMPLE} ${KF_WORK}/stand-ins-${part})
 endforeach()
 
+# tools/keyframe_render's plan, chunks, failure and interrupt, with the stand-ins.
+kf_add_test(render.driver-pytest 0 "[1-9][0-9]* passed" SKIPPABLE LABELS render
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/driver-pytest)
+
 # make render with sub-frames (keyframe --motion-blur N): the frames, the mean in linear
 # light, and interrupts; three tests that run side by side (tests/render/blur-render-check).
 foreach(part frames linear interrupt)

@@ -1,0 +1,305 @@
+"""tools/keyframe_render without POV-Ray: the plan, the chunks, a failure and an
+interrupt, with the stand-ins of tests/tools/fake/ on PATH (they record their
+arguments and write whole 1x1 PNGs). Run by CTest (render.driver-pytest) or by hand:
+pytest-3 tests/render/test_render_driver.py. Anything that takes time is waited for
+by its event (a file appearing, a process ending), never by a fixed sleep.
+"""
+import fcntl
+import os
+import random
+import re
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+TOOLS = os.path.join(ROOT, "tools")
+FAKE = os.path.join(ROOT, "tests", "tools", "fake")
+sys.path.insert(0, TOOLS)
+
+from keyframe_render import manifest, plan  # noqa: E402
+
+DEADLINE = 120  # s: the most any event here is waited for, on a loaded machine
+
+
+def write_frames(directory, prefix="f_", frames=10, subframes=1):
+    """Scenes, a template and a manifest as keyframe writes them (docs/frame-manifest.md)."""
+    os.makedirs(directory, exist_ok=True)
+    stem = prefix.replace("%", "%%") + "%04d"
+    lines = ["# test", "format=1", "prefix=" + prefix, "frames=%d" % frames, "digits=4",
+             "subframes=%d" % subframes, "shutter=0.5", "fps=2", "t0=0", "width=32", "height=24",
+             "template=default.inc", "scene=%s.pov" % stem, "subframe_scene=%s_s%%02d.pov" % stem,
+             "image=%s.png" % stem, "first=", "last=",
+             'pov_scene=concat("%s", str(KF_Render_Frame, -4, 0), ".pov")' % prefix,
+             'pov_subframe_scene=concat("%s", str(KF_Render_Frame, -4, 0), "_s", str(KF_Render_Subframe, -2, 0), ".pov")' % prefix]
+    with open(os.path.join(directory, prefix + "frames.txt"), "w") as stream:
+        stream.write("\n".join(lines) + "\n")
+    with open(os.path.join(directory, "default.inc"), "w") as stream:
+        stream.write("// template\n")
+    for i in range(frames):
+        open(os.path.join(directory, "%s%04d.pov" % (prefix, i)), "w").close()
+        for k in range(subframes if subframes > 1 else 0):
+            open(os.path.join(directory, "%s%04d_s%02d.pov" % (prefix, i, k)), "w").close()
+    return directory
+
+
+def set_time(path, seconds):
+    os.utime(path, ns=(seconds * 10**9, seconds * 10**9))
+
+
+def age_all(directory, scenes=1000, pngs=2000):
+    """Scenes and templates at SCENES, PNGs at PNGS (seconds since the epoch)."""
+    for name in os.listdir(directory):
+        path = os.path.join(directory, name)
+        if name.endswith((".pov", ".inc")):
+            set_time(path, scenes)
+        elif name.endswith(".png"):
+            set_time(path, pngs)
+
+
+def touch_pngs(directory, prefix="f_", frames=10):
+    for i in range(frames):
+        open(os.path.join(directory, "%s%04d.png" % (prefix, i)), "w").close()
+
+
+@pytest.fixture
+def env(tmp_path):
+    environment = dict(os.environ)
+    environment["PATH"] = FAKE + os.pathsep + environment["PATH"]
+    environment["KF_FAKE_LOG"] = str(tmp_path / "calls.log")
+    return environment
+
+
+def render_frames(directory, prefix, jobs, env, **kwargs):
+    return subprocess.run([os.path.join(TOOLS, "render-frames"), str(directory), prefix, "32", "24", str(jobs)],
+                          env=env, capture_output=True, text=True, timeout=DEADLINE, **kwargs)
+
+
+def povray_calls(env):
+    """Each POV-Ray call's (+SF, +EF, +KFF)."""
+    if not os.path.exists(env["KF_FAKE_LOG"]):
+        return []
+    calls = []
+    with open(env["KF_FAKE_LOG"]) as stream:
+        for line in stream:
+            if line.startswith("+I"):
+                numbers = {k: int(v) for k, v in re.findall(r"\+(SF|EF|KFF)(\d+)", line)}
+                calls.append((numbers["SF"], numbers["EF"], numbers["KFF"]))
+    return sorted(calls)
+
+
+def leftovers(directory):
+    work = os.path.join(directory, ".kf-render")
+    return sorted(n for n in os.listdir(work) if not n.endswith(("driver.pov", "lock")))
+
+
+# The plan: the up-to-date rule.
+
+def test_fresh_frames_need_nothing(tmp_path):
+    write_frames(tmp_path)
+    touch_pngs(tmp_path)
+    age_all(tmp_path)
+    assert plan.make(str(tmp_path), "f_", 4).todo == []
+
+
+def test_a_frame_renders_when_its_png_is_missing_or_not_newer_than_its_scene(tmp_path):
+    write_frames(tmp_path)
+    touch_pngs(tmp_path)
+    age_all(tmp_path)
+    os.remove(tmp_path / "f_0002.png")
+    set_time(tmp_path / "f_0005.pov", 2000)  # as old as its PNG: not up to date
+    set_time(tmp_path / "f_0007.pov", 2500)
+    assert plan.make(str(tmp_path), "f_", 4).todo == [2, 5, 7]
+
+
+def test_a_template_newer_than_a_png_renders_it_and_one_as_old_does_not(tmp_path):
+    write_frames(tmp_path)
+    touch_pngs(tmp_path)
+    age_all(tmp_path)
+    set_time(tmp_path / "default.inc", 2000)
+    assert plan.make(str(tmp_path), "f_", 4).todo == []
+    with open(tmp_path / "extra.inc", "w"):
+        pass  # any include beside the frames counts: a template's own include
+    set_time(tmp_path / "extra.inc", 2001)
+    assert plan.make(str(tmp_path), "f_", 4).todo == list(range(10))
+
+
+def test_a_newer_subframe_renders_its_frame(tmp_path):
+    write_frames(tmp_path, subframes=3)
+    touch_pngs(tmp_path)
+    age_all(tmp_path)
+    set_time(tmp_path / "f_0004_s02.pov", 2500)
+    assert plan.make(str(tmp_path), "f_", 4).todo == [4]
+
+
+# The plan: scenes that are not the manifest's.
+
+def test_a_missing_subframe_is_named(tmp_path):
+    write_frames(tmp_path, subframes=4)
+    os.remove(tmp_path / "f_0002_s01.pov")
+    with pytest.raises(plan.PlanError, match="render-plan: error: the sub-frame scenes in .* differ between frames:"
+                       " f_0000 has _s00 _s01 _s02 _s03, f_0002 has _s00 _s02 _s03; rerun keyframe"):
+        plan.make(str(tmp_path), "f_", 4)
+
+
+def test_an_extra_subframe_is_named(tmp_path):
+    write_frames(tmp_path, subframes=4)
+    open(tmp_path / "f_0004_s04.pov", "w").close()
+    with pytest.raises(plan.PlanError, match="f_0004 has _s00 _s01 _s02 _s03 _s04; rerun keyframe"):
+        plan.make(str(tmp_path), "f_", 4)
+
+
+def test_subframes_without_their_frame_and_subframes_the_manifest_does_not_list(tmp_path):
+    write_frames(tmp_path, subframes=2)
+    open(tmp_path / "f_0010_s00.pov", "w").close()
+    with pytest.raises(plan.PlanError, match="without their frame .*f_0010.pov is missing beside _s00"):
+        plan.make(str(tmp_path), "f_", 4)
+    os.remove(tmp_path / "f_0010_s00.pov")
+    write_frames(tmp_path / "plain")
+    for i in range(10):
+        open(tmp_path / "plain" / ("f_%04d_s00.pov" % i), "w").close()
+    with pytest.raises(plan.PlanError, match="every frame .* has the sub-frame scenes _s00, where .* says 1"):
+        plan.make(str(tmp_path / "plain"), "f_", 4)
+
+
+def test_a_missing_scene_and_a_missing_manifest_say_to_rerun_keyframe(tmp_path):
+    write_frames(tmp_path)
+    os.remove(tmp_path / "f_0003.pov")
+    with pytest.raises(plan.PlanError, match="f_0003.pov is missing .* rerun keyframe"):
+        plan.make(str(tmp_path), "f_", 4)
+    with pytest.raises(manifest.ManifestError, match="no frame manifest .*g_frames.txt.* rerun keyframe"):
+        plan.make(str(tmp_path), "g_", 4)
+
+
+# The chunks.
+
+def test_chunks_of_consecutive_frames_and_new_ones_after_a_gap():
+    assert plan.chunk(list(range(31)), 4) == [(0, 7), (8, 15), (16, 23), (24, 30)]
+    assert plan.chunk([2, 3, 4, 10] + list(range(17, 27)), 4) == [(2, 4), (10, 10), (17, 20), (21, 24), (25, 26)]
+    assert plan.chunk([5], 8) == [(5, 5)]
+    assert plan.chunk([], 8) == []
+
+
+def test_chunks_cover_every_frame_once_none_too_long():
+    rng = random.Random(7)
+    for _ in range(300):
+        todo = sorted(rng.sample(range(200), rng.randint(1, 200)))
+        jobs = rng.randint(1, 40)
+        chunks = plan.chunk(todo, jobs)
+        size = -(-len(todo) // jobs)
+        covered = [f for first, last in chunks for f in range(first, last + 1)]
+        assert covered == todo
+        assert all(last - first + 1 <= size for first, last in chunks)
+        # As many as runs of SIZE need (JOBS, when JOBS divides the frames).
+        assert len(chunks) >= -(-len(todo) // size)
+
+
+def test_render_frames_gives_each_chunk_its_frames(tmp_path, env):
+    write_frames(tmp_path, frames=31)
+    result = render_frames(tmp_path, "f_", 4, env)
+    assert result.returncode == 0, result.stderr
+    assert "rendering 31 of 31 frames" in result.stdout
+    assert povray_calls(env) == [(1, 8, 31), (9, 16, 31), (17, 24, 31), (25, 31, 31)]
+    assert len([n for n in os.listdir(tmp_path) if n.endswith(".png")]) == 31
+    os.remove(env["KF_FAKE_LOG"])
+    result = render_frames(tmp_path, "f_", 4, env)
+    assert "render-frames: all 31 frames in %s are up to date" % tmp_path in result.stdout
+    assert povray_calls(env) == []
+
+
+def test_render_frames_with_subframes_walks_them(tmp_path, env):
+    write_frames(tmp_path, frames=5, subframes=3)
+    result = render_frames(tmp_path, "f_", 2, env)
+    assert result.returncode == 0, result.stderr
+    assert povray_calls(env) == [(1, 9, 15), (10, 15, 15)]
+    assert sorted(n for n in os.listdir(tmp_path) if n.endswith(".png")) == ["f_%04d.png" % i for i in range(5)]
+
+
+# The failure path.
+
+def test_a_failing_frame_is_named_and_the_frames_before_it_kept(tmp_path, env):
+    write_frames(tmp_path, frames=10)
+    env["KF_FAKE_FAIL_AT"] = "6"
+    result = render_frames(tmp_path, "f_", 1, env)
+    assert result.returncode == 1
+    assert re.search(r"render-frames: error: POV-Ray failed on .*/f_0005\.pov", result.stderr), result.stderr
+    assert "broken on purpose" in result.stderr
+    assert "render-frames: stopped; the frames rendered so far are kept" in result.stderr
+    assert all(os.path.exists(tmp_path / ("f_%04d.png" % i)) for i in range(5))
+    assert not os.path.exists(tmp_path / "f_0005.png")
+    assert leftovers(tmp_path) == []
+
+
+def test_no_povray_no_manifest_and_a_held_lock_are_refused(tmp_path, env):
+    write_frames(tmp_path)
+    no_povray = dict(env, PATH="/nonexistent")
+    result = subprocess.run([sys.executable, os.path.join(TOOLS, "render-frames"), str(tmp_path), "f_", "32", "24", "2"],
+                            env=no_povray, capture_output=True, text=True, timeout=DEADLINE)
+    assert result.returncode == 1 and "povray is not installed" in result.stderr
+    result = render_frames(tmp_path, "g_", 2, env)
+    assert result.returncode == 1 and "rerun keyframe" in result.stderr
+    os.makedirs(tmp_path / ".kf-render", exist_ok=True)
+    with open(tmp_path / ".kf-render" / "f_lock", "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)
+        result = render_frames(tmp_path, "f_", 2, env)
+    assert result.returncode == 1
+    assert "render-frames: error: another render of f_NNNN.pov is running in %s" % tmp_path in result.stderr
+
+
+# The interrupt path.
+
+def wait_for(condition, what):
+    deadline = time.monotonic() + DEADLINE
+    while not condition():
+        if time.monotonic() > deadline:
+            pytest.fail("waited %d s for %s" % (DEADLINE, what))
+        time.sleep(0.02)
+
+
+def processes_in(directory):
+    """Processes working in DIRECTORY (render-chunk's first step is to cd there)."""
+    found = []
+    for pid in os.listdir("/proc"):
+        try:
+            if pid.isdigit() and os.readlink("/proc/%s/cwd" % pid) == str(directory):
+                found.append(pid)
+        except OSError:
+            pass
+    return found
+
+
+@pytest.mark.parametrize("signal_number", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_an_interrupt_keeps_finished_frames_and_leaves_nothing_else(tmp_path, env, signal_number):
+    write_frames(tmp_path, frames=31)
+    touch_pngs(tmp_path, frames=31)
+    for i in range(1, 31, 2):
+        os.remove(tmp_path / ("f_%04d.png" % i))  # 15 chunks of one frame
+    age_all(tmp_path, 1000, 2000)
+    env["KF_FAKE_SECONDS"] = "0.3"
+    before = len([n for n in os.listdir(tmp_path) if n.endswith(".png")])
+    process = subprocess.Popen([os.path.join(TOOLS, "render-frames"), str(tmp_path), "f_", "32", "24", "2"],
+                               env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for(lambda: len([n for n in os.listdir(tmp_path) if n.endswith(".png")]) > before
+             or process.poll() is not None, "the first frame")
+    assert process.poll() is None, "the render ended before the signal"
+    process.send_signal(signal_number)
+    out, err = process.communicate(timeout=DEADLINE)
+    assert process.returncode == 130, err
+    assert "render-frames: interrupted; the frames rendered so far are kept" in err
+    # Every chunk has ended with the driver: none is left to go on.
+    assert processes_in(tmp_path) == []
+    assert leftovers(tmp_path) == []
+    kept = [n for n in os.listdir(tmp_path) if n.endswith(".png")]
+    for name in kept:
+        with open(tmp_path / name, "rb") as stream:
+            data = stream.read()
+        assert data == b"" or data.endswith(b"IEND\xaeB`\x82"), name + " is partial"
+    assert 31 - len(kept) < 15
+    os.remove(env["KF_FAKE_LOG"])
+    env.pop("KF_FAKE_SECONDS")
+    result = render_frames(tmp_path, "f_", 2, env)
+    assert "rendering %d of 31 frames" % (31 - len(kept)) in result.stdout

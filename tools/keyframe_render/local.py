@@ -1,0 +1,152 @@
+"""render-frames DIR PREFIX WIDTH HEIGHT JOBS: make render on this machine.
+
+Renders every frame of DIR/PREFIX that needs it (plan.py) with JOBS POV-Ray
+processes at a time, one render thread each, each walking a contiguous chunk with
+POV-Ray's own animation loop (tools/render-chunk): a process a chunk pays POV-Ray's
+start-up once a chunk, and several keep the cores busy while POV-Ray waits on small
+frames (docs/rendering.md has the figures). A failed or interrupted frame leaves no
+partial PNG; finished frames are kept; on the first failure the run stops, naming the
+frame and quoting POV-Ray. KF_QUALITY goes to the chunks (tools/render-chunk).
+
+The chunks are this process's own children: an interrupt stops starting new ones,
+tells each running one (SIGTERM: it moves what it finished into place and tidies up)
+and waits for it.
+"""
+import os
+import selectors
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+
+from . import common
+
+TOOL = "render-frames"
+
+
+class Chunks:
+    """The chunks of one run, at most JOBS at a time, their output lines counted."""
+
+    def __init__(self, commands, jobs, state):
+        self.waiting = list(commands)
+        self.jobs = jobs
+        self.state = state
+        self.running = {}  # Popen -> the bytes of a line not yet ended
+        self.selector = selectors.DefaultSelector()
+        self.stopping = False
+
+    def failed(self):
+        return os.path.exists(os.path.join(self.state, "failed"))
+
+    def start_more(self):
+        while self.waiting and len(self.running) < self.jobs and not self.stopping and not self.failed():
+            process = subprocess.Popen(self.waiting.pop(0), stdout=subprocess.PIPE)
+            self.running[process] = b""
+            self.selector.register(process.stdout, selectors.EVENT_READ, process)
+
+    def lines(self, timeout):
+        """The chunks' finished lines within TIMEOUT seconds; reaps those that end."""
+        out = []
+        for key, _ in self.selector.select(timeout):
+            process = key.data
+            data = os.read(key.fileobj.fileno(), 65536)
+            if data:
+                pieces = (self.running[process] + data).split(b"\n")
+                self.running[process] = pieces.pop()
+                out += [p.decode("utf-8", "surrogateescape") for p in pieces]
+            else:
+                self.selector.unregister(key.fileobj)
+                key.fileobj.close()
+                process.wait()
+                del self.running[process]
+        return out
+
+    def busy(self):
+        return bool(self.running) or (bool(self.waiting) and not self.stopping and not self.failed())
+
+    def stop(self):
+        """No chunk starts any more; each running one is told, and waited for."""
+        self.stopping = True
+        for process in self.running:
+            try:
+                process.send_signal(signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+
+
+def main(argv):
+    if len(argv) != 5:
+        print("usage: render-frames DIR PREFIX WIDTH HEIGHT JOBS", file=sys.stderr)
+        return 2
+    directory, prefix, width, height, jobs = argv
+    jobs = int(jobs)
+    tools = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    if shutil.which("povray") is None:
+        common.error(TOOL, "povray is not installed; install it with:")
+        print("  sudo apt-get install -y povray povray-includes", file=sys.stderr)
+        return 1
+    lock = common.lock(TOOL, directory, prefix)
+    if lock is None:
+        return 1
+    common.remove_stale_work(directory, prefix)
+    plan = common.make_plan(TOOL, directory, prefix, jobs)
+    if plan is None:
+        return 1
+    m = plan.manifest
+    if not plan.todo:
+        print("render-frames: all %d frames in %s are up to date" % (plan.total, directory), flush=True)
+        return 0
+    if m.subframes > 1 and shutil.which("convert") is None:
+        common.error(TOOL, "ImageMagick is not installed: it averages each frame's %d sub-frames"
+                     " (keyframe --motion-blur); install it with:" % m.subframes)
+        print("  sudo apt-get install -y imagemagick", file=sys.stderr)
+        return 1
+
+    interrupted = []
+    signal.signal(signal.SIGINT, lambda number, frame: interrupted.append(number))
+    signal.signal(signal.SIGTERM, lambda number, frame: interrupted.append(number))
+    state = tempfile.mkdtemp()
+    try:
+        driver = common.write_driver(directory, prefix, m)
+        commands = [common.chunk_command(tools, directory, driver, common.work_folder(prefix, first, last),
+                                         state, width, height, 1, m, first, last)
+                    for first, last in plan.chunks]
+        print("render-frames: rendering %d of %d frames in %s (%sx%s%s, %d chunks, %d processes)"
+              % (len(plan.todo), plan.total, directory, width, height, common.blur_words(m),
+                 len(plan.chunks), jobs), flush=True)
+        return run(Chunks(commands, jobs, state), len(plan.todo), plan.total, directory, interrupted)
+    finally:
+        shutil.rmtree(state, ignore_errors=True)
+
+
+def run(chunks, todo, total, directory, interrupted):
+    terminal = sys.stdout.isatty()
+    count = 0
+    while True:
+        if interrupted and not chunks.stopping:
+            chunks.stop()
+        chunks.start_more()
+        if not chunks.busy():
+            break
+        for line in chunks.lines(0.1):
+            word, _, frame = line.partition(" ")
+            if word != "rendered":
+                continue
+            count += 1
+            if terminal:
+                sys.stdout.write("\rrendered %d/%d frames" % (count, todo))
+            else:
+                sys.stdout.write("rendered %d/%d %s\n" % (count, todo, frame))
+            sys.stdout.flush()
+    if terminal:
+        print(flush=True)
+    if interrupted:
+        print("render-frames: interrupted; the frames rendered so far are kept", file=sys.stderr, flush=True)
+        return 130
+    if count != todo or chunks.failed():
+        print("render-frames: stopped; the frames rendered so far are kept, the rest were not rendered",
+              file=sys.stderr, flush=True)
+        return 1
+    print("render-frames: all %d frames in %s are rendered" % (total, directory), flush=True)
+    return 0
