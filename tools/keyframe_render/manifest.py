@@ -34,11 +34,17 @@ class Manifest:
             self.scene_pattern = values["scene"]
             self.subframe_pattern = values["subframe_scene"]
             self.image_pattern = values["image"]
-            self.pov_scene = values["pov_scene"]
-            self.pov_subframe_scene = values["pov_subframe_scene"]
         except (KeyError, ValueError) as error:
             raise ManifestError("%s: a bad or missing value (%s): rerun keyframe"
                                 % (path(directory, prefix), error)) from None
+
+    @property
+    def pov_scene(self):
+        return self.values["pov_scene"]
+
+    @property
+    def pov_subframe_scene(self):
+        return self.values["pov_subframe_scene"]
 
     @property
     def final(self):
@@ -104,3 +110,24 @@ def pattern_regex(pattern):
         else:
             out.append(re.escape(token))
     return re.compile("".join(out))
+
+
+def main(argv):
+    """frame-manifest TOOL DIR PREFIX KEY...: the values of KEYs, one a line, for the
+    shell tools; a missing manifest is TOOL's error (status 1)."""
+    import sys
+    if len(argv) < 4:
+        print("usage: frame-manifest TOOL DIR PREFIX KEY...", file=sys.stderr)
+        return 2
+    tool, directory, prefix, keys = argv[0], argv[1], argv[2], argv[3:]
+    try:
+        m = read(directory, prefix)
+    except ManifestError as error:
+        print("%s: error: %s" % (tool, error), file=sys.stderr)
+        return 1
+    for key in keys:
+        if key not in m.values:
+            print("%s: error: %s has no %s: rerun keyframe" % (tool, path(directory, prefix), key), file=sys.stderr)
+            return 1
+        sys.stdout.write(m.values[key] + "\n")
+    return 0
