@@ -303,3 +303,17 @@ def test_an_interrupt_keeps_finished_frames_and_leaves_nothing_else(tmp_path, en
     env.pop("KF_FAKE_SECONDS")
     result = render_frames(tmp_path, "f_", 2, env)
     assert "rendering %d of 31 frames" % (31 - len(kept)) in result.stdout
+
+
+def test_an_interrupt_stops_a_running_chunk_mid_way(tmp_path, env):
+    write_frames(tmp_path, frames=31)
+    env["KF_FAKE_SECONDS"] = "0.3"  # one chunk of 31 frames: 9 s, stopped after its first
+    process = subprocess.Popen([os.path.join(TOOLS, "render-frames"), str(tmp_path), "f_", "32", "24", "1"],
+                               env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for(lambda: os.path.exists(tmp_path / "f_0000.png") or process.poll() is not None, "the first frame")
+    process.send_signal(signal.SIGINT)
+    out, err = process.communicate(timeout=DEADLINE)
+    assert process.returncode == 130, err
+    kept = [n for n in os.listdir(tmp_path) if n.endswith(".png")]
+    assert 0 < len(kept) < 31, "the chunk was not stopped: %d frames" % len(kept)
+    assert processes_in(tmp_path) == [] and leftovers(tmp_path) == []
