@@ -11,6 +11,9 @@ from . import manifest as manifest_module
 from . import plan as plan_module
 
 WORK = ".kf-render"
+# The lock's descriptor once taken: the chunks are given it too, so that a chunk left
+# running by a driver killed outright keeps its folder from a second render.
+held = []
 
 
 def safe(prefix):
@@ -36,6 +39,7 @@ def lock(tool, directory, prefix):
         os.close(fd)
         error(tool, "another render of %sNNNN.pov is running in %s" % (prefix, directory))
         return None
+    held.append(fd)
     return fd
 
 
@@ -90,8 +94,12 @@ def chunk_command(tools, directory, driver, work, state, width, height, threads,
             m.image_pattern, str(first), str(last)]
 
 
-def make_plan(tool, directory, prefix, chunks):
-    """The plan, or None once its error is said."""
+def start(tool, directory, prefix, chunks):
+    """The folder locked for this render, stale work removed, and the plan; None once
+    what stops it is said."""
+    if lock(tool, directory, prefix) is None:
+        return None
+    remove_stale_work(directory, prefix)
     try:
         return plan_module.make(directory, prefix, chunks)
     except manifest_module.ManifestError as e:

@@ -41,7 +41,7 @@ class Chunks:
 
     def start_more(self):
         while self.waiting and len(self.running) < self.jobs and not self.stopping and not self.failed():
-            process = subprocess.Popen(self.waiting.pop(0), stdout=subprocess.PIPE)
+            process = subprocess.Popen(self.waiting.pop(0), stdout=subprocess.PIPE, pass_fds=common.held)
             self.running[process] = b""
             self.selector.register(process.stdout, selectors.EVENT_READ, process)
 
@@ -86,11 +86,7 @@ def main(argv):
         common.error(TOOL, "povray is not installed; install it with:")
         print("  sudo apt-get install -y povray povray-includes", file=sys.stderr)
         return 1
-    lock = common.lock(TOOL, directory, prefix)
-    if lock is None:
-        return 1
-    common.remove_stale_work(directory, prefix)
-    plan = common.make_plan(TOOL, directory, prefix, jobs)
+    plan = common.start(TOOL, directory, prefix, jobs)
     if plan is None:
         return 1
     m = plan.manifest

@@ -53,10 +53,7 @@ def main(argv):
     if shutil.which("sbatch") is None:
         common.error(TOOL, "sbatch not found: SCHEDULER=slurm needs a machine that submits to a Slurm cluster")
         return 1
-    if common.lock(TOOL, directory, prefix) is None:
-        return 1
-    common.remove_stale_work(directory, prefix)
-    plan = common.make_plan(TOOL, directory, prefix, chunks)
+    plan = common.start(TOOL, directory, prefix, chunks)
     if plan is None:
         return 1
     m = plan.manifest
