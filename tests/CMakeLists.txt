@@ -187,7 +187,7 @@ kf_add_test(cli.camera-fixed 0
 
 # A shorter run over a longer one's frames leaves exactly its own.
 kf_add_test(cli.stale-frames 0
-            "\\(21 written, 0 unchanged, 21 stale frame files removed\\)\na_0000.pov [^\n]*a_0020.pov default.inc keep.txt"
+            "\\(21 written, 0 unchanged, 21 stale frame files removed\\)\na_0000.pov [^\n]*a_0020.pov a_frames.txt default.inc keep.txt"
             LABELS cli COMMAND bash -c
             "set -o pipefail && rm -rf '${KF_WORK}/stale' && '$<TARGET_FILE:keyframe>' --fps 10 '${KF_EXAMPLE}' '${KF_WORK}/stale/a_' 2>/dev/null && touch '${KF_WORK}/stale/a_0040.png' '${KF_WORK}/stale/keep.txt' && '$<TARGET_FILE:keyframe>' --fps 5 '${KF_EXAMPLE}' '${KF_WORK}/stale/a_' && ls '${KF_WORK}/stale' | tr '\\n' ' '")
 

@@ -261,12 +261,17 @@ def wait_for(condition, what):
 
 
 def processes_in(directory):
-    """Processes working in DIRECTORY (render-chunk's first step is to cd there)."""
+    """Chunks and POV-Rays working in DIRECTORY (render-chunk's first step is to cd
+    there). The stand-in's own sleep, orphaned for the rest of its 0.3 s when the
+    stand-in is stopped, is not one: POV-Ray is one process."""
     found = []
     for pid in os.listdir("/proc"):
         try:
             if pid.isdigit() and os.readlink("/proc/%s/cwd" % pid) == str(directory):
-                found.append(pid)
+                with open("/proc/%s/cmdline" % pid, "rb") as stream:
+                    command = stream.read().replace(b"\0", b" ").decode(errors="replace")
+                if "render-chunk" in command or "povray" in command or "convert" in command:
+                    found.append(command)
         except OSError:
             pass
     return found
