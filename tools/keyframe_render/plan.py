@@ -4,8 +4,9 @@ A frame needs rendering when its PNG is missing, or not newer than its scene or 
 of its sub-frame scenes, or older than a template (.inc) in the folder. The chunks
 are runs of consecutive frames, each at most ceil(TODO / CHUNKS) long: a process pays
 POV-Ray's start-up once a chunk, and POV-Ray's own animation loop (+SF/+EF) walks a
-contiguous run. There are at least CHUNKS of them when there are that many frames
-(more when the frames to render have gaps).
+contiguous run. There are ceil(TODO / size) of them or more (more when the frames
+to render have gaps): CHUNKS when it divides TODO, fewer otherwise (198 frames in 37
+chunks are 33 runs of 6), as the bash plan before this one cut them.
 """
 import os
 
