@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include "keyframe/base/number_format.hpp"
+#include "keyframe/output/frame_manifest.hpp"
 #include "keyframe/output/pose_table.hpp"
 #include "keyframe/output/scene_writer.hpp"
 #include "keyframe/output/trail_writer.hpp"
@@ -111,6 +113,16 @@ std::string RunOutputs::tidy_frames() {
   // Only after every frame is in place: an interrupted run removes nothing.
   const std::size_t removed = remove_stale_frames(prefix, count, digits_, options_.blur.subframes);
   if (!options_.trail) remove_stale_trail(prefix);
+  // Last: the tools trust it to describe frames that are all in place.
+  std::vector<std::string> includes{scene_.template_include};
+  if (options_.trail) includes.push_back(scene_.trail_include);
+  const std::string manifest = frame_manifest_path(prefix);
+  created_.note_if_new(manifest);
+  write_file_if_changed(manifest, frame_manifest_text({prefix, count, digits_,
+                                                       options_.blur.subframes,
+                                                       options_.blur.shutter, options_.fps,
+                                                       plan_.timing.start, options_.camera.width,
+                                                       options_.camera.height, includes}));
   const Track& track = *plan_.track;
   std::ostringstream summary;
   summary << "keyframe: " << count << (count == 1 ? " frame, " : " frames, ")
