@@ -32,7 +32,7 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "ppm.hpp"
+#include "checker.hpp"
 
 namespace {
 
@@ -97,23 +97,23 @@ std::string describe(const Box& box) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 6 && argc != 12) {
-    std::cerr << "usage: blur_check BLURRED.ppm UNBLURRED.ppm OPENING.ppm CLOSING.ppm SRGB_MEAN.ppm "
-                 "[THRESHOLD END_PX CENTRE_PX LIGHT_TOLERANCE MIN_LOSS MAX_LOSS]\n";
-    return 2;
-  }
+  const keyframe::test::Checker checker{
+      "blur_check",
+      "BLURRED.ppm UNBLURRED.ppm OPENING.ppm CLOSING.ppm SRGB_MEAN.ppm "
+      "[THRESHOLD END_PX CENTRE_PX LIGHT_TOLERANCE MIN_LOSS MAX_LOSS]"};
+  checker.expect_arguments(argc, {5, 11});
   const bool given = argc == 12;
-  const double threshold = given ? std::atof(argv[6]) : 0.01;
-  const int end_px = given ? std::atoi(argv[7]) : 2;
-  const double centre_px = given ? std::atof(argv[8]) : 0.15;
-  const double light_tolerance = given ? std::atof(argv[9]) : 0.02;
-  const double min_loss = given ? std::atof(argv[10]) : 0.15;
-  const double max_loss = given ? std::atof(argv[11]) : 0.40;
+  const double threshold = given ? checker.number(argv[6], "THRESHOLD") : 0.01;
+  const int end_px = given ? checker.whole(argv[7], "END_PX") : 2;
+  const double centre_px = given ? checker.number(argv[8], "CENTRE_PX") : 0.15;
+  const double light_tolerance = given ? checker.number(argv[9], "LIGHT_TOLERANCE") : 0.02;
+  const double min_loss = given ? checker.number(argv[10], "MIN_LOSS") : 0.15;
+  const double max_loss = given ? checker.number(argv[11], "MAX_LOSS") : 0.40;
 
   keyframe::test::Image blurred, unblurred, opening, closing, srgb_mean;
   for (auto [path, image] : {std::pair{argv[1], &blurred}, {argv[2], &unblurred}, {argv[3], &opening},
                              {argv[4], &closing}, {argv[5], &srgb_mean}}) {
-    if (!keyframe::test::read_ppm(path, *image)) return 1;
+    *image = checker.image(path);
     if (image->width != blurred.width || image->height != blurred.height) {
       std::cerr << path << ": " << image->width << "x" << image->height << ", not "
                 << blurred.width << "x" << blurred.height << " like " << argv[1] << "\n";

@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "checker.hpp"
 #include "scene_text.hpp"
 
 namespace {
@@ -119,10 +120,8 @@ V screen_up(const Frame& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 4) {
-    std::cerr << "usage: camera_check DIR PREFIX CHECK...\n";
-    return 2;
-  }
+  const keyframe::test::Checker checker{"camera_check", "DIR PREFIX [--subframes] CHECK..."};
+  checker.expect_at_least(argc, 3);
   const std::filesystem::path dir = argv[1];
   const std::string prefix = argv[2];
   std::vector<std::filesystem::path> paths = keyframe::test::frame_files(dir, prefix);
@@ -151,7 +150,6 @@ int main(int argc, char** argv) {
   bool ok = true;
   for (int a = first_check; a < argc; ++a) {
     const std::string check = argv[a];
-    const char* arg = a + 1 < argc ? argv[a + 1] : "";
     if (check == "level") {
       int rolled = 0;
       for (const Frame& f : frames) rolled += f.sky.x != 0 || f.sky.y != 1 || f.sky.z != 0;
@@ -190,8 +188,18 @@ int main(int argc, char** argv) {
       ok = ok && pass;
       continue;
     }
-    ++a;
-    const double limit = std::atof(arg);
+    // Named as the header names them, so that a refusal points at the word to fix.
+    const char* limit_name = check == "smoother"                 ? "RATIO"
+                             : check == "turn" || check == "sky" ? "DEGREES"
+                             : check == "behind"                 ? "FRACTION"
+                             : check == "framing"                ? "F"
+                                                                 : nullptr;
+    if (!limit_name && check != "keys") {
+      std::cerr << "camera_check: unknown check '" << check << "'\n";
+      return 2;
+    }
+    if (++a >= argc) checker.usage(check + " needs a value");
+    const double limit = limit_name ? checker.number(argv[a], check + "'s " + limit_name) : 0;
     if (check == "smoother") {
       double object = 0, camera = 0;
       for (std::size_t i = 1; i + 1 < frames.size(); ++i) {
@@ -236,7 +244,7 @@ int main(int argc, char** argv) {
                 << " %, at least " << limit * 100 << " %)" << (pass ? ": ok\n" : ": FAIL\n");
       ok = ok && pass;
     } else if (check == "keys") {
-      std::ifstream in(arg);
+      std::ifstream in(argv[a]);
       std::string line;
       int keys = 0, found = 0;
       double worst = 0;
@@ -273,9 +281,6 @@ int main(int argc, char** argv) {
       std::cout << "framing: every frame within " << worst << " of " << limit
                 << (pass ? ": ok\n" : ": FAIL\n");
       ok = ok && pass;
-    } else {
-      std::cerr << "camera_check: unknown check '" << check << "'\n";
-      return 2;
     }
   }
   std::cout << frames.size() << (first_check == 3 ? " frames" : " scenes") << " checked"

@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "checker.hpp"
+
 namespace {
 
 struct Key {
@@ -91,17 +93,16 @@ long double limit(long double v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 6 && argc != 8) {
-    std::cerr << "usage: frame_times_check DIR PREFIX KEYS.key FPS_NUMERATOR FPS_DENOMINATOR "
-                 "[SUBFRAMES SHUTTER]\n";
-    return 2;
-  }
+  const keyframe::test::Checker checker{
+      "frame_times_check",
+      "DIR PREFIX KEYS.key FPS_NUMERATOR FPS_DENOMINATOR [SUBFRAMES SHUTTER]"};
+  checker.expect_arguments(argc, {5, 7});
   const std::string dir = argv[1], prefix = argv[2];
+  const long double numerator = checker.long_number(argv[4], "FPS_NUMERATOR");
+  const long double denominator = checker.long_number(argv[5], "FPS_DENOMINATOR");
+  const int subframes = argc == 8 ? checker.whole(argv[6], "SUBFRAMES") : 0;
+  const long double shutter = argc == 8 ? checker.long_number(argv[7], "SHUTTER") : 0;
   const std::vector<Key> keys = read_keys(argv[3]);
-  const long double numerator = std::strtold(argv[4], nullptr);
-  const long double denominator = std::strtold(argv[5], nullptr);
-  const int subframes = argc == 8 ? std::atoi(argv[6]) : 0;
-  const long double shutter = argc == 8 ? std::strtold(argv[7], nullptr) : 0;
 
   const long double t0 = keys.front().t, t_last = keys.back().t;
   // (t_last - t_0) fps, exactly for times and rates of few decimals.

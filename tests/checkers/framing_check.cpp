@@ -8,23 +8,19 @@
 // rendered image only: nothing of keyframe's camera code is used.
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 
-#include "ppm.hpp"
+#include "checker.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 3 && argc != 6) {
-    std::cerr << "usage: framing_check IMAGE.ppm FRAMING [MIN_BORDER_PX MAX_CENTRE_OFFSET_PX "
-                 "SIZE_TOLERANCE]\n";
-    return 2;
-  }
-  keyframe::test::Image image;
-  if (!keyframe::test::read_ppm(argv[1], image)) return 1;
-  const double framing = std::atof(argv[2]);
-  const int min_border = argc == 6 ? std::atoi(argv[3]) : 2;
-  const double max_offset = argc == 6 ? std::atof(argv[4]) : 2;
-  const double tolerance = argc == 6 ? std::atof(argv[5]) : 0.15;
+  const keyframe::test::Checker checker{
+      "framing_check", "IMAGE.ppm FRAMING [MIN_BORDER_PX MAX_CENTRE_OFFSET_PX SIZE_TOLERANCE]"};
+  checker.expect_arguments(argc, {2, 5});
+  const double framing = checker.number(argv[2], "FRAMING");
+  const int min_border = argc == 6 ? checker.whole(argv[3], "MIN_BORDER_PX") : 2;
+  const double max_offset = argc == 6 ? checker.number(argv[4], "MAX_CENTRE_OFFSET_PX") : 2;
+  const double tolerance = argc == 6 ? checker.number(argv[5], "SIZE_TOLERANCE") : 0.15;
+  const keyframe::test::Image image = checker.image(argv[1]);
   int top = image.height, bottom = -1, left = image.width, right = -1;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {

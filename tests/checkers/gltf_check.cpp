@@ -64,6 +64,7 @@
 #include <string>
 #include <vector>
 
+#include "checker.hpp"
 #include "scene_text.hpp"
 
 namespace {
@@ -242,9 +243,7 @@ Frame read_frame(const std::filesystem::path& path) {
 
 // ---- CSV tables ----------------------------------------------------------------------
 
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
+struct Table : keyframe::test::CsvTable {
   std::size_t column(const std::string& name) const {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) fail("the table has no column " + name);
@@ -253,29 +252,9 @@ struct Table {
 };
 
 Table read_table(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) fail("cannot read " + path);
   Table table;
-  std::string line;
-  const auto split = [](const std::string& text) {
-    std::vector<std::string> fields;
-    std::stringstream s(text);
-    std::string field;
-    while (std::getline(s, field, ',')) fields.push_back(field);
-    return fields;
-  };
-  if (!std::getline(in, line)) fail(path + " is empty");
-  table.header = split(line);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    for (const std::string& field : split(line)) {
-      char* end = nullptr;
-      row.push_back(std::strtod(field.c_str(), &end));
-      if (field.empty() || *end != '\0') fail(path + ": '" + field + "' is not a number");
-    }
-    if (row.size() != table.header.size()) fail(path + ": a row of the wrong length");
-    table.rows.push_back(row);
-  }
+  std::string error;
+  if (!keyframe::test::read_csv_table(path, table, error)) fail(error);
   return table;
 }
 
@@ -522,13 +501,11 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
-int usage(const std::string& message) {
-  std::cerr << "gltf_check: " << message << "\n"
-            << "usage: gltf_check ASSET.glb|ASSET.gltf DIR PREFIX [--keys KEYS.csv --exact LIST]\n"
-               "                  [--poses POSES.csv] [--baked LIST] [--no-axis-conversion]\n"
-               "                  [--mirror x|y|z]\n";
-  return 2;
-}
+const keyframe::test::Checker checker{
+    "gltf_check",
+    "ASSET.glb|ASSET.gltf DIR PREFIX [--keys KEYS.csv --exact LIST]\n"
+    "                  [--poses POSES.csv] [--baked LIST] [--no-axis-conversion]\n"
+    "                  [--mirror x|y|z]"};
 
 int run(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
@@ -541,7 +518,7 @@ int run(int argc, char** argv) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw Failure{"usage: " + a + " needs a value"};
+      if (i + 1 >= args.size()) checker.usage(a + " needs a value");
       return args[++i];
     };
     if (a == "--keys") {
@@ -555,7 +532,7 @@ int run(int argc, char** argv) {
         } else if (item == "translation:cubic") {
           exact["translation"] = true;
         } else {
-          return usage("--exact takes translation, rotation or translation:cubic, not " + item);
+          checker.usage("--exact takes translation, rotation or translation:cubic, not " + item);
         }
       }
     } else if (a == "--baked") {
@@ -566,7 +543,7 @@ int run(int argc, char** argv) {
                    item == "camera-rotation" || item == "yfov") {
           baked.insert(item);
         } else {
-          return usage(
+          checker.usage(
               "--baked takes translation, rotation, camera-translation, "
               "camera-rotation, camera or yfov, not " +
               item);
@@ -577,22 +554,22 @@ int run(int argc, char** argv) {
       axes_name = "none";
     } else if (a == "--mirror") {
       const std::string axis = value();
-      if (axis != "x" && axis != "y" && axis != "z") return usage("--mirror takes x, y or z");
+      if (axis != "x" && axis != "y" && axis != "z") checker.usage("--mirror takes x, y or z");
       axes.m = {1, 1, 1};
       axes.m[axis[0] - 'x'] = -1;
       axes_name = axis;
     } else if (a.rfind("--", 0) == 0) {
-      return usage("unknown option " + a);
+      checker.usage("unknown option " + a);
     } else {
       positional.push_back(a);
     }
   }
-  if (positional.size() != 3) return usage("expected ASSET DIR PREFIX");
-  if (!exact.empty() && keys_path.empty()) return usage("--exact needs --keys");
+  if (positional.size() != 3) checker.usage("expected ASSET DIR PREFIX");
+  if (!exact.empty() && keys_path.empty()) checker.usage("--exact needs --keys");
   if (!poses_path.empty() && exact.empty())
-    return usage("--poses checks the --exact channels: give --exact");
+    checker.usage("--poses checks the --exact channels: give --exact");
   for (const auto& [name, cubic] : exact) {
-    if (baked.count(name)) return usage("object " + name + " cannot be both exact and baked");
+    if (baked.count(name)) checker.usage("object " + name + " cannot be both exact and baked");
   }
   const std::string asset_path = positional[0];
 
@@ -1137,7 +1114,6 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const Failure& f) {
-    if (f.message.rfind("usage: ", 0) == 0) return usage(f.message.substr(7));
     std::cout << "gltf_check: " << f.message << "\n";
     return 1;
   } catch (const std::exception& e) {

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "checker.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -75,12 +77,10 @@ std::set<std::string> scene_files(const fs::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::cerr << "usage: golden_compare EXPECTED_DIR ACTUAL_DIR TOLERANCE\n";
-    return 2;
-  }
+  const keyframe::test::Checker checker{"golden_compare", "EXPECTED_DIR ACTUAL_DIR TOLERANCE"};
+  checker.expect_arguments(argc, {3});
   const fs::path expected_dir = argv[1], actual_dir = argv[2];
-  const double tolerance = std::atof(argv[3]);
+  const double tolerance = checker.number(argv[3], "TOLERANCE");
   const auto expected = scene_files(expected_dir), actual = scene_files(actual_dir);
   int failures = 0;
   for (const auto& name : expected) {

@@ -5,13 +5,15 @@
 // there are none or if any lies on the image border (the object would be cut off).
 // With a reference image, also fails if more than MAX_DIFFERENT_FRACTION of the object's
 // pixels differ between the two masks.
-#include <cstdlib>
 #include <iostream>
 #include <vector>
 
-#include "ppm.hpp"
+#include "checker.hpp"
 
 namespace {
+
+const keyframe::test::Checker checker{"mask_check",
+                                      "IMAGE.ppm [REFERENCE.ppm MAX_DIFFERENT_FRACTION]"};
 
 struct Mask {
   int width = 0, height = 0;
@@ -19,9 +21,9 @@ struct Mask {
 };
 
 // The object's pixels: any channel below half.
-bool read_mask(const char* path, Mask& mask) {
-  keyframe::test::Image image;
-  if (!keyframe::test::read_ppm(path, image)) return false;
+Mask read_mask(const char* path) {
+  const keyframe::test::Image image = checker.image(path);
+  Mask mask;
   mask.width = image.width;
   mask.height = image.height;
   mask.object.assign(image.pixels(), false);
@@ -30,18 +32,15 @@ bool read_mask(const char* path, Mask& mask) {
       if (image.channel(p, c) < 0.5) mask.object[p] = true;
     }
   }
-  return true;
+  return mask;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2 && argc != 4) {
-    std::cerr << "usage: mask_check IMAGE.ppm [REFERENCE.ppm MAX_DIFFERENT_FRACTION]\n";
-    return 2;
-  }
-  Mask image;
-  if (!read_mask(argv[1], image)) return 1;
+  checker.expect_arguments(argc, {1, 3});
+  const double max_fraction = argc == 4 ? checker.number(argv[3], "MAX_DIFFERENT_FRACTION") : 0;
+  const Mask image = read_mask(argv[1]);
   long pixels = 0, on_border = 0;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -54,8 +53,7 @@ int main(int argc, char** argv) {
             << " on the border";
   bool ok = pixels > 0 && on_border == 0;
   if (argc == 4) {
-    Mask reference;
-    if (!read_mask(argv[2], reference)) return 1;
+    const Mask reference = read_mask(argv[2]);
     if (reference.width != image.width || reference.height != image.height) {
       std::cout << "; reference size differs\n";
       return 1;
@@ -66,7 +64,7 @@ int main(int argc, char** argv) {
     const double fraction = pixels > 0 ? static_cast<double>(different) / pixels : 1.0;
     std::cout << "; " << different << " pixels differ from the reference (" << fraction * 100
               << "%)";
-    ok = ok && fraction <= std::atof(argv[3]);
+    ok = ok && fraction <= max_fraction;
   }
   std::cout << (ok ? ": ok\n" : ": FAIL\n");
   return ok ? 0 : 1;

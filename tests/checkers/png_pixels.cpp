@@ -12,6 +12,8 @@
 #include <iterator>
 #include <string>
 
+#include "checker.hpp"
+
 namespace {
 
 // The IHDR and IDAT chunks of a whole PNG (one that ends with IEND), concatenated.
@@ -39,10 +41,8 @@ bool image_chunks(const char* path, std::string& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::cerr << "usage: png_pixels A.png B.png\n";
-    return 2;
-  }
+  const keyframe::test::Checker checker{"png_pixels", "A.png B.png"};
+  checker.expect_arguments(argc, {2});
   std::string a, b;
   if (!image_chunks(argv[1], a) || !image_chunks(argv[2], b)) return 2;
   if (a != b) {

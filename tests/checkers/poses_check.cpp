@@ -15,15 +15,13 @@
 // Prints what it measured; exit 1 on the first failure.
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "checker.hpp"
 #include "scene_text.hpp"
 
 namespace {
@@ -34,44 +32,11 @@ constexpr double kValueTolerance = 1e-9;  // table and scene: the same text, par
 constexpr double kRateTolerance = 1e-3;
 constexpr double kOneSidedTolerance = 1e-2;
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) out.push_back(field);
-  return out;
-}
-
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-};
-
-bool read_table(const std::string& path, Table& table) {
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) {
-    std::cerr << "poses_check: " << path << " is empty or missing\n";
-    return false;
-  }
-  table.header = split(line);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    for (const std::string& f : split(line)) {
-      char* end = nullptr;
-      row.push_back(std::strtod(f.c_str(), &end));
-      if (f.empty() || *end != '\0') {
-        std::cerr << "poses_check: " << path << ": '" << f << "' is not a number\n";
-        return false;
-      }
-    }
-    if (row.size() != table.header.size()) {
-      std::cerr << "poses_check: " << path << ": a row of " << row.size() << " fields\n";
-      return false;
-    }
-    table.rows.push_back(row);
-  }
-  return true;
+bool read_table(const std::string& path, keyframe::test::CsvTable& table) {
+  std::string error;
+  if (keyframe::test::read_csv_table(path, table, error)) return true;
+  std::cerr << "poses_check: " << error << "\n";
+  return false;
 }
 
 // Angle (radians) of the rotation between unit quaternions, for q and -q alike: from
@@ -87,14 +52,12 @@ double turn_between(const double* a, const double* b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 5) {
-    std::cerr << "usage: poses_check POSES.csv KEYS.csv DIR PREFIX\n";
-    return 2;
-  }
+  const keyframe::test::Checker checker{"poses_check", "POSES.csv KEYS.csv DIR PREFIX"};
+  checker.expect_arguments(argc, {4});
   const std::string expected_header =
       "frame,time,x,y,z,qw,qx,qy,qz,camera_x,camera_y,camera_z,look_at_x,look_at_y,look_at_z,"
       "angle,speed,angular_speed";
-  Table poses, keys;
+  keyframe::test::CsvTable poses, keys;
   if (!read_table(argv[1], poses) || !read_table(argv[2], keys)) return 1;
   std::string header;
   for (const std::string& h : poses.header) header += (header.empty() ? "" : ",") + h;

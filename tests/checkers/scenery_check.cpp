@@ -7,18 +7,16 @@
 // absolute difference of luminance at least MIN_MOTION): motion reads only through
 // the scenery when the object stays put on screen.
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 
-#include "ppm.hpp"
+#include "checker.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 5) {
-    std::cerr << "usage: scenery_check A.ppm B.ppm MIN_TEXTURE MIN_MOTION\n";
-    return 2;
-  }
-  keyframe::test::Image a, b;
-  if (!keyframe::test::read_ppm(argv[1], a) || !keyframe::test::read_ppm(argv[2], b)) return 1;
+  const keyframe::test::Checker checker{"scenery_check", "A.ppm B.ppm MIN_TEXTURE MIN_MOTION"};
+  checker.expect_arguments(argc, {4});
+  const double min_texture = checker.number(argv[3], "MIN_TEXTURE");
+  const double min_motion = checker.number(argv[4], "MIN_MOTION");
+  const keyframe::test::Image a = checker.image(argv[1]), b = checker.image(argv[2]);
   if (a.width != b.width || a.height != b.height) {
     std::cerr << "the two frames differ in size\n";
     return 1;
@@ -37,7 +35,7 @@ int main(int argc, char** argv) {
   const double mean = sum / count;
   const double texture = std::sqrt(std::fmax(0, sum_squares / count - mean * mean));
   const double motion = difference / count;
-  const bool ok = texture >= std::atof(argv[3]) && motion >= std::atof(argv[4]);
+  const bool ok = texture >= min_texture && motion >= min_motion;
   std::cout << argv[1] << ": ground texture " << texture << " (at least " << argv[3] << "), motion "
             << motion << " (at least " << argv[4] << ")" << (ok ? ": ok\n" : ": FAIL\n");
   return ok ? 0 : 1;

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "ppm.hpp"
+#include "checker.hpp"
 #include "scene_text.hpp"
 
 namespace {
@@ -100,16 +100,13 @@ double distance_to_segment(P p, P a, P b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 6) {
-    std::cerr << "usage: trail_check FRAME.pov TRAIL.inc PLAIN.ppm TRAIL.ppm TOLERANCE_PX\n";
-    return 2;
-  }
+  const keyframe::test::Checker checker{"trail_check",
+                                        "FRAME.pov TRAIL.inc PLAIN.ppm TRAIL.ppm TOLERANCE_PX"};
+  checker.expect_arguments(argc, {5});
+  const double tolerance = checker.number(argv[5], "TOLERANCE_PX");
   Camera camera;
-  keyframe::test::Image plain, trail;
-  if (!read_camera(argv[1], camera) || !keyframe::test::read_ppm(argv[3], plain) ||
-      !keyframe::test::read_ppm(argv[4], trail)) {
-    return 1;
-  }
+  if (!read_camera(argv[1], camera)) return 1;
+  const keyframe::test::Image plain = checker.image(argv[3]), trail = checker.image(argv[4]);
   if (plain.width != trail.width || plain.height != trail.height) {
     std::cout << "trail_check: the two images differ in size: FAIL\n";
     return 1;
@@ -142,7 +139,6 @@ int main(int argc, char** argv) {
     std::cout << "trail_check: part of the trail is behind the camera (choose another frame): FAIL\n";
     return 1;
   }
-  const double tolerance = std::atof(argv[5]);
   long different = 0, outside = 0;
   double farthest = 0;
   for (int y = 0; y < plain.height; ++y) {
