@@ -47,7 +47,9 @@ CTEST_ARGS ?=
 MAKEFLAGS += --no-print-directory
 
 KEYFRAME := $(BUILD)/keyframe
-ENSURE   := tools/ensure-packages
+# A check that found every package is remembered until dpkg next installs or removes
+# something (tools/ensure-packages --stamps).
+ENSURE   := tools/ensure-packages --stamps $(BUILD)/package-checks
 
 SANITIZE_BUILD ?= build-sanitize
 # Every report is fatal, leaks too, with an exit status no test expects (a test that
@@ -95,16 +97,35 @@ deps-golden:
 deps-fresh-check:
 	@$(ENSURE) fresh-check
 
+# A new build folder gets Ninja where it is installed (or CMAKE_GENERATOR from the
+# environment): its build with nothing to do takes milliseconds where CMake's Makefiles
+# take most of a second. A folder keeps the generator it was made with.
+new_generator = $${CMAKE_GENERATOR:-$$(command -v ninja >/dev/null && echo Ninja || echo 'Unix Makefiles')}
+# configure DIR ON|OFF: CMake's configure of DIR with the tests (ON) or without, run only
+# when DIR has no cache, when its cache holds other options, or when its last configure
+# failed (the cache is then newer than the build files). Otherwise there is nothing to
+# configure: CMake reruns it itself, at build time, when a CMakeLists.txt changes.
+configure = cache=$(1)/CMakeCache.txt; \
+  { [ $(1)/build.ninja -nt $$cache ] || [ $(1)/Makefile -nt $$cache ]; } && \
+  [ "$$(grep -cxF -e 'BUILD_TESTING:BOOL=$(2)' -e 'CMAKE_BUILD_TYPE:STRING=Release' $$cache 2>/dev/null)" = 2 ] || \
+  CMAKE_GENERATOR="$(new_generator)" cmake -S . -B $(1) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=$(2) >/dev/null
+# build_program DIR: the keyframe target alone; in a Ninja folder by ninja itself, which
+# is all cmake --build would run, without CMake's own start (a tenth of a second).
+build_program = if [ -f $(1)/build.ninja ]; then cd $(1) && ninja -j $(CORES) keyframe; \
+  else cmake --build $(1) -j $(CORES) --target keyframe; fi
+
 # The program alone: the tests are neither configured nor built, so make render needs
-# none of their packages. CMake decides what to rebuild; this target always asks it.
-# make test configures the same folder with the tests; switching between the two
-# reconfigures (about a second) and rebuilds nothing.
+# none of their packages. CMake decides what to rebuild; this target always asks it, for
+# the program only. make test configures the same folder with the tests, and make
+# render after it without them (so that ctest there finds no tests rather than run
+# ones not rebuilt since): each switch is one configure (a quarter to half a second)
+# and rebuilds nothing, where a folder each would compile the program twice.
 build: deps-build
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF >/dev/null
-	@cmake --build $(BUILD) -j $(CORES)
+	@$(call configure,$(BUILD),OFF)
+	@$(call build_program,$(BUILD))
 # The program and every test.
 build-tests: deps-test
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON >/dev/null
+	@$(call configure,$(BUILD),ON)
 	@cmake --build $(BUILD) -j $(CORES)
 
 # A skipped test fails the run under CI=true, and where make could have installed what
@@ -185,7 +206,7 @@ sheet: deps-sheet render
 
 # Regenerates tests/golden/ from the examples: only on purpose, then read the diff.
 golden: deps-golden
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON >/dev/null
+	@$(call configure,$(BUILD),ON)
 	@cmake --build $(BUILD) -j $(CORES) --target golden
 
 # The README's two commands on a new machine: a minimal Debian 12 made by debootstrap,
