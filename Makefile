@@ -49,7 +49,8 @@ MAKEFLAGS += --no-print-directory
 KEYFRAME := $(BUILD)/keyframe
 # A check that found every package is remembered until dpkg next installs or removes
 # something (tools/ensure-packages --stamps).
-ENSURE   := tools/ensure-packages --stamps $(BUILD)/package-checks
+PACKAGE_STAMPS := $(BUILD)/package-checks
+ENSURE   := tools/ensure-packages --stamps $(PACKAGE_STAMPS)
 
 SANITIZE_BUILD ?= build-sanitize
 # Every report is fatal, leaks too, with an exit status no test expects (a test that
@@ -74,28 +75,28 @@ all: build
 # make test.
 blur_group = $(if $(filter-out 1,$(1)),blur)
 PREVIEW_BLUR := $(if $(filter yes,$(PREVIEW_MOTION_BLUR)),$(MOTION_BLUR),1)
-deps-build:
-	@$(ENSURE) build
+# checked GROUP...: the stamp ensure-packages leaves for GROUP... . Make compares it with
+# dpkg's status file and the script itself, and runs the check only when one of them
+# is newer: a make render with nothing to do starts no process for its packages. (No
+# status file, no dpkg: the check runs every time, looking for the commands.)
+DPKG_STATUS := $(wildcard $(or $(DPKG_ADMINDIR),/var/lib/dpkg)/status)
+empty :=
+checked = $(PACKAGE_STAMPS)/packages-$(subst $(empty) $(empty),+,$(strip $(1)))
+$(PACKAGE_STAMPS)/packages-%: $(DPKG_STATUS) tools/ensure-packages
+	@$(ENSURE) $(subst +, ,$*)
+deps-build: $(call checked,build)
+# The test packages depend on the node and npm found (ensure-packages compares its list).
 deps-test:
 	@$(ENSURE) test
-deps-render:
-	@$(ENSURE) render $(call blur_group,$(MOTION_BLUR))
-deps-video:
-	@$(ENSURE) video $(call blur_group,$(MOTION_BLUR))
-deps-preview:
-	@$(ENSURE) video $(call blur_group,$(PREVIEW_BLUR))
-deps-sheet:
-	@$(ENSURE) sheet $(call blur_group,$(MOTION_BLUR))
-deps-plots:
-	@$(ENSURE) plots
-deps-fuzz:
-	@$(ENSURE) fuzz
-deps-bench:
-	@$(ENSURE) bench
-deps-golden:
-	@$(ENSURE) golden
-deps-fresh-check:
-	@$(ENSURE) fresh-check
+deps-render: $(call checked,render $(call blur_group,$(MOTION_BLUR)))
+deps-video: $(call checked,video $(call blur_group,$(MOTION_BLUR)))
+deps-preview: $(call checked,video $(call blur_group,$(PREVIEW_BLUR)))
+deps-sheet: $(call checked,sheet $(call blur_group,$(MOTION_BLUR)))
+deps-plots: $(call checked,plots)
+deps-fuzz: $(call checked,fuzz)
+deps-bench: $(call checked,bench)
+deps-golden: $(call checked,golden)
+deps-fresh-check: $(call checked,fresh-check)
 
 # A new build folder gets Ninja where it is installed (or CMAKE_GENERATOR from the
 # environment): its build with nothing to do takes milliseconds where CMake's Makefiles
