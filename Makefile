@@ -63,9 +63,9 @@ FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_JOBS    ?= $(CORES)
 
-.PHONY: all build build-tests test sanitize fuzz bench scenes render video gif preview sheet plots golden \
+.PHONY: all build build-tests test sanitize fuzz bench lint scenes render video gif preview sheet plots golden \
         install fresh-check clean distclean deps-build deps-test deps-render deps-video deps-preview \
-        deps-sheet deps-plots deps-golden deps-fuzz deps-bench deps-fresh-check
+        deps-sheet deps-plots deps-golden deps-fuzz deps-bench deps-lint deps-fresh-check
 
 all: build
 
@@ -95,6 +95,7 @@ deps-sheet: $(call checked,sheet $(call blur_group,$(MOTION_BLUR)))
 deps-plots: $(call checked,plots)
 deps-fuzz: $(call checked,fuzz)
 deps-bench: $(call checked,bench)
+deps-lint: $(call checked,lint)
 deps-golden: $(call checked,golden)
 deps-fresh-check: $(call checked,fresh-check)
 
@@ -156,6 +157,11 @@ bench: deps-bench
 	@cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DKEYFRAME_BENCH=ON >/dev/null
 	@cmake --build $(BENCH_BUILD) -j $(CORES)
 	@tools/bench $(BENCH_BUILD)
+
+# shellcheck on every shell script, clang-format (.clang-format) on every C++ file git
+# tracks; not in .ci/run until the sources are formatted.
+lint: deps-lint
+	@tools/lint
 
 # SCHEDULER=local: JOBS POV-Ray processes here, each over a chunk of frames.
 # SCHEDULER=slurm: a Slurm job array of at most SLURM_TASKS tasks, SLURM_ARGS given to
