@@ -47,7 +47,10 @@ CTEST_ARGS ?=
 MAKEFLAGS += --no-print-directory
 
 KEYFRAME := $(BUILD)/keyframe
-ENSURE   := tools/ensure-packages
+# A check that found every package is remembered until dpkg next installs or removes
+# something (tools/ensure-packages --stamps).
+PACKAGE_STAMPS := $(BUILD)/package-checks
+ENSURE   := tools/ensure-packages --stamps $(PACKAGE_STAMPS)
 
 SANITIZE_BUILD ?= build-sanitize
 # Every report is fatal, leaks too, with an exit status no test expects (a test that
@@ -60,9 +63,9 @@ FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_JOBS    ?= $(CORES)
 
-.PHONY: all build build-tests test sanitize fuzz bench scenes render video gif preview sheet plots golden \
+.PHONY: all build build-tests test sanitize fuzz bench lint scenes render video gif preview sheet plots golden \
         install fresh-check clean distclean deps-build deps-test deps-render deps-video deps-preview \
-        deps-sheet deps-plots deps-golden deps-fuzz deps-bench deps-fresh-check
+        deps-sheet deps-plots deps-golden deps-fuzz deps-bench deps-lint deps-fresh-check
 
 all: build
 
@@ -72,39 +75,59 @@ all: build
 # make test.
 blur_group = $(if $(filter-out 1,$(1)),blur)
 PREVIEW_BLUR := $(if $(filter yes,$(PREVIEW_MOTION_BLUR)),$(MOTION_BLUR),1)
-deps-build:
-	@$(ENSURE) build
+# checked GROUP...: the stamp ensure-packages leaves for GROUP... . Make compares it with
+# dpkg's status file and the script itself, and runs the check only when one of them
+# is newer: a make render with nothing to do starts no process for its packages. (No
+# status file, no dpkg: the check runs every time, looking for the commands.)
+DPKG_STATUS := $(wildcard $(or $(DPKG_ADMINDIR),/var/lib/dpkg)/status)
+empty :=
+checked = $(PACKAGE_STAMPS)/packages-$(subst $(empty) $(empty),+,$(strip $(1)))
+$(PACKAGE_STAMPS)/packages-%: $(DPKG_STATUS) tools/ensure-packages
+	@$(ENSURE) $(subst +, ,$*)
+deps-build: $(call checked,build)
+# The test packages depend on the node and npm found (ensure-packages compares its list).
 deps-test:
 	@$(ENSURE) test
-deps-render:
-	@$(ENSURE) render $(call blur_group,$(MOTION_BLUR))
-deps-video:
-	@$(ENSURE) video $(call blur_group,$(MOTION_BLUR))
-deps-preview:
-	@$(ENSURE) video $(call blur_group,$(PREVIEW_BLUR))
-deps-sheet:
-	@$(ENSURE) sheet $(call blur_group,$(MOTION_BLUR))
-deps-plots:
-	@$(ENSURE) plots
-deps-fuzz:
-	@$(ENSURE) fuzz
-deps-bench:
-	@$(ENSURE) bench
-deps-golden:
-	@$(ENSURE) golden
-deps-fresh-check:
-	@$(ENSURE) fresh-check
+deps-render: $(call checked,render $(call blur_group,$(MOTION_BLUR)))
+deps-video: $(call checked,video $(call blur_group,$(MOTION_BLUR)))
+deps-preview: $(call checked,video $(call blur_group,$(PREVIEW_BLUR)))
+deps-sheet: $(call checked,sheet $(call blur_group,$(MOTION_BLUR)))
+deps-plots: $(call checked,plots)
+deps-fuzz: $(call checked,fuzz)
+deps-bench: $(call checked,bench)
+deps-lint: $(call checked,lint)
+deps-golden: $(call checked,golden)
+deps-fresh-check: $(call checked,fresh-check)
+
+# A new build folder gets Ninja where it is installed (or CMAKE_GENERATOR from the
+# environment): its build with nothing to do takes milliseconds where CMake's Makefiles
+# take most of a second. A folder keeps the generator it was made with.
+new_generator = $${CMAKE_GENERATOR:-$$(command -v ninja >/dev/null && echo Ninja || echo 'Unix Makefiles')}
+# configure DIR ON|OFF: CMake's configure of DIR with the tests (ON) or without, run only
+# when DIR has no cache, when its cache holds other options, or when its last configure
+# failed (the cache is then newer than the build files). Otherwise there is nothing to
+# configure: CMake reruns it itself, at build time, when a CMakeLists.txt changes.
+configure = cache=$(1)/CMakeCache.txt; \
+  { [ $(1)/build.ninja -nt $$cache ] || [ $(1)/Makefile -nt $$cache ]; } && \
+  [ "$$(grep -cxF -e 'BUILD_TESTING:BOOL=$(2)' -e 'CMAKE_BUILD_TYPE:STRING=Release' $$cache 2>/dev/null)" = 2 ] || \
+  CMAKE_GENERATOR="$(new_generator)" cmake -S . -B $(1) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=$(2) >/dev/null
+# build_program DIR: the keyframe target alone; in a Ninja folder by ninja itself, which
+# is all cmake --build would run, without CMake's own start (a tenth of a second).
+build_program = if [ -f $(1)/build.ninja ]; then cd $(1) && ninja -j $(CORES) keyframe; \
+  else cmake --build $(1) -j $(CORES) --target keyframe; fi
 
 # The program alone: the tests are neither configured nor built, so make render needs
-# none of their packages. CMake decides what to rebuild; this target always asks it.
-# make test configures the same folder with the tests; switching between the two
-# reconfigures (about a second) and rebuilds nothing.
+# none of their packages. CMake decides what to rebuild; this target always asks it, for
+# the program only. make test configures the same folder with the tests, and make
+# render after it without them (so that ctest there finds no tests rather than run
+# ones not rebuilt since): each switch is one configure (a quarter to half a second)
+# and rebuilds nothing, where a folder each would compile the program twice.
 build: deps-build
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF >/dev/null
-	@cmake --build $(BUILD) -j $(CORES)
+	@$(call configure,$(BUILD),OFF)
+	@$(call build_program,$(BUILD))
 # The program and every test.
 build-tests: deps-test
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON >/dev/null
+	@$(call configure,$(BUILD),ON)
 	@cmake --build $(BUILD) -j $(CORES)
 
 # A skipped test fails the run under CI=true, and where make could have installed what
@@ -134,6 +157,11 @@ bench: deps-bench
 	@cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DKEYFRAME_BENCH=ON >/dev/null
 	@cmake --build $(BENCH_BUILD) -j $(CORES)
 	@tools/bench $(BENCH_BUILD)
+
+# shellcheck on every shell script, clang-format (.clang-format) on every C++ file git
+# tracks; not in .ci/run until the sources are formatted.
+lint: deps-lint
+	@tools/lint
 
 # SCHEDULER=local: JOBS POV-Ray processes here, each over a chunk of frames.
 # SCHEDULER=slurm: a Slurm job array of at most SLURM_TASKS tasks, SLURM_ARGS given to
@@ -185,7 +213,7 @@ sheet: deps-sheet render
 
 # Regenerates tests/golden/ from the examples: only on purpose, then read the diff.
 golden: deps-golden
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON >/dev/null
+	@$(call configure,$(BUILD),ON)
 	@cmake --build $(BUILD) -j $(CORES) --target golden
 
 # The README's two commands on a new machine: a minimal Debian 12 made by debootstrap,

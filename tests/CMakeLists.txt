@@ -74,6 +74,7 @@ include(poses/tests.cmake)
 include(gltf/tests.cmake)
 include(plots/tests.cmake)
 include(video/tests.cmake)
+include(make/tests.cmake)
 include(blender/tests.cmake)
 
 # Every test with a pass regex checks its exit status: it was added by kf_add_test or
