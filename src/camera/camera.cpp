@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "keyframe/camera/framing.hpp"
 #include "keyframe/base/number_format.hpp"
+#include "keyframe/camera/framing.hpp"
 
 namespace keyframe {
 
@@ -155,7 +155,8 @@ CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming
         "frame " + std::to_string(i) + (k < 0 ? "" : ", sub-frame " + std::to_string(k));
     const std::string how_close =
         " at t = " + format_number(t) + " s (" + where + "): " + format_number(distance) +
-        " from its origin, " + (distance <= settings.object_radius ? "inside" : "too near to frame") +
+        " from its origin, " +
+        (distance <= settings.object_radius ? "inside" : "too near to frame") +
         " its bounding sphere of radius " + format_number(settings.object_radius) +
         " (--object-radius)";
     if (settings.mode == CameraMode::path) {
@@ -168,11 +169,12 @@ CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming
     const bool standing = settings.mode == CameraMode::track || settings.mode == CameraMode::fixed;
     throw CameraError(std::string("--camera ") + mode_name(settings.mode) +
                       ": the object comes too close to the camera" + how_close +
-                      (standing ? ": between two frames it passes where the camera stands; a higher "
-                                  "--fps, a shorter --shutter or another --camera keeps it out"
-                                : ": it moves too fast for the camera to keep its distance; a "
-                                  "shorter --shutter, --camera-smooth 0 or another --camera keeps "
-                                  "it out"));
+                      (standing
+                           ? ": between two frames it passes where the camera stands; a higher "
+                             "--fps, a shorter --shutter or another --camera keeps it out"
+                           : ": it moves too fast for the camera to keep its distance; a "
+                             "shorter --shutter, --camera-smooth 0 or another --camera keeps "
+                             "it out"));
   });
 }
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "keyframe/run/run_animation.hpp"
 #include "keyframe/cli/option_rules.hpp"
-#include "option_table.hpp"
+#include "keyframe/run/run_animation.hpp"
 #include "option_checks.hpp"
+#include "option_table.hpp"
 
 namespace {
 
@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   }
   options.progress = ::isatty(STDERR_FILENO) == 1;
   options.track.spins = options.interpolation.spins;
-  options.track.angle_unit = table.radians ? keyframe::AngleUnit::radians : keyframe::AngleUnit::degrees;
+  options.track.angle_unit =
+      table.radians ? keyframe::AngleUnit::radians : keyframe::AngleUnit::degrees;
   return keyframe::run_animation(options, std::cerr);
 }

@@ -58,43 +58,43 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
       ->check(positive_up_to(1e9));
   app.add_flag("--radians", table.radians, "theta is in radians (default: degrees)");
   app.add_option("--camera", table.camera_word,
-                     "frame: travel with the object, framed from --camera-direction, smoothed "
-                     "over the clip; chase: behind and above its direction of travel; track: "
-                     "from one place, turning and zooming; fixed: the whole path from one "
-                     "place; path:FILE: along your camera keys (t, x, y, z), looking at the "
-                     "object")
-          ->type_name("frame|chase|track|fixed|path:FILE")
-          ->capture_default_str()
-          ->check(CLI::Validator(
-              [&options](std::string& typed) -> std::string {
-                std::string word = typed;
-                std::transform(word.begin(), word.end(), word.begin(),
-                               [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-                using keyframe::CameraMode;
-                const std::pair<const char*, CameraMode> modes[] = {{"frame", CameraMode::frame},
-                                                                    {"chase", CameraMode::chase},
-                                                                    {"track", CameraMode::track},
-                                                                    {"fixed", CameraMode::fixed}};
-                for (const auto& [name, mode] : modes) {
-                  if (word == name) {
-                    options.camera.mode = mode;
-                    return {};
-                  }
-                }
-                if (word.compare(0, 5, "path:") == 0) {
-                  if (typed.size() == 5) return "path: needs a file, e.g. path:camera.txt";
-                  options.camera.mode = CameraMode::path;
-                  options.camera_path = typed.substr(5);
-                  return {};
-                }
-                std::string closest;
-                for (const auto& [name, mode] : modes) {
-                  if (edit_distance(word, name) <= 2) closest = name;
-                }
-                return "'" + typed + "' is not one of frame, chase, track, fixed, path:FILE" +
-                       (closest.empty() ? "" : "; did you mean '" + closest + "'?");
-              },
-              ""));
+                 "frame: travel with the object, framed from --camera-direction, smoothed "
+                 "over the clip; chase: behind and above its direction of travel; track: "
+                 "from one place, turning and zooming; fixed: the whole path from one "
+                 "place; path:FILE: along your camera keys (t, x, y, z), looking at the "
+                 "object")
+      ->type_name("frame|chase|track|fixed|path:FILE")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [&options](std::string& typed) -> std::string {
+            std::string word = typed;
+            std::transform(word.begin(), word.end(), word.begin(),
+                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            using keyframe::CameraMode;
+            const std::pair<const char*, CameraMode> modes[] = {{"frame", CameraMode::frame},
+                                                                {"chase", CameraMode::chase},
+                                                                {"track", CameraMode::track},
+                                                                {"fixed", CameraMode::fixed}};
+            for (const auto& [name, mode] : modes) {
+              if (word == name) {
+                options.camera.mode = mode;
+                return {};
+              }
+            }
+            if (word.compare(0, 5, "path:") == 0) {
+              if (typed.size() == 5) return "path: needs a file, e.g. path:camera.txt";
+              options.camera.mode = CameraMode::path;
+              options.camera_path = typed.substr(5);
+              return {};
+            }
+            std::string closest;
+            for (const auto& [name, mode] : modes) {
+              if (edit_distance(word, name) <= 2) closest = name;
+            }
+            return "'" + typed + "' is not one of frame, chase, track, fixed, path:FILE" +
+                   (closest.empty() ? "" : "; did you mean '" + closest + "'?");
+          },
+          ""));
   table.framing =
       app.add_option("--framing", options.camera.framing,
                      "Share of the image height the object's bounding sphere fills (of the "
@@ -154,12 +154,12 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
   add_choice(app, "--speed", options.interpolation.speed,
              {{"keys", SpeedMode::keys}, {"constant", SpeedMode::constant}},
              "keys: at each key at its time; constant: along the path at constant speed");
-      app.add_option("--motion-blur", options.blur.subframes,
-                     "Motion blur: N sub-frame scenes a frame over the shutter, beside the "
-                     "frame's own; make render averages their images in linear light (1: none)")
-          ->type_name("N")
-          ->capture_default_str()
-          ->check(whole_number(1, kMaxSubframes));
+  app.add_option("--motion-blur", options.blur.subframes,
+                 "Motion blur: N sub-frame scenes a frame over the shutter, beside the "
+                 "frame's own; make render averages their images in linear light (1: none)")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(whole_number(1, kMaxSubframes));
   table.shutter =
       app.add_option("--shutter", options.blur.shutter,
                      "With --motion-blur, the share of the frame interval the shutter is open, "

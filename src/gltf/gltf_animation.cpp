@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "keyframe/camera/framing.hpp"
 #include "keyframe/base/number_format.hpp"
+#include "keyframe/camera/framing.hpp"
 
 namespace keyframe {
 

@@ -57,7 +57,8 @@ void for_each_line(std::string_view text, Visit visit) {
     const char* begin = text.data() + start;
     const std::size_t rest = text.size() - start;
     const void* newline = std::memchr(begin, '\n', rest);
-    std::size_t length = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - begin) : rest;
+    std::size_t length =
+        newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - begin) : rest;
     std::size_t next = start + length + 1;
     if (const void* cr = std::memchr(begin, '\r', length)) {
       const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(cr) - begin);

@@ -1,12 +1,13 @@
 // Parsing stage: text -> RawKeyframes. Knows the syntax only; what the numbers must
 // satisfy is track_builder.cpp's business.
+#include "keyframe/input/raw_keyframes.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string>
 
 #include "line_parser.hpp"
-#include "keyframe/input/raw_keyframes.hpp"
 
 namespace keyframe {
 
@@ -258,7 +259,7 @@ bool parse_record(std::string_view line, std::uint32_t line_number, const LineFo
 }  // namespace internal
 
 RawKeyframes internal::parse_key_records(std::string_view text, const LineFormat& format,
-                                        Diagnostics& diagnostics) {
+                                         Diagnostics& diagnostics) {
   RawKeyframes raw;
   if (!check_encoding(text, diagnostics)) return raw;
   // One key a line at most: a million-key file grows its vector once, not twenty times.

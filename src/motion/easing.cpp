@@ -26,7 +26,6 @@ double bezier_slope(double p1, double p2, double s) {
   return (3 * a * s + 2 * b) * s + c;
 }
 
-
 }  // namespace
 
 Ease Ease::cubic_bezier(double x1, double y1, double x2, double y2) {
@@ -171,6 +170,8 @@ Ease make_ease(const EaseSpec& spec) {
   return Ease::cubic_bezier(spec.x1, spec.y1, spec.x2, spec.y2);
 }
 
-Ease make_ease(EaseTable table) { return Ease::monotone_table(std::move(table.x), std::move(table.y)); }
+Ease make_ease(EaseTable table) {
+  return Ease::monotone_table(std::move(table.x), std::move(table.y));
+}
 
 }  // namespace keyframe

@@ -139,7 +139,6 @@ std::size_t remove_stale_frames(const std::string& prefix, std::uint64_t frame_c
   return stale.size();
 }
 
-
 FrameWriter::FrameWriter(const std::string& prefix, std::uint64_t frame_count, int digits,
                          int subframes)
     : prefix_(prefix),

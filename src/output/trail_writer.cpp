@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "keyframe/base/number_format.hpp"
 #include "keyframe/base/file_io.hpp"
+#include "keyframe/base/number_format.hpp"
 
 namespace keyframe {
 

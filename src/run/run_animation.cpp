@@ -34,8 +34,8 @@ int check_only(const AnimationOptions& options, const PlannedAnimation& plan,
   const std::size_t keys = plan.track->size();
   const std::uint64_t frames = plan.timing.count;
   messages << "keyframe: " << plan.source_name << ": " << keys << (keys == 1 ? " key, " : " keys, ")
-           << frames << (frames == 1 ? " frame" : " frames") << " at "
-           << format_number(options.fps) << " fps";
+           << frames << (frames == 1 ? " frame" : " frames") << " at " << format_number(options.fps)
+           << " fps";
   if (options.blur.enabled()) {
     messages << ", " << options.blur.subframes << " sub-frames each (--motion-blur)";
   }
@@ -78,7 +78,8 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   const std::unique_ptr<const PlannedAnimation> plan = load_animation(options, messages);
   if (!plan) return kExitInputError;
   SceneSettings scene = plan->scene;
-  if (options.trail) scene.trail_include = include_file_name(trail_path(options.output_prefix), "trail");
+  if (options.trail)
+    scene.trail_include = include_file_name(trail_path(options.output_prefix), "trail");
 
   if (!options.gltf_path.empty() && !gltf_format(options.gltf_path)) {
     throw UsageError("--gltf: '" + options.gltf_path +

@@ -98,8 +98,8 @@ std::string RunOutputs::put_gltf_in_place() {
 }
 
 void RunOutputs::commit_tables() {
-  for (const auto& [table, path] : {std::pair{&poses_, &options_.poses_path},
-                                    std::pair{&keys_, &options_.keys_path}}) {
+  for (const auto& [table, path] :
+       {std::pair{&poses_, &options_.poses_path}, std::pair{&keys_, &options_.keys_path}}) {
     if (!*table) continue;
     if (*path != "-") created_.note_if_new(*path);
     (*table)->commit();
@@ -118,11 +118,10 @@ std::string RunOutputs::tidy_frames() {
   if (options_.trail) includes.push_back(scene_.trail_include);
   const std::string manifest = frame_manifest_path(prefix);
   created_.note_if_new(manifest);
-  write_file_if_changed(manifest, frame_manifest_text({prefix, count, digits_,
-                                                       options_.blur.subframes,
-                                                       options_.blur.shutter, options_.fps,
-                                                       plan_.timing.start, options_.camera.width,
-                                                       options_.camera.height, includes}));
+  write_file_if_changed(
+      manifest, frame_manifest_text({prefix, count, digits_, options_.blur.subframes,
+                                     options_.blur.shutter, options_.fps, plan_.timing.start,
+                                     options_.camera.width, options_.camera.height, includes}));
   const Track& track = *plan_.track;
   std::ostringstream summary;
   summary << "keyframe: " << count << (count == 1 ? " frame, " : " frames, ")

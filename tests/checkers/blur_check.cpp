@@ -50,7 +50,8 @@ struct Box {
 // white: they are equal up to rounding).
 double linear(const keyframe::test::Image& image, std::size_t pixel) {
   return (srgb_to_linear(image.channel(pixel, 0)) + srgb_to_linear(image.channel(pixel, 1)) +
-          srgb_to_linear(image.channel(pixel, 2))) / 3;
+          srgb_to_linear(image.channel(pixel, 2))) /
+         3;
 }
 
 double total_light(const keyframe::test::Image& image) {
@@ -111,12 +112,15 @@ int main(int argc, char** argv) {
   const double max_loss = given ? checker.number(argv[11], "MAX_LOSS") : 0.40;
 
   keyframe::test::Image blurred, unblurred, opening, closing, srgb_mean;
-  for (auto [path, image] : {std::pair{argv[1], &blurred}, {argv[2], &unblurred}, {argv[3], &opening},
-                             {argv[4], &closing}, {argv[5], &srgb_mean}}) {
+  for (auto [path, image] : {std::pair{argv[1], &blurred},
+                             {argv[2], &unblurred},
+                             {argv[3], &opening},
+                             {argv[4], &closing},
+                             {argv[5], &srgb_mean}}) {
     *image = checker.image(path);
     if (image->width != blurred.width || image->height != blurred.height) {
-      std::cerr << path << ": " << image->width << "x" << image->height << ", not "
-                << blurred.width << "x" << blurred.height << " like " << argv[1] << "\n";
+      std::cerr << path << ": " << image->width << "x" << image->height << ", not " << blurred.width
+                << "x" << blurred.height << " like " << argv[1] << "\n";
       return 1;
     }
   }
@@ -142,12 +146,13 @@ int main(int argc, char** argv) {
   if (streak.empty()) {
     fail("no streak");
   } else {
-    worst_end = std::max({std::abs(streak.left - reference.left), std::abs(streak.top - reference.top),
-                          std::abs(streak.right - reference.right),
-                          std::abs(streak.bottom - reference.bottom)});
+    worst_end = std::max(
+        {std::abs(streak.left - reference.left), std::abs(streak.top - reference.top),
+         std::abs(streak.right - reference.right), std::abs(streak.bottom - reference.bottom)});
     if (worst_end > end_px) fail("the streak's ends are off the shutter's poses");
   }
-  if (apart < 4 * end_px) fail("the ball moves too little over the shutter to tell a streak from a ball");
+  if (apart < 4 * end_px)
+    fail("the ball moves too little over the shutter to tell a streak from a ball");
 
   // The light: blurred and sRGB-averaged against the unblurred frame.
   const double light = total_light(unblurred);
@@ -159,24 +164,26 @@ int main(int argc, char** argv) {
   centroid(blurred, bx, by);
   centroid(unblurred, ux, uy);
   const double centre_off = std::hypot(bx - ux, by - uy);
-  if (centre_off > centre_px) fail("the blurred frame's light is not centred on the unblurred ball");
+  if (centre_off > centre_px)
+    fail("the blurred frame's light is not centred on the unblurred ball");
   const double ratio = total_light(blurred) / light;
   const double srgb_ratio = total_light(srgb_mean) / light;
-  if (std::fabs(ratio - 1) > light_tolerance) fail("the blurred frame's light differs from the unblurred frame's");
+  if (std::fabs(ratio - 1) > light_tolerance)
+    fail("the blurred frame's light differs from the unblurred frame's");
   const bool srgb_caught = std::fabs(srgb_ratio - 1) > light_tolerance;
   if (!srgb_caught) fail("the sRGB-averaged frame passes the light check");
   if (1 - srgb_ratio < min_loss || 1 - srgb_ratio > max_loss) {
     fail("the sRGB-averaged frame's loss is outside the expected band");
   }
 
-  std::printf("blur_check: streak %s, shutter's poses %s (%d px apart): ends within %d px (at most %d); "
-              "its centroid %.3f px from the unblurred ball's (at most %g); "
-              "light blurred/unblurred %.4f (within %g %%); sRGB-averaged/unblurred %.4f, loses %.1f %% "
-              "(%s the light check; expected %g to %g %%)%s\n",
-              streak.empty() ? "none" : describe(streak).c_str(), describe(reference).c_str(), apart,
-              worst_end, end_px, centre_off, centre_px, ratio, light_tolerance * 100, srgb_ratio,
-              (1 - srgb_ratio) * 100,
-              srgb_caught ? "fails" : "PASSES", min_loss * 100, max_loss * 100,
-              ok ? ": ok" : (": FAIL" + problems).c_str());
+  std::printf(
+      "blur_check: streak %s, shutter's poses %s (%d px apart): ends within %d px (at most %d); "
+      "its centroid %.3f px from the unblurred ball's (at most %g); "
+      "light blurred/unblurred %.4f (within %g %%); sRGB-averaged/unblurred %.4f, loses %.1f %% "
+      "(%s the light check; expected %g to %g %%)%s\n",
+      streak.empty() ? "none" : describe(streak).c_str(), describe(reference).c_str(), apart,
+      worst_end, end_px, centre_off, centre_px, ratio, light_tolerance * 100, srgb_ratio,
+      (1 - srgb_ratio) * 100, srgb_caught ? "fails" : "PASSES", min_loss * 100, max_loss * 100,
+      ok ? ": ok" : (": FAIL" + problems).c_str());
   return ok ? 0 : 1;
 }

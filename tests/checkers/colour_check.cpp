@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   const double share = static_cast<double>(coloured) / image.pixels();
   const bool ok = share >= min_share;
   std::cout << argv[1] << ": " << share * 100
-            << " % of the pixels show the object's colours (at least " << min_share * 100
-            << " %)" << (ok ? ": ok\n" : ": FAIL\n");
+            << " % of the pixels show the object's colours (at least " << min_share * 100 << " %)"
+            << (ok ? ": ok\n" : ": FAIL\n");
   return ok ? 0 : 1;
 }

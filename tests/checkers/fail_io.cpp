@@ -63,7 +63,8 @@ extern "C" int close(int fd) {
     const int flags = fcntl(fd, F_GETFL);
     // Frames go through a temporary name or an unnamed O_TMPFILE ("/dir/#123 (deleted)");
     // the template copy (".inc") is left alone.
-    temporary = flags >= 0 && (flags & O_ACCMODE) != O_RDONLY && std::strstr(path, ".inc") == nullptr;
+    temporary =
+        flags >= 0 && (flags & O_ACCMODE) != O_RDONLY && std::strstr(path, ".inc") == nullptr;
   }
   const int result = real_close(fd);
   const char* at = std::getenv("KF_FAIL_CLOSE_AT");

@@ -94,8 +94,7 @@ long double limit(long double v) {
 
 int main(int argc, char** argv) {
   const keyframe::test::Checker checker{
-      "frame_times_check",
-      "DIR PREFIX KEYS.key FPS_NUMERATOR FPS_DENOMINATOR [SUBFRAMES SHUTTER]"};
+      "frame_times_check", "DIR PREFIX KEYS.key FPS_NUMERATOR FPS_DENOMINATOR [SUBFRAMES SHUTTER]"};
   checker.expect_arguments(argc, {5, 7});
   const std::string dir = argv[1], prefix = argv[2];
   const long double numerator = checker.long_number(argv[4], "FPS_NUMERATOR");
@@ -106,8 +105,8 @@ int main(int argc, char** argv) {
 
   const long double t0 = keys.front().t, t_last = keys.back().t;
   // (t_last - t_0) fps, exactly for times and rates of few decimals.
-  const auto count = static_cast<unsigned long>(
-      std::floor((t_last - t0) * numerator / denominator + 1e-9L) + 1);
+  const auto count =
+      static_cast<unsigned long>(std::floor((t_last - t0) * numerator / denominator + 1e-9L) + 1);
   const int digits = std::max(4, static_cast<int>(std::to_string(count - 1).size()));
 
   // p(t): the keys' linear interpolation; `segment` walks forward as t does.
@@ -138,8 +137,9 @@ int main(int argc, char** argv) {
     worst_time = std::max(worst_time, error);
     if (error > limit(t)) {
       char message[256];
-      std::snprintf(message, sizeof message, "%s: KF_Time is %.12Lf, t_0 + i / fps is %.12Lf (%.3Lg off)",
-                    scene.c_str(), written, t, written - t);
+      std::snprintf(message, sizeof message,
+                    "%s: KF_Time is %.12Lf, t_0 + i / fps is %.12Lf (%.3Lg off)", scene.c_str(),
+                    written, t, written - t);
       fail(message);
     }
     const std::vector<long double> p = position(t), got = declared(text, "KF_Position", scene);
@@ -148,9 +148,10 @@ int main(int argc, char** argv) {
       worst_position = std::max(worst_position, e);
       if (e > limit(p[c]) + speed(c) * (limit(t) - 5e-11L)) {
         char message[256];
-        std::snprintf(message, sizeof message,
-                      "%s: KF_Position's %c is %.12Lf, the keys' interpolation at t_0 + i / fps is %.12Lf",
-                      scene.c_str(), "xyz"[c], got.at(c), p[c]);
+        std::snprintf(
+            message, sizeof message,
+            "%s: KF_Position's %c is %.12Lf, the keys' interpolation at t_0 + i / fps is %.12Lf",
+            scene.c_str(), "xyz"[c], got.at(c), p[c]);
         fail(message);
       }
     }
@@ -159,7 +160,8 @@ int main(int argc, char** argv) {
   // The number n in `width` digits, zero-padded.
   const auto padded = [](unsigned long n, std::size_t width) {
     const std::string digits_of_n = std::to_string(n);
-    return std::string(width > digits_of_n.size() ? width - digits_of_n.size() : 0, '0') + digits_of_n;
+    return std::string(width > digits_of_n.size() ? width - digits_of_n.size() : 0, '0') +
+           digits_of_n;
   };
   for (unsigned long i = 0; i < count; ++i) {
     const std::string name = prefix + padded(i, static_cast<std::size_t>(digits));
@@ -171,9 +173,11 @@ int main(int argc, char** argv) {
     }
   }
   const std::string beyond = prefix + padded(count, static_cast<std::size_t>(digits)) + ".pov";
-  if (std::ifstream(dir + "/" + beyond)) fail(beyond + " exists: more frames than " + std::to_string(count));
-  std::printf("frame_times_check: %lu frames at %s/%s fps, %lu scenes: KF_Time within %.3Lg s and "
-              "KF_Position within %.3Lg of the exact values (the 10 decimals round by up to 5e-11)\n",
-              count, argv[4], argv[5], scenes, worst_time, worst_position);
+  if (std::ifstream(dir + "/" + beyond))
+    fail(beyond + " exists: more frames than " + std::to_string(count));
+  std::printf(
+      "frame_times_check: %lu frames at %s/%s fps, %lu scenes: KF_Time within %.3Lg s and "
+      "KF_Position within %.3Lg of the exact values (the 10 decimals round by up to 5e-11)\n",
+      count, argv[4], argv[5], scenes, worst_time, worst_position);
   return 0;
 }

@@ -26,8 +26,11 @@ bool image_chunks(const char* path, std::string& out) {
     return false;
   }
   for (std::size_t at = 8; at + 12 <= data.size();) {
-    const auto byte = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(data[i])); };
-    const std::uint32_t length = byte(at) << 24 | byte(at + 1) << 16 | byte(at + 2) << 8 | byte(at + 3);
+    const auto byte = [&](std::size_t i) {
+      return static_cast<std::uint32_t>(static_cast<unsigned char>(data[i]));
+    };
+    const std::uint32_t length =
+        byte(at) << 24 | byte(at + 1) << 16 | byte(at + 2) << 8 | byte(at + 3);
     const std::string type = data.substr(at + 4, 4);
     if (at + 12 + length > data.size()) break;
     if (type == "IHDR" || type == "IDAT") out += data.substr(at + 4, 4 + length);

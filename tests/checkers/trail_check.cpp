@@ -136,7 +136,8 @@ int main(int argc, char** argv) {
   for (const V& p : points) line.push_back(project(p));
   for (const V& k : keys) markers.push_back(project(k));
   if (behind) {
-    std::cout << "trail_check: part of the trail is behind the camera (choose another frame): FAIL\n";
+    std::cout
+        << "trail_check: part of the trail is behind the camera (choose another frame): FAIL\n";
     return 1;
   }
   long different = 0, outside = 0;
@@ -145,22 +146,26 @@ int main(int argc, char** argv) {
     for (int x = 0; x < plain.width; ++x) {
       const std::size_t pixel = static_cast<std::size_t>(y) * plain.width + x;
       bool differs = false;
-      for (int c = 0; c < 3; ++c) differs = differs || plain.channel(pixel, c) != trail.channel(pixel, c);
+      for (int c = 0; c < 3; ++c)
+        differs = differs || plain.channel(pixel, c) != trail.channel(pixel, c);
       if (!differs) continue;
       ++different;
       const P centre{x + 0.5, y + 0.5};
       double nearest = INFINITY;
       for (std::size_t i = 0; i < line.size(); ++i) {
-        nearest = std::fmin(nearest, distance_to_segment(centre, line[i], line[i + 1 < line.size() ? i + 1 : i]));
+        nearest = std::fmin(
+            nearest, distance_to_segment(centre, line[i], line[i + 1 < line.size() ? i + 1 : i]));
       }
-      for (const P& m : markers) nearest = std::fmin(nearest, std::hypot(centre.x - m.x, centre.y - m.y));
+      for (const P& m : markers)
+        nearest = std::fmin(nearest, std::hypot(centre.x - m.x, centre.y - m.y));
       farthest = std::fmax(farthest, nearest);
       if (nearest > tolerance) ++outside;
     }
   }
   const bool ok = different > 0 && outside == 0;
-  std::cout << "trail_check: " << different << " pixels differ, " << outside << " of them more than "
-            << tolerance << " px from the trail's projection (the farthest " << farthest
-            << " px)" << (ok ? ": ok\n" : ": FAIL\n");
+  std::cout << "trail_check: " << different << " pixels differ, " << outside
+            << " of them more than " << tolerance
+            << " px from the trail's projection (the farthest " << farthest << " px)"
+            << (ok ? ": ok\n" : ": FAIL\n");
   return ok ? 0 : 1;
 }

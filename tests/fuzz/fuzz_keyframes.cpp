@@ -15,9 +15,9 @@
 #include <string_view>
 
 #include "keyframe/camera/camera.hpp"
+#include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/input/camera_keys.hpp"
 #include "keyframe/motion/easing.hpp"
-#include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/motion/sampler.hpp"
 #include "keyframe/output/scene_writer.hpp"
 
@@ -54,8 +54,7 @@ void fuzz_ease(std::string_view text) {
       points ? std::optional<Ease>(make_ease(std::move(*points))) : std::nullopt;
   std::string error;
   const std::optional<EaseSpec> parsed = parse_ease_spec(text, error);
-  const std::optional<Ease> spec =
-      parsed ? std::optional<Ease>(make_ease(*parsed)) : std::nullopt;
+  const std::optional<Ease> spec = parsed ? std::optional<Ease>(make_ease(*parsed)) : std::nullopt;
   for (const std::optional<Ease>* ease : {&table, &spec}) {
     if (!*ease) continue;
     require((**ease)(0) == 0 && (**ease)(1) == 1);

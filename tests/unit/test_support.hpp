@@ -44,7 +44,6 @@ inline ::testing::AssertionResult near_vec(Vec3 a, Vec3 b, double tolerance) {
          << b.z << "> are " << d << " apart";
 }
 
-
 // The Barry-Goldman pyramid, as published: three levels of linear blends of p0..p3
 // over the knots t0..t3, evaluated at t in [t1, t2]. The Catmull-Rom spline with those
 // knots, with no tangents in sight: an independent form to test the curves against.
@@ -72,7 +71,6 @@ struct Random {
   }
   Quat rotation() { return quat_from_axis_angle(unit_vector(), uniform(-2 * kPi, 2 * kPi)); }
 };
-
 
 // The share of the image height filled by a sphere of radius r whose centre lies on
 // the view axis at distance d > r, for a lens whose vertical half angle has tangent

@@ -26,12 +26,12 @@
 #include <optional>
 #include <stdexcept>
 
+#include "keyframe/base/math.hpp"
 #include "keyframe/camera/camera_chase.hpp"
 #include "keyframe/camera/camera_follow.hpp"
 #include "keyframe/camera/camera_path.hpp"
 #include "keyframe/camera/camera_sky.hpp"
 #include "keyframe/motion/interpolate.hpp"
-#include "keyframe/base/math.hpp"
 #include "keyframe/motion/motion_blur.hpp"
 #include "keyframe/motion/sampler.hpp"
 

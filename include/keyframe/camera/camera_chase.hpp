@@ -20,8 +20,8 @@
 
 #include <vector>
 
-#include "keyframe/motion/interpolate.hpp"
 #include "keyframe/base/math.hpp"
+#include "keyframe/motion/interpolate.hpp"
 
 namespace keyframe {
 

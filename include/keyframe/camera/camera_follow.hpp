@@ -35,9 +35,9 @@
 
 #include <optional>
 
-#include "keyframe/motion/interpolate.hpp"
 #include "keyframe/base/math.hpp"
 #include "keyframe/camera/path_smoothing.hpp"
+#include "keyframe/motion/interpolate.hpp"
 
 namespace keyframe {
 
@@ -65,7 +65,7 @@ class FollowPlan {
   void hold_views_within_reach(double largest_view_offset);
 
  private:
-  Vec3 offset_;  // D d
+  Vec3 offset_;      // D d
   double distance_;  // D
   std::optional<SmoothedPath> smoothed_;
   double strength_ = 0;

@@ -12,10 +12,10 @@
 #include <string_view>
 
 #include "keyframe/base/diagnostics.hpp"
-#include "keyframe/motion/interpolate.hpp"
 #include "keyframe/base/math.hpp"
 #include "keyframe/input/raw_keyframes.hpp"
 #include "keyframe/input/track.hpp"
+#include "keyframe/motion/interpolate.hpp"
 #include "keyframe/motion/translation_curve.hpp"
 
 namespace keyframe {

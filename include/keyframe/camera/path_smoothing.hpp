@@ -27,8 +27,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "keyframe/motion/interpolate.hpp"
 #include "keyframe/base/math.hpp"
+#include "keyframe/motion/interpolate.hpp"
 
 namespace keyframe {
 

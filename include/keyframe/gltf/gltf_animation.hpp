@@ -43,9 +43,9 @@
 #include <vector>
 
 #include "keyframe/camera/camera.hpp"
+#include "keyframe/camera/frame_state.hpp"
 #include "keyframe/motion/interpolate.hpp"
 #include "keyframe/motion/sampler.hpp"
-#include "keyframe/camera/frame_state.hpp"
 
 namespace keyframe {
 

@@ -12,8 +12,8 @@
 #include <optional>
 #include <string>
 
-#include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/base/file_io.hpp"
+#include "keyframe/gltf/gltf_animation.hpp"
 
 namespace keyframe {
 

@@ -56,5 +56,4 @@ class Ease {
 Ease make_ease(const EaseSpec& spec);
 Ease make_ease(EaseTable table);
 
-
 }  // namespace keyframe

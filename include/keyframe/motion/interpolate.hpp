@@ -8,12 +8,12 @@
 #include <cstddef>
 #include <optional>
 
+#include "keyframe/base/math.hpp"
+#include "keyframe/input/track.hpp"
 #include "keyframe/motion/arc_length.hpp"
 #include "keyframe/motion/easing.hpp"
-#include "keyframe/base/math.hpp"
 #include "keyframe/motion/rotation_curve.hpp"
 #include "keyframe/motion/slerp.hpp"
-#include "keyframe/input/track.hpp"
 #include "keyframe/motion/translation_curve.hpp"
 
 namespace keyframe {

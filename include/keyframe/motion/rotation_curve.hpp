@@ -33,8 +33,8 @@
 #include <vector>
 
 #include "keyframe/base/math.hpp"
-#include "keyframe/motion/slerp.hpp"
 #include "keyframe/input/track.hpp"
+#include "keyframe/motion/slerp.hpp"
 
 namespace keyframe {
 

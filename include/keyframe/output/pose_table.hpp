@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "keyframe/motion/sampler.hpp"
 #include "keyframe/camera/frame_state.hpp"
 #include "keyframe/input/track.hpp"
+#include "keyframe/motion/sampler.hpp"
 
 namespace keyframe {
 

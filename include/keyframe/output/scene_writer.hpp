@@ -4,12 +4,12 @@
 #include <cstdint>
 #include <string>
 
+#include "keyframe/base/number_format.hpp"
 #include "keyframe/camera/camera.hpp"
 #include "keyframe/camera/frame_state.hpp"
 #include "keyframe/load/planned_animation.hpp"
 #include "keyframe/motion/interpolate.hpp"
 #include "keyframe/motion/motion_blur.hpp"
-#include "keyframe/base/number_format.hpp"
 
 namespace keyframe {
 

@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include "keyframe/base/file_io.hpp"
-
 #include "temp_folder.hpp"
 
 namespace keyframe {
@@ -136,7 +135,8 @@ TEST_F(WriteFile, CreatedPathsRemovesWhatTheRunMadeAndNothingElse) {
   created.note_if_new(path("new/deeper/made.txt"));
   write_file_if_changed(path("new/deeper/made.txt"), "made");
   write_file_if_changed(path("old.txt"), "replaced");
-  fs::create_directories(dir_ / "new" / "other" / "theirs");  // not this run's: kept, and its parents
+  fs::create_directories(dir_ / "new" / "other" /
+                         "theirs");  // not this run's: kept, and its parents
   created.remove();
   EXPECT_EQ(contents(path("old.txt")), "replaced");
   EXPECT_FALSE(fs::exists(path("new/deeper")));

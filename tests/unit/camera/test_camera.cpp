@@ -326,8 +326,10 @@ TEST(Camera, AStandingCameraTheObjectPassesThroughStopsTheRun) {
       CameraPlanner(interpolator, timing, settings, bounds, nullptr, MotionBlur{4, 1});
       FAIL() << "no error";
     } catch (const CameraError& e) {
-      EXPECT_NE(std::string(e.what()).find("(frame 0, sub-frame 3)"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("a higher --fps, a shorter --shutter"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("(frame 0, sub-frame 3)"), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("a higher --fps, a shorter --shutter"),
+                std::string::npos)
           << e.what();
     }
   }

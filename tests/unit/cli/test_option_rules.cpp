@@ -16,9 +16,7 @@ AnimationOptions frames() {
   return options;
 }
 
-TEST(OptionRules, TheDefaultsGoTogether) {
-  EXPECT_EQ(option_rule_violation(frames(), {}), "");
-}
+TEST(OptionRules, TheDefaultsGoTogether) { EXPECT_EQ(option_rule_violation(frames(), {}), ""); }
 
 TEST(OptionRules, CameraOptionsOnlyWhereTheModeUsesThem) {
   AnimationOptions options = frames();

@@ -66,7 +66,6 @@ class GltfWriter : public test::TempFolderTest {
     }
     return nlohmann::json::parse(text);
   }
-
 };
 
 int node_named(const tinygltf::Model& model, const std::string& name) {

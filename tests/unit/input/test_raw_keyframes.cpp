@@ -145,8 +145,8 @@ TEST(ParseErrors, BytesThatAreNotUtf8) {
     EXPECT_EQ(p.diagnostics.items()[0].where.column, 22u) << bad;
   }
   // Every valid length is accepted: 2, 3 and 4 bytes, and the largest code point.
-  EXPECT_FALSE(parse("0, 0,0,0, 0,1,0, 0 # \u00e9 \u20ac \U0001F600 \U0010FFFF\n")
-                   .diagnostics.has_errors());
+  EXPECT_FALSE(
+      parse("0, 0,0,0, 0,1,0, 0 # \u00e9 \u20ac \U0001F600 \U0010FFFF\n").diagnostics.has_errors());
 }
 
 TEST(ParseErrors, NulByte) {
@@ -155,7 +155,11 @@ TEST(ParseErrors, NulByte) {
 }
 
 TEST(ParseErrors, Utf16IsNamedOnce) {
-  const std::string utf16("\xFF\xFE" "0\0,\0 \0" "1\0\n\0", 12);
+  const std::string utf16(
+      "\xFF\xFE"
+      "0\0,\0 \0"
+      "1\0\n\0",
+      12);
   EXPECT_EQ(only_error(utf16),
             "anim.key:1:1: error: the file is UTF-16 text: expected UTF-8 (or ASCII); save it as "
             "UTF-8");

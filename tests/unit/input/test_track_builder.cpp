@@ -29,7 +29,8 @@ TEST(Validate, NoKeys) {
   const Built b = build("# nothing but a comment\n");
   EXPECT_FALSE(b.track);
   EXPECT_EQ(b.first_error(),
-            "anim.key:1:1: error: no keyframes, only blank lines and comments: expected lines of 't, x, y, z, xa, ya, za, theta'");
+            "anim.key:1:1: error: no keyframes, only blank lines and comments: expected lines of "
+            "'t, x, y, z, xa, ya, za, theta'");
 }
 
 TEST(Validate, TimesAndCoordinatesWithinABillion) {
@@ -54,8 +55,8 @@ TEST(Validate, SpinsTurnAThousandTimesAtMost) {
   TrackOptions spins;
   spins.spins = true;
   EXPECT_TRUE(build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 360000\n", spins).track);
-  const Built b = build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 360000.5\n2, 0,0,0, 0,1,0, 1e9\n",
-                        spins);
+  const Built b =
+      build("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 360000.5\n2, 0,0,0, 0,1,0, 1e9\n", spins);
   EXPECT_FALSE(b.track);
   ASSERT_EQ(b.diagnostics.error_count(), 2u);
   EXPECT_EQ(b.first_error(),

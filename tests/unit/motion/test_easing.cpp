@@ -56,8 +56,9 @@ TEST(Ease, MatchesPublishedCubicBezierValues) {
     EXPECT_NEAR(basic(x[i]), y[i], 1.5e-4) << "x " << x[i];
     worst = std::fmax(worst, std::fabs(basic(x[i]) - y[i]));
   }
-  std::printf("cubic-bezier(0.25, 0, 0.75, 1) vs Chromium's published values: largest deviation %.3g\n",
-              worst);
+  std::printf(
+      "cubic-bezier(0.25, 0, 0.75, 1) vs Chromium's published values: largest deviation %.3g\n",
+      worst);
   EXPECT_DOUBLE_EQ(Ease::cubic_bezier(0.5, 1.0, 0.5, 1.0)(0.5), 0.875);
   EXPECT_DOUBLE_EQ(Ease::cubic_bezier(0.5, 2.0, 0.5, 2.0)(0.5), 1.625);     // overshoot
   EXPECT_DOUBLE_EQ(Ease::cubic_bezier(0.5, -1.0, 0.5, -1.0)(0.5), -0.625);  // undershoot
@@ -177,7 +178,7 @@ TEST(EaseSlope, AgreesWithDifferencesOfTheCurve) {
                          Ease::cubic_bezier(0.3, -0.4, 0.7, 1.4),
                          Ease::cubic_bezier(0.0, 0.0, 0.58, 1.0),
                          Ease::monotone_table({0, 0.3, 0.5, 1}, {0, 0.6, 0.62, 1})};
-  constexpr double h = 1e-6;        // x step of the reference difference (unitless)
+  constexpr double h = 1e-6;           // x step of the reference difference (unitless)
   constexpr double kTolerance = 1e-6;  // in dy/dx: the difference's own error, ~h |y'''|
   for (const Ease& ease : curves) {
     for (int i = 1; i < 200; ++i) {

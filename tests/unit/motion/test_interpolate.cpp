@@ -320,9 +320,12 @@ KnotTangent knot_tangent(const Track& track, std::size_t i, double alpha) {
   const int at = i == static_cast<std::size_t>(first) ? 1 : 2;  // key i is p[at]
   const double s = knots[at], h = 1e-5 * (knots[2] - knots[1]);
   KnotTangent out;
-  out.dp_ds = (test::barry_goldman(p, knots, s + h) - test::barry_goldman(p, knots, s - h)) * (1 / (2 * h));
-  out.step_before = std::pow(length(key(static_cast<long>(i)) - key(static_cast<long>(i) - 1)), alpha);
-  out.step_after = std::pow(length(key(static_cast<long>(i) + 1) - key(static_cast<long>(i))), alpha);
+  out.dp_ds =
+      (test::barry_goldman(p, knots, s + h) - test::barry_goldman(p, knots, s - h)) * (1 / (2 * h));
+  out.step_before =
+      std::pow(length(key(static_cast<long>(i)) - key(static_cast<long>(i) - 1)), alpha);
+  out.step_after =
+      std::pow(length(key(static_cast<long>(i) + 1) - key(static_cast<long>(i))), alpha);
   return out;
 }
 
@@ -339,8 +342,8 @@ TEST(TimeTangents, CentripetalAndChordalVelocityIsTheKeysTangentAtTheMeanKnotRat
   for (int trial = 0; trial < 20; ++trial) {
     const Track track = test::make_track(uneven_track(random));
     const std::size_t n = track.size();
-    for (const auto& [translation, alpha] : {std::pair{TranslationMode::centripetal, 0.5},
-                                             std::pair{TranslationMode::chordal, 1.0}}) {
+    for (const auto& [translation, alpha] :
+         {std::pair{TranslationMode::centripetal, 0.5}, std::pair{TranslationMode::chordal, 1.0}}) {
       InterpolationOptions options;
       options.translation = translation;
       options.tangents = TangentMode::time;
@@ -381,9 +384,10 @@ TEST(TimeTangents, CentripetalAndChordalVelocityIsTheKeysTangentAtTheMeanKnotRat
       }
     }
   }
-  std::printf("--tangents time, centripetal and chordal: velocity at the keys within %.2g of the "
-              "keys curve's tangent at the mean knot rate (the outgoing side alone: up to %.2f off)\n",
-              worst, outgoing_alone);
+  std::printf(
+      "--tangents time, centripetal and chordal: velocity at the keys within %.2g of the "
+      "keys curve's tangent at the mean knot rate (the outgoing side alone: up to %.2f off)\n",
+      worst, outgoing_alone);
   EXPECT_GT(outgoing_alone, 0.2);
 }
 

@@ -9,8 +9,6 @@
 #include <stdexcept>
 
 #include "keyframe/output/frame_files.hpp"
-
-
 #include "temp_folder.hpp"
 
 namespace keyframe {

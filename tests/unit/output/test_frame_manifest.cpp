@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include "keyframe/output/frame_manifest.hpp"
 #include "keyframe/output/frame_files.hpp"
+#include "keyframe/output/frame_manifest.hpp"
 
 namespace keyframe {
 namespace {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "keyframe/run/run_animation.hpp"
 #include "keyframe/motion/sampler.hpp"
+#include "keyframe/run/run_animation.hpp"
 #include "track_support.hpp"
 
 namespace keyframe {
@@ -48,7 +48,8 @@ const char* name(RotationMode mode) {
 
 TEST(Hardening, OrientationsABillionthOfADegreeApartTurnSmoothly) {
   const double step = 1e-9;  // degrees
-  const Track track = make_track("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 1e-9\n2, 0,0,0, 0,1,0, 2e-9\n");
+  const Track track =
+      make_track("0, 0,0,0, 0,1,0, 0\n1, 0,0,0, 0,1,0, 1e-9\n2, 0,0,0, 0,1,0, 2e-9\n");
   for (RotationMode mode : kRotationModes) {
     InterpolationOptions options;
     options.rotation = mode;
@@ -117,7 +118,8 @@ TEST(Hardening, HalfTurnsGoTheWayWritten) {
       const Interpolator interpolator(track, options);
       Sampler sampler(interpolator);
       EXPECT_TRUE(same_rotation(sampler.pose(0.5).orientation, c.middle, 1e-12))
-          << name(mode) << " over\n" << c.keys;
+          << name(mode) << " over\n"
+          << c.keys;
     }
   }
 }
@@ -217,8 +219,8 @@ TEST(Hardening, KeysAMicrosecondApart) {
   // Time steps of 1e-6 throughout.
   std::string text;
   for (int i = 0; i < 20; ++i) {
-    text += std::to_string(i * 1e-6) + ", " + std::to_string(i % 3) + ",0," + std::to_string(i % 2) +
-            ", 0,1,0, " + std::to_string(i * 10) + "\n";
+    text += std::to_string(i * 1e-6) + ", " + std::to_string(i % 3) + ",0," +
+            std::to_string(i % 2) + ", 0,1,0, " + std::to_string(i * 10) + "\n";
   }
   expect_sound_everywhere(make_track(text), 1e-12);
 }
@@ -368,7 +370,8 @@ TEST_F(WrittenScenes, RandomTracksAreFiniteAndOrthonormal) {
     for (int k = 0; k < keys; ++k) {
       t += std::pow(10.0, random.uniform(-6, 0.5));
       const Vec3 axis = random.uniform(0, 1) < 0.1 ? Vec3{0, 0, 0} : random.unit_vector();
-      const double theta = axis.x == 0 && axis.y == 0 && axis.z == 0 ? 0 : random.uniform(-1e3, 1e3);
+      const double theta =
+          axis.x == 0 && axis.y == 0 && axis.z == 0 ? 0 : random.uniform(-1e3, 1e3);
       std::snprintf(line, sizeof line, "%.17g, %.17g,%.17g,%.17g, %.17g,%.17g,%.17g, %.17g\n", t,
                     scale * random.uniform(-1, 1), scale * random.uniform(-1, 1),
                     scale * random.uniform(-1, 1), axis.x, axis.y, axis.z, theta);
