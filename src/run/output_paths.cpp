@@ -7,6 +7,7 @@
 #include "keyframe/gltf/gltf_writer.hpp"
 #include "keyframe/load/planned_animation.hpp"
 #include "keyframe/output/frame_files.hpp"
+#include "keyframe/output/frame_manifest.hpp"
 #include "keyframe/output/trail_writer.hpp"
 
 namespace keyframe {
@@ -53,6 +54,7 @@ void check_output_paths(const AnimationOptions& options, const std::string& temp
       others.push_back({options.template_path, "the template"});
       others.push_back({template_copy_path, "the template's copy beside the frames"});
       others.push_back({trail_path(options.output_prefix), "the trail include (--trail)"});
+      others.push_back({frame_manifest_path(options.output_prefix), "the frame manifest"});
     }
     for (std::size_t j = 0; j < outputs.size(); ++j) {
       if (j != i) others.push_back(outputs[j]);

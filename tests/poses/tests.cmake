@@ -43,6 +43,8 @@ kf_bad_test(poses-over-template-copy 2 "keyframe: error: --poses: '[^']*/default
             --poses @OUT@/default.inc ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(poses-over-trail 2 "keyframe: error: --keys: '[^']*/a_trail.inc' would overwrite the trail include"
             --keys @OUT@/a_trail.inc ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(poses-over-manifest 2 "keyframe: error: --poses: '[^']*/a_frames.txt' would overwrite the frame manifest"
+            --poses @OUT@/a_frames.txt ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(keys-over-poses 2 "keyframe: error: --poses: '[^']*/t.csv' would overwrite the --keys table"
             --poses @OUT@/t.csv --keys @OUT@/./t.csv ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(poses-folder 2 "keyframe: error: --poses: '/tmp' is a folder"
