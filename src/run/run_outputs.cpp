@@ -106,22 +106,30 @@ void RunOutputs::commit_tables() {
   }
 }
 
-std::string RunOutputs::tidy_frames() {
-  if (!frames_) return {};
+std::size_t RunOutputs::tidy_frames() {
   const std::string& prefix = options_.output_prefix;
-  const std::uint64_t count = plan_.timing.count;
   // Only after every frame is in place: an interrupted run removes nothing.
-  const std::size_t removed = remove_stale_frames(prefix, count, digits_, options_.blur.subframes);
+  const std::size_t removed =
+      remove_stale_frames(prefix, plan_.timing.count, digits_, options_.blur.subframes);
   if (!options_.trail) remove_stale_trail(prefix);
-  // Last: the tools trust it to describe frames that are all in place.
+  return removed;
+}
+
+void RunOutputs::write_manifest() {
+  const std::string& prefix = options_.output_prefix;
   std::vector<std::string> includes{scene_.template_include};
   if (options_.trail) includes.push_back(scene_.trail_include);
   const std::string manifest = frame_manifest_path(prefix);
   created_.note_if_new(manifest);
   write_file_if_changed(
-      manifest, frame_manifest_text({prefix, count, digits_, options_.blur.subframes,
+      manifest, frame_manifest_text({prefix, plan_.timing.count, digits_, options_.blur.subframes,
                                      options_.blur.shutter, options_.fps, plan_.timing.start,
                                      options_.camera.width, options_.camera.height, includes}));
+}
+
+std::string RunOutputs::frames_summary(std::size_t removed) const {
+  const std::string& prefix = options_.output_prefix;
+  const std::uint64_t count = plan_.timing.count;
   const Track& track = *plan_.track;
   std::ostringstream summary;
   summary << "keyframe: " << count << (count == 1 ? " frame, " : " frames, ")
@@ -147,7 +155,11 @@ std::string RunOutputs::tidy_frames() {
 std::string RunOutputs::finish() {
   const std::string gltf_line = put_gltf_in_place();
   commit_tables();
-  return tidy_frames() + gltf_line;
+  if (!frames_) return gltf_line;
+  const std::size_t removed = tidy_frames();
+  // Last: the tools trust it to describe frames that are all in place.
+  write_manifest();
+  return frames_summary(removed) + gltf_line;
 }
 
 void RunOutputs::remove_created() noexcept {

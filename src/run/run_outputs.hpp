@@ -2,6 +2,7 @@
 // written, fed every frame, put in place when every frame is whole.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -41,8 +42,8 @@ class RunOutputs {
   bool wants_rates() const { return poses_.has_value(); }
 
   // Every frame being whole: the asset first (the likeliest to fail, written whole
-  // here), then the tables, and last the stale frames removed, so that a failure on the
-  // way keeps an earlier run's files. Returns the summary to print.
+  // here), then the tables, then the stale frames removed, and last the frame manifest,
+  // so that a failure on the way keeps an earlier run's files. Returns the summary.
   std::string finish();
 
   // After a failure: removes what the run made, the tables' and the asset's
@@ -55,7 +56,9 @@ class RunOutputs {
   void open_frames();
   std::string put_gltf_in_place();
   void commit_tables();
-  std::string tidy_frames();
+  std::size_t tidy_frames();  // the stale frame files removed
+  void write_manifest();
+  std::string frames_summary(std::size_t removed) const;
 
   const AnimationOptions& options_;
   const PlannedAnimation& plan_;
