@@ -93,6 +93,30 @@ add_subdirectory(src/load)
 add_subdirectory(src/output)
 add_subdirectory(src/gltf)
 add_subdirectory(src/run)
+
+include(CTest)
+
+# The live viewer (`keyframe INFILE` with no OUTPREFIX; docs/viewer.md) is a stage of
+# its own and a program of its own, keyframe-view, which keyframe starts: keyframe
+# itself links no window library, so a batch run (a render node) needs none. Built
+# where SDL2, libepoxy, Dear ImGui and libpng are found (make view installs them);
+# the tests need it, so with BUILD_TESTING they must be found.
+set(KEYFRAME_VIEWER AUTO CACHE STRING "Build the viewer keyframe-view: AUTO (where found), ON, OFF")
+set(KF_BUILD_VIEWER OFF)
+if(NOT KEYFRAME_VIEWER STREQUAL OFF)
+  set(viewer_required)
+  if(BUILD_TESTING OR KEYFRAME_VIEWER STREQUAL ON)
+    set(viewer_required REQUIRED)
+  endif()
+  find_package(PkgConfig ${viewer_required})
+  if(PkgConfig_FOUND)
+    pkg_check_modules(KF_VIEW_LIBS ${viewer_required} IMPORTED_TARGET sdl2 epoxy imgui libpng)
+  endif()
+  if(KF_VIEW_LIBS_FOUND)
+    set(KF_BUILD_VIEWER ON)
+    add_subdirectory(src/view)
+  endif()
+endif()
 add_subdirectory(src/cli)
 
 # Everything below the command line, for the tests, the benchmarks and the fuzzer.
@@ -113,7 +137,6 @@ if(KEYFRAME_BENCH)
   add_subdirectory(bench)
 endif()
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 else()

@@ -1,89 +1,46 @@
-// Command line: options (option_table.cpp) -> their rules (option_rules.cpp) ->
-// run_animation().
+// keyframe: the command line (command_line.cpp), then run_animation(); a run with no
+// outputs is the viewer's, which is a program of its own (keyframe-view, beside this
+// one), so that keyframe links no window library.
 
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
-#include <vector>
+#include <system_error>
 
-#include "keyframe/cli/option_rules.hpp"
+#include "command_line.hpp"
 #include "keyframe/run/run_animation.hpp"
-#include "option_checks.hpp"
-#include "option_table.hpp"
 
 namespace {
 
-using keyframe::AnimationOptions;
-
-constexpr const char* kUsageLine =
-    "usage: keyframe [options] INFILE OUTPREFIX, or keyframe --gltf FILE.glb [options] INFILE "
-    "('keyframe --help' lists the options)\n";
-
-// The default template: installed beside the binary (PREFIX/bin/keyframe ->
-// PREFIX/share/keyframe/templates), else the source tree's, for a build tree.
-std::string default_template_path() {
+// Runs keyframe-view from this program's folder with the same arguments: it reads
+// them again, loads the animation (reporting input errors before any window opens)
+// and shows it. Returns only when it cannot be started.
+int start_viewer(char** argv) {
   namespace fs = std::filesystem;
   std::error_code error;
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    const fs::path installed =
-        exe.parent_path().parent_path() / "share" / "keyframe" / "templates" / "default.inc";
-    if (fs::exists(installed, error)) return installed.string();
+  const std::string viewer = (exe.parent_path() / "keyframe-view").string();
+  std::string reason;
+  if (error || !fs::exists(viewer, error)) {
+    reason = "the viewer, keyframe-view, is not built: make view builds it";
+  } else {
+    ::execv(viewer.c_str(), argv);
+    reason = "cannot start " + viewer + ": " + std::strerror(errno);
   }
-  return KEYFRAME_SOURCE_TEMPLATE_DIR "/default.inc";
+  std::cerr << "keyframe: error: cannot open a window (" << reason
+            << "): give OUTPREFIX to write POV-Ray scenes, or --gltf FILE.glb\n";
+  return keyframe::kExitInputError;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  AnimationOptions options;
-  options.template_path = default_template_path();
-
-  CLI::App app{
-      "keyframe: animates one object from a keyframe file and writes one POV-Ray scene per "
-      "frame.\nEach line of INFILE is a key: t, x, y, z, xa, ya, za, theta (seconds, position, "
-      "rotation axis, angle).\nFrames are written as OUTPREFIX0000.pov, OUTPREFIX0001.pov, ...; "
-      "render them with povray.",
-      "keyframe"};
-  keyframe::cli::OptionTable table;
-  keyframe::cli::add_options(app, options, table);
-
-  // --version must work without the required positionals.
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--version") {
-      std::cout << "keyframe " << KEYFRAME_VERSION << '\n';
-      return keyframe::kExitSuccess;
-    }
-  }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::string message = e.what();
-    const std::vector<std::string> extras = app.remaining();
-    for (const std::string& extra : extras) {
-      if (extra.size() > 1 && extra[0] == '-') {
-        message = "unknown option '" + extra + "'" + keyframe::cli::suggestion(app, extra);
-        break;
-      }
-    }
-    if (message == e.what() && !extras.empty()) {
-      message = "unexpected argument '" + extras.front() + "': expected only INFILE and OUTPREFIX";
-    }
-    std::cerr << "keyframe: error: " << message << '\n' << kUsageLine;
-    return keyframe::kExitUsageError;
-  }
-  const std::string rule = keyframe::option_rule_violation(options, table.given());
-  if (!rule.empty()) {
-    std::cerr << "keyframe: error: " << rule << '\n' << kUsageLine;
-    return keyframe::kExitUsageError;
-  }
-  options.progress = ::isatty(STDERR_FILENO) == 1;
-  options.track.spins = options.interpolation.spins;
-  options.track.angle_unit =
-      table.radians ? keyframe::AngleUnit::radians : keyframe::AngleUnit::degrees;
+  keyframe::AnimationOptions options;
+  if (const auto status = keyframe::cli::parse_command_line(argc, argv, options)) return *status;
+  if (options.shows_viewer()) return start_viewer(argv);
   return keyframe::run_animation(options, std::cerr);
 }

@@ -1,6 +1,9 @@
 // The rules of which options go together.
 #include "keyframe/cli/option_rules.hpp"
 
+#include <string>
+#include <utility>
+
 namespace keyframe {
 
 namespace {
@@ -30,6 +33,10 @@ std::string misplaced(const AnimationOptions& options, const GivenOptions& given
            std::to_string(kMaxSubframes) + ") too";
   }
   if (options.blur.enabled() && options.output_prefix.empty() && !options.check) {
+    if (options.shows_viewer()) {
+      return "--motion-blur writes sub-frame scenes beside the frames: give OUTPREFIX (the "
+             "viewer shows each moment sharp)";
+    }
     return "--motion-blur writes sub-frame scenes beside the frames: give OUTPREFIX (--poses "
            "and --gltf take the frames' own times)";
   }
@@ -43,16 +50,34 @@ std::string option_rule_violation(const AnimationOptions& options, const GivenOp
   if (options.poses_path == "-" && options.keys_path == "-") {
     return "--poses and --keys cannot both write to standard output";
   }
-  if (given.gltf_mesh && !given.gltf) {
-    return "--gltf-mesh shapes the --gltf asset: give --gltf FILE.glb too";
+  if (given.gltf_mesh && !given.gltf && !options.shows_viewer()) {
+    return "--gltf-mesh shapes the --gltf asset or the viewer's object: give --gltf FILE.glb "
+           "too, or leave out the outputs to watch it";
   }
   if (given.gltf_bake && !given.gltf) {
     return "--gltf-bake shapes the --gltf asset: give --gltf FILE.glb too";
   }
-  if (options.output_prefix.empty() && !options.check && options.gltf_path.empty()) {
-    return "OUTPREFIX is required (unless --gltf or --check is given)";
+  if (!options.shows_viewer()) {
+    for (const auto& [given_here, name] : {std::pair{given.screenshot, "--screenshot"},
+                                           std::pair{given.at, "--at"},
+                                           std::pair{given.at_frame, "--at-frame"},
+                                           std::pair{given.background, "--background"}}) {
+      if (given_here) {
+        return std::string(name) +
+               " is the viewer's: leave out OUTPREFIX, --gltf, --poses, --keys and --check";
+      }
+    }
   }
-  if (options.output_prefix.empty() && options.trail && !options.check) {
+  if (given.at && given.at_frame) return "give --at or --at-frame, not both";
+  if (given.background && !given.screenshot) {
+    return "--background is the --screenshot's: give --screenshot FILE.png too";
+  }
+  if (options.output_prefix.empty() && options.gltf_path.empty() && !options.check &&
+      !options.shows_viewer()) {
+    return "--poses and --keys go with the frames or the asset: give OUTPREFIX or --gltf too";
+  }
+  if (options.output_prefix.empty() && options.trail && !options.check &&
+      !options.shows_viewer()) {
     return "--trail draws the path in the frames: give OUTPREFIX";
   }
   return {};

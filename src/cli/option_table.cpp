@@ -21,6 +21,10 @@ GivenOptions OptionTable::given() const {
   given.gltf = gltf->count() > 0;
   given.gltf_mesh = gltf_mesh->count() > 0;
   given.gltf_bake = gltf_bake->count() > 0;
+  given.screenshot = screenshot->count() > 0;
+  given.at = at->count() > 0;
+  given.at_frame = at_frame->count() > 0;
+  given.background = background->count() > 0;
   given.camera_word = camera_word;
   return given;
 }
@@ -31,7 +35,9 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
       ->type_name("")
       ->required();
   app.add_option("OUTPREFIX", options.output_prefix,
-                 "Start of every frame file name, e.g. out/anim_ (directories are created)")
+                 "Start of every frame file name, e.g. out/anim_ (directories are created); "
+                 "without it (and without --gltf, --poses, --keys, --check) the animation "
+                 "plays in a window")
       ->type_name("");
   app.add_option("--fps", options.fps, "Frames per second")
       ->type_name("N")
@@ -205,6 +211,29 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
       "--gltf-bake", options.gltf_bake,
       "In the --gltf asset, every channel one key a frame, also where glTF could hold the "
       "curve itself: for importers that interpolate otherwise (Blender 3.4)");
+  table.screenshot =
+      app.add_option("--screenshot", options.screenshot_path,
+                     "With no OUTPREFIX: draw the viewer's view at --at (or --at-frame) into "
+                     "this PNG, off-screen, and exit (no window, no display needed)")
+          ->type_name("FILE.png")
+          ->check(CLI::Validator(
+              [](std::string& typed) -> std::string {
+                return typed.empty() ? "needs a file name ending in .png" : "";
+              },
+              ""));
+  table.at = app.add_option("--at", options.at_time,
+                            "The time shown, in seconds: the --screenshot's, or where the window "
+                            "starts, paused (default: the first frame)")
+                 ->type_name("T");
+  table.at_frame =
+      app.add_option("--at-frame", options.at_frame, "The same as --at, as a frame number")
+          ->type_name("N")
+          ->check(whole_number(std::uint64_t{0}, std::uint64_t{1} << 53));
+  table.background =
+      add_choice(app, "--background", options.transparent_background,
+                 {{"scene", false}, {"transparent", true}},
+                 "scene: the ground and the sky; transparent (with --screenshot): the object "
+                 "alone on alpha 0, a matte for compositing");
   app.add_flag("--check", options.check,
                "Check the keyframe file, the options and the template; write nothing");
   app.add_flag("--quiet", options.quiet, "Print no warnings");

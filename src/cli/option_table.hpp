@@ -23,6 +23,10 @@ struct OptionTable {
   CLI::Option* gltf = nullptr;
   CLI::Option* gltf_mesh = nullptr;
   CLI::Option* gltf_bake = nullptr;
+  CLI::Option* screenshot = nullptr;
+  CLI::Option* at = nullptr;
+  CLI::Option* at_frame = nullptr;
+  CLI::Option* background = nullptr;
 
   GivenOptions given() const;
 };

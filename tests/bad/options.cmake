@@ -2,7 +2,8 @@
 # status and that nothing is written. Included by tests/CMakeLists.txt.
 kf_bad_test(unknown-option 2 "keyframe: error: unknown option '--fsp'; did you mean '--fps'\\?"
             --fsp 3 ${KF_EXAMPLE} @OUT@/a_)
-kf_bad_test(missing-outprefix 2 "keyframe: error: OUTPREFIX is required" ${KF_EXAMPLE})
+kf_bad_test(tables-without-outprefix 2 "keyframe: error: --poses and --keys go with the frames or the asset: give OUTPREFIX or --gltf too"
+            --poses @OUT@/p.csv ${KF_EXAMPLE})
 kf_bad_test(fps-zero 2 "keyframe: error: --fps: expected a number greater than 0 and at most 1000000, got '0'"
             --fps 0 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(fps-negative 2 "keyframe: error: --fps: expected a number greater than 0 and at most 1000000, got '-3'"

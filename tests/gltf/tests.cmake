@@ -19,7 +19,7 @@ kf_bad_test(gltf-mesh-no-mesh 1 "keyframe: error: --gltf-mesh: '[^']*no-mesh.glt
             --gltf @OUT@/a.glb --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(gltf-mesh-missing 2 "keyframe: error: --gltf-mesh: File does not exist: [^\n]*missing.glb"
             --gltf @OUT@/a.glb --gltf-mesh @OUT@/missing.glb ${KF_EXAMPLE} @OUT@/a_)
-kf_bad_test(gltf-mesh-without-gltf 2 "keyframe: error: --gltf-mesh shapes the --gltf asset: give --gltf FILE.glb too"
+kf_bad_test(gltf-mesh-without-gltf 2 "keyframe: error: --gltf-mesh shapes the --gltf asset or the viewer.s object: give --gltf FILE.glb too, or leave out the outputs to watch it"
             --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(gltf-bake-without-gltf 2 "keyframe: error: --gltf-bake shapes the --gltf asset: give --gltf FILE.glb too"
             --gltf-bake ${KF_EXAMPLE} @OUT@/a_)

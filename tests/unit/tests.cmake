@@ -2,7 +2,7 @@
 # folder linked with its stage's library alone: a test reaches only what its stage
 # and the stages below it offer.
 find_path(GLM_INCLUDE_DIR glm/gtx/spline.hpp REQUIRED)
-foreach(stage base input motion camera load output gltf run cli)
+foreach(stage base input motion camera load output gltf run view cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${stage}/*.cpp)
   if(NOT sources)
     continue()

@@ -19,6 +19,10 @@ struct GivenOptions {
   bool gltf = false;
   bool gltf_mesh = false;
   bool gltf_bake = false;
+  bool screenshot = false;
+  bool at = false;
+  bool at_frame = false;
+  bool background = false;
   std::string camera_word = "frame";  // --camera as typed, for the messages
 };
 
@@ -30,8 +34,10 @@ struct GivenOptions {
 // - --shutter without --motion-blur; --motion-blur with nothing to blur (no OUTPREFIX,
 //   unless --check);
 // - --poses and --keys both to standard output;
-// - --gltf-mesh or --gltf-bake without --gltf;
-// - no OUTPREFIX, --gltf or --check; --trail without OUTPREFIX (unless --check).
+// - --gltf-mesh without --gltf or the viewer; --gltf-bake without --gltf;
+// - --screenshot, --at, --at-frame beside an output (they are the viewer's); --at with
+//   --at-frame; --background without --screenshot;
+// - --trail with outputs but no OUTPREFIX (unless --check).
 std::string option_rule_violation(const AnimationOptions& options, const GivenOptions& given);
 
 }  // namespace keyframe

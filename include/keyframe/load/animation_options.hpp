@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "keyframe/camera/camera.hpp"
@@ -39,6 +40,19 @@ struct AnimationOptions {
   std::string gltf_path;       // --gltf: the whole animation as one glTF asset (.glb, .gltf)
   std::string gltf_mesh_path;  // --gltf-mesh: the object's model in it ("": the glider)
   bool gltf_bake = false;      // --gltf-bake: every channel one key a frame
+
+  // The live viewer (view/, docs/viewer.md): what a run with no output shows.
+  std::string screenshot_path;          // --screenshot: one view, off-screen, as a PNG
+  std::optional<double> at_time;        // --at: the time of that view (or the window's start)
+  std::optional<std::uint64_t> at_frame;  // --at-frame: the same as a frame number
+  bool transparent_background = false;  // --background transparent: the object alone, a matte
+
+  // No frames, tables, asset or check asked for: the animation is shown in a window
+  // (or, with --screenshot, drawn once off-screen).
+  bool shows_viewer() const {
+    return output_prefix.empty() && gltf_path.empty() && poses_path.empty() &&
+           keys_path.empty() && !check;
+  }
 };
 
 // Exit statuses of the command.

@@ -101,27 +101,63 @@ TEST(OptionRules, GltfOptionsNeedTheAsset) {
             "--gltf-bake shapes the --gltf asset: give --gltf FILE.glb too");
   given.gltf_mesh = true;
   EXPECT_EQ(option_rule_violation(options, given),
-            "--gltf-mesh shapes the --gltf asset: give --gltf FILE.glb too");
+            "--gltf-mesh shapes the --gltf asset or the viewer's object: give --gltf FILE.glb "
+            "too, or leave out the outputs to watch it");
   given.gltf = true;
   EXPECT_EQ(option_rule_violation(options, given), "");
 }
 
-TEST(OptionRules, SomethingToWrite) {
+TEST(OptionRules, NoOutputsIsTheViewer) {
   AnimationOptions options = frames();
   options.output_prefix.clear();
-  EXPECT_EQ(option_rule_violation(options, {}),
-            "OUTPREFIX is required (unless --gltf or --check is given)");
-  options.gltf_path = "a.glb";
+  ASSERT_TRUE(options.shows_viewer());
   EXPECT_EQ(option_rule_violation(options, {}), "");
-  options.trail = true;
+  options.trail = true;  // the viewer draws it
+  EXPECT_EQ(option_rule_violation(options, {}), "");
+  GivenOptions given;
+  given.gltf_mesh = true;  // the viewer's object
+  EXPECT_EQ(option_rule_violation(options, given), "");
+  options.poses_path = "p.csv";
+  EXPECT_FALSE(options.shows_viewer());
+  EXPECT_EQ(option_rule_violation(options, {}),
+            "--poses and --keys go with the frames or the asset: give OUTPREFIX or --gltf too");
+  options.poses_path.clear();
+  options.gltf_path = "a.glb";
   EXPECT_EQ(option_rule_violation(options, {}),
             "--trail draws the path in the frames: give OUTPREFIX");
   options.check = true;
   EXPECT_EQ(option_rule_violation(options, {}), "");
 }
 
+TEST(OptionRules, ScreenshotOptionsAreTheViewers) {
+  AnimationOptions options = frames();
+  GivenOptions given;
+  given.screenshot = true;
+  EXPECT_EQ(option_rule_violation(options, given),
+            "--screenshot is the viewer's: leave out OUTPREFIX, --gltf, --poses, --keys and "
+            "--check");
+  given = {};
+  given.at_frame = true;
+  EXPECT_EQ(option_rule_violation(options, given),
+            "--at-frame is the viewer's: leave out OUTPREFIX, --gltf, --poses, --keys and --check");
+  options.output_prefix.clear();
+  EXPECT_EQ(option_rule_violation(options, given), "");
+  given.at = true;
+  EXPECT_EQ(option_rule_violation(options, given), "give --at or --at-frame, not both");
+  given = {};
+  given.background = true;
+  EXPECT_EQ(option_rule_violation(options, given),
+            "--background is the --screenshot's: give --screenshot FILE.png too");
+  given.screenshot = true;
+  EXPECT_EQ(option_rule_violation(options, given), "");
+  options.blur.subframes = 4;
+  EXPECT_EQ(option_rule_violation(options, given),
+            "--motion-blur writes sub-frame scenes beside the frames: give OUTPREFIX (the viewer "
+            "shows each moment sharp)");
+}
+
 // The first rule broken is the one reported: a misplaced camera option before the
-// tables' clash, and that before the missing OUTPREFIX.
+// tables' clash, and that before tables with nothing to go beside.
 TEST(OptionRules, TheFirstRuleBrokenIsReported) {
   AnimationOptions options = frames();
   options.output_prefix.clear();
@@ -133,7 +169,7 @@ TEST(OptionRules, TheFirstRuleBrokenIsReported) {
   given.framing = false;
   EXPECT_EQ(option_rule_violation(options, given).substr(0, 7), "--poses");
   options.keys_path.clear();
-  EXPECT_EQ(option_rule_violation(options, given).substr(0, 9), "OUTPREFIX");
+  EXPECT_EQ(option_rule_violation(options, given).substr(0, 24), "--poses and --keys go wi");
 }
 
 }  // namespace
