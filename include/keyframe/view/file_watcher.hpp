@@ -43,7 +43,9 @@ class FileWatcher {
   // watching thread sleeps here.
   void wait(double now, double max_wait) const;
 
-  // The files that inotify does not cover and that are polled.
+  // The files that inotify does not cover and that are polled. A file polled because
+  // its directory could not be watched (not there yet, say) is tried again each time it
+  // is polled, and watched by inotify from when it can be.
   std::vector<std::string> polled_paths() const;
 
  private:
