@@ -162,8 +162,32 @@ TEST_F(FileWatching, SavesByRenameAreReported) {
     write_file(a, "0 0 0 0\n1 1 1 1\n2 2 2 2\n");
     fs::remove(a + "~");
     EXPECT_EQ(poll_for(watcher, now, kLong).size(), 1u);
+
+    // Another file of the same size and modification time renamed over it: only the
+    // inode tells (or the event).
+    write_file(d + "/.a.key.tmp456", "9 9 9 9\n9 9 9 9\n9 9 9 9\n");
+    set_mtime(a, 1700000000, 0);
+    set_mtime(d + "/.a.key.tmp456", 1700000000, 0);
+    EXPECT_EQ(poll_for(watcher, now, kLong).size(), 1u);  // the mtime set on a
+    fs::rename(d + "/.a.key.tmp456", a);
+    EXPECT_EQ(poll_for(watcher, now, kLong).size(), 1u);
     expect_watched_as(mode, watcher, {a});
   }
+}
+
+TEST_F(FileWatching, ThroughInotifyASaveIsSeenEvenIfTheStateLooksTheSame) {
+  // Two saves of the same size within the file system's timestamp granularity look
+  // the same to stat; made so here by putting the modification time back. Polling
+  // cannot tell them apart, inotify's events can.
+  const Mode inotify = kModes[0];
+  const std::string a = folder(inotify) + "/a.key";
+  write_file(a, "0 0 0 0\n");
+  set_mtime(a, 1700000000, 0);
+  double now = 0;
+  FileWatcher watcher({a}, now, settings_for(inotify));
+  overwrite_in_place(a, "1 1 1 1\n");
+  set_mtime(a, 1700000000, 0);
+  EXPECT_EQ(poll_for(watcher, now, kLong).size(), 1u);
 }
 
 TEST_F(FileWatching, ATruncateThenAWriteIsOneChange) {
