@@ -91,7 +91,7 @@ TEST(PlaybackClock, ManyUpdatesLandExactlyWhereOneDoes) {
   }
   once.update(end);
   EXPECT_NEAR(once.time(), 1.0 + 6.9 / 3, kTimeTolerance);
-  EXPECT_EQ(often.time(), once.time());
+  EXPECT_EQ(often.time(), once.time()) << "differ by " << often.time() - once.time() << " s";
 }
 
 TEST(PlaybackClock, LoopingWrapsByTheRemainderEvenWhenUpdatedLate) {
