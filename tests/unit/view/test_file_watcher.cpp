@@ -83,6 +83,24 @@ std::vector<double> poll_for(FileWatcher& watcher, double& now, double duration)
   return reports;
 }
 
+// The inotify watches the process holds, from /proc/self/fdinfo (nullopt without
+// /proc): a watcher that kept the watches of files no longer listed would use up
+// fs.inotify.max_user_watches over a long session.
+std::optional<std::size_t> inotify_watches() {
+  std::error_code ec;
+  fs::directory_iterator fds("/proc/self/fd", ec);
+  if (ec) return std::nullopt;
+  std::size_t count = 0;
+  for (const fs::directory_entry& fd : fds) {
+    if (fs::read_symlink(fd.path(), ec).string() != "anon_inode:inotify") continue;
+    std::ifstream info("/proc/self/fdinfo/" + fd.path().filename().string());
+    for (std::string line; std::getline(info, line);) {
+      if (line.rfind("inotify wd:", 0) == 0) ++count;
+    }
+  }
+  return count;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -107,12 +125,18 @@ class FileWatching : public test::TempFolderTest {
     return d.string();
   }
 
+  // With inotify, `directories` watches (one a directory, however many files in it).
   static void expect_watched_as(const Mode& mode, const FileWatcher& watcher,
-                                const std::vector<std::string>& paths) {
+                                const std::vector<std::string>& paths,
+                                std::size_t directories = 1) {
     if (mode.polling) {
       EXPECT_EQ(watcher.polled_paths(), paths);
+      directories = 0;
     } else {
       EXPECT_TRUE(watcher.polled_paths().empty());
+    }
+    if (const std::optional<std::size_t> watches = inotify_watches()) {
+      EXPECT_EQ(*watches, directories);
     }
   }
 
@@ -282,6 +306,28 @@ TEST_F(FileWatching, AFileInADirectoryNotThereYetIsPolledUntilItIs) {
   }
 }
 
+TEST_F(FileWatching, ADirectoryRemovedAndMadeAgainIsWatchedAgain) {
+  for (const Mode& mode : kModes) {
+    SCOPED_TRACE(mode.name);
+    const std::string d = folder(mode) + "/keys";
+    const std::string a = d + "/a.key";
+    fs::create_directory(d);
+    write_file(a, "0 0 0 0\n");
+    double now = 0;
+    FileWatcher watcher({a}, now, settings_for(mode));
+
+    fs::remove_all(d);
+    EXPECT_EQ(poll_for(watcher, now, kLong).size(), 1u);
+    EXPECT_EQ(watcher.polled_paths(), std::vector<std::string>{a});  // its watch has gone
+    fs::create_directory(d);
+    write_file(a, "0 0 0 0\n1 1 1 1\n");
+    EXPECT_EQ(poll_for(watcher, now, kLong).size(), 1u);
+    expect_watched_as(mode, watcher, {a});
+    write_file(a, "0 0 0 0\n");
+    EXPECT_EQ(poll_for(watcher, now, kLong).size(), 1u);
+  }
+}
+
 TEST_F(FileWatching, ForcedPollingPollsEveryFile) {
   const Mode polling = kModes[1];
   const std::string a = folder(polling) + "/a.key", b = folder(polling) + "/b.ease";
@@ -317,13 +363,14 @@ TEST_F(FileWatching, AReloadMayWatchOtherFilesAndKeepsTheStateOfTheSame) {
     write_file(a, "0 0 0 0\n1 1 1 1\n");
     EXPECT_TRUE(poll_for(watcher, now, 2 * kStep).empty());
     watcher.set_paths({b, a}, now);
-    expect_watched_as(mode, watcher, {b, a});
+    expect_watched_as(mode, watcher, {b, a}, 2);
     EXPECT_EQ(poll_for(watcher, now, kLong).size(), 1u);
     write_file(b, "0 0\n1 1\n");
     EXPECT_EQ(poll_for(watcher, now, kLong).size(), 1u);
 
     // A file no longer listed is no longer watched (nor is its directory, with inotify).
     watcher.set_paths({b}, now);
+    expect_watched_as(mode, watcher, {b});
     write_file(a, "0 0 0 0\n");
     EXPECT_TRUE(poll_for(watcher, now, kLong).empty());
     write_file(b, "0 0\n");
@@ -408,8 +455,16 @@ TEST_F(FileWatching, WaitSleepsForMaxWaitWhenNothingIsDue) {
     const std::string a = folder(mode) + "/a.key";
     write_file(a, "0 0 0 0\n");
     FileWatcher watcher({a}, 0, settings_for(mode, 100));
-    const auto start = std::chrono::steady_clock::now();
+    auto start = std::chrono::steady_clock::now();
     watcher.wait(0, 0.03);
+    EXPECT_GE(seconds_since(start), 0.029);
+
+    // Nor once a change has been reported: nothing is left to settle.
+    write_file(a, "0 0 0 0\n1 1 1 1\n");
+    EXPECT_FALSE(watcher.poll(100));
+    EXPECT_TRUE(watcher.poll(100.1));
+    start = std::chrono::steady_clock::now();
+    watcher.wait(100.1, 0.03);
     EXPECT_GE(seconds_since(start), 0.029);
   }
 }
