@@ -124,6 +124,9 @@ add_library(keyframe_core INTERFACE)
 target_link_libraries(keyframe_core INTERFACE keyframe_run)
 
 install(TARGETS keyframe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET keyframe-view)
+  install(TARGETS keyframe-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(DIRECTORY templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/keyframe/templates)
 
 if(KEYFRAME_FUZZ)

@@ -63,8 +63,8 @@ FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_JOBS    ?= $(CORES)
 
-.PHONY: all build build-tests test sanitize fuzz bench lint scenes render video gif preview sheet plots golden \
-        install fresh-check clean distclean deps-build deps-test deps-render deps-video deps-preview \
+.PHONY: all build build-view build-tests test sanitize fuzz bench lint scenes render video gif preview sheet plots golden \
+        view install fresh-check clean distclean deps-build deps-test deps-render deps-view deps-video deps-preview \
         deps-sheet deps-plots deps-golden deps-fuzz deps-bench deps-lint deps-fresh-check
 
 all: build
@@ -89,6 +89,7 @@ deps-build: $(call checked,build)
 deps-test:
 	@$(ENSURE) test
 deps-render: $(call checked,render $(call blur_group,$(MOTION_BLUR)))
+deps-view: $(call checked,view)
 deps-video: $(call checked,video $(call blur_group,$(MOTION_BLUR)))
 deps-preview: $(call checked,video $(call blur_group,$(PREVIEW_BLUR)))
 deps-sheet: $(call checked,sheet $(call blur_group,$(MOTION_BLUR)))
@@ -111,10 +112,11 @@ configure = cache=$(1)/CMakeCache.txt; \
   { [ $(1)/build.ninja -nt $$cache ] || [ $(1)/Makefile -nt $$cache ]; } && \
   [ "$$(grep -cxF -e 'BUILD_TESTING:BOOL=$(2)' -e 'CMAKE_BUILD_TYPE:STRING=Release' $$cache 2>/dev/null)" = 2 ] || \
   CMAKE_GENERATOR="$(new_generator)" cmake -S . -B $(1) -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=$(2) >/dev/null
-# build_program DIR: the keyframe target alone; in a Ninja folder by ninja itself, which
-# is all cmake --build would run, without CMake's own start (a tenth of a second).
-build_program = if [ -f $(1)/build.ninja ]; then cd $(1) && ninja -j $(CORES) keyframe; \
-  else cmake --build $(1) -j $(CORES) --target keyframe; fi
+# build_program DIR [TARGETS]: the keyframe target alone (or TARGETS); in a Ninja folder
+# by ninja itself, which is all cmake --build would run, without CMake's own start (a
+# tenth of a second).
+build_program = if [ -f $(1)/build.ninja ]; then cd $(1) && ninja -j $(CORES) $(or $(2),keyframe); \
+  else cmake --build $(1) -j $(CORES) --target $(or $(2),keyframe); fi
 
 # The program alone: the tests are neither configured nor built, so make render needs
 # none of their packages. CMake decides what to rebuild; this target always asks it, for
@@ -125,6 +127,12 @@ build_program = if [ -f $(1)/build.ninja ]; then cd $(1) && ninja -j $(CORES) ke
 build: deps-build
 	@$(call configure,$(BUILD),OFF)
 	@$(call build_program,$(BUILD))
+# The program and its viewer, keyframe-view. A folder configured before the viewer's
+# packages were installed has no viewer target: CMake looks for them again.
+build-view: deps-view
+	@$(call configure,$(BUILD),OFF)
+	@grep -qs 'keyframe-view' $(BUILD)/build.ninja $(BUILD)/Makefile || cmake -S . -B $(BUILD) -DKEYFRAME_VIEWER=ON >/dev/null
+	@$(call build_program,$(BUILD),keyframe keyframe-view)
 # The program and every test.
 build-tests: deps-test
 	@$(call configure,$(BUILD),ON)
@@ -186,6 +194,11 @@ scenes: deps-build build
 	  --poses "$(POSES)" --keys "$(KEYTABLE)" --gltf "$(GLTF)" $(GLTF_FLAGS) "$(KEYS)" "$(OUT)/$(NAME)_"
 render: deps-render scenes
 	@$(call render_frames,$(OUT),$(WIDTH),$(HEIGHT))
+
+# The animation in a window, playing in real time, reloaded whenever KEYS (or a file
+# KFLAGS names) is saved; H there lists the keys (docs/viewer.md).
+view: deps-view build-view
+	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) "$(KEYS)"
 
 # The motion from the tables, with gnuplot: no render needed (docs/viewing.md).
 plots: deps-plots scenes

@@ -13,3 +13,12 @@ target_compile_definitions(keyframe_bench PRIVATE KEYFRAME_SOURCE_DIR="${PROJECT
 # Peak resident memory of a command (wait4's ru_maxrss), for the million-frame run.
 add_executable(peak_rss peak_rss.cpp)
 target_compile_options(peak_rss PRIVATE -Wall -Wextra -Werror)
+
+# The viewer's frame rate and reload time (its private headers: it drives the renderer
+# off-screen as --screenshot does).
+if(TARGET keyframe_view)
+  add_executable(view_bench view_bench.cpp)
+  target_link_libraries(view_bench PRIVATE keyframe_view PkgConfig::KF_VIEW_LIBS)
+  target_include_directories(view_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/view)
+  target_compile_options(view_bench PRIVATE -Wall -Wextra -Werror)
+endif()

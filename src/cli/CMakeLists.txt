@@ -12,7 +12,7 @@ set_target_properties(keyframe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 
 # The viewer, beside keyframe, which starts it from its own folder (build/, or the
 # installed bin/): the only program that links the window libraries.
-if(KF_BUILD_VIEWER AND EXISTS ${PROJECT_SOURCE_DIR}/src/view/viewer.cpp)
+if(KF_BUILD_VIEWER)
   add_executable(keyframe-view view_main.cpp)
   target_link_libraries(keyframe-view PRIVATE keyframe_cli keyframe_view CLI11::CLI11)
   target_compile_options(keyframe-view PRIVATE ${KEYFRAME_WARNINGS})

@@ -58,10 +58,9 @@ std::string option_rule_violation(const AnimationOptions& options, const GivenOp
     return "--gltf-bake shapes the --gltf asset: give --gltf FILE.glb too";
   }
   if (!options.shows_viewer()) {
-    for (const auto& [given_here, name] : {std::pair{given.screenshot, "--screenshot"},
-                                           std::pair{given.at, "--at"},
-                                           std::pair{given.at_frame, "--at-frame"},
-                                           std::pair{given.background, "--background"}}) {
+    for (const auto& [given_here, name] :
+         {std::pair{given.screenshot, "--screenshot"}, std::pair{given.at, "--at"},
+          std::pair{given.at_frame, "--at-frame"}, std::pair{given.background, "--background"}}) {
       if (given_here) {
         return std::string(name) +
                " is the viewer's: leave out OUTPREFIX, --gltf, --poses, --keys and --check";
@@ -76,8 +75,7 @@ std::string option_rule_violation(const AnimationOptions& options, const GivenOp
       !options.shows_viewer()) {
     return "--poses and --keys go with the frames or the asset: give OUTPREFIX or --gltf too";
   }
-  if (options.output_prefix.empty() && options.trail && !options.check &&
-      !options.shows_viewer()) {
+  if (options.output_prefix.empty() && options.trail && !options.check && !options.shows_viewer()) {
     return "--trail draws the path in the frames: give OUTPREFIX";
   }
   return {};

@@ -109,6 +109,13 @@ class CameraPlanner {
 
   CameraView view(double t, Vec3 object_position);
 
+  // The sky's state between two views. A consumer that asks for views out of order
+  // (the viewer scrubbing back) keeps the state after each frame's view and restores
+  // it, so that a view at a time between frames i and i + 1 is the one the planner
+  // gives after frame i, as a sub-frame's is.
+  const SkyKeeper& sky_state() const { return sky_; }
+  void restore_sky_state(const SkyKeeper& state) { sky_ = state; }
+
   // The box of the camera's locations over all frames (KF_Camera_Min, KF_Camera_Max).
   Vec3 location_min() const { return location_min_; }
   Vec3 location_max() const { return location_max_; }

@@ -42,16 +42,16 @@ struct AnimationOptions {
   bool gltf_bake = false;      // --gltf-bake: every channel one key a frame
 
   // The live viewer (view/, docs/viewer.md): what a run with no output shows.
-  std::string screenshot_path;          // --screenshot: one view, off-screen, as a PNG
-  std::optional<double> at_time;        // --at: the time of that view (or the window's start)
+  std::string screenshot_path;            // --screenshot: one view, off-screen, as a PNG
+  std::optional<double> at_time;          // --at: the time of that view (or the window's start)
   std::optional<std::uint64_t> at_frame;  // --at-frame: the same as a frame number
-  bool transparent_background = false;  // --background transparent: the object alone, a matte
+  bool transparent_background = false;    // --background transparent: the object alone, a matte
 
   // No frames, tables, asset or check asked for: the animation is shown in a window
   // (or, with --screenshot, drawn once off-screen).
   bool shows_viewer() const {
-    return output_prefix.empty() && gltf_path.empty() && poses_path.empty() &&
-           keys_path.empty() && !check;
+    return output_prefix.empty() && gltf_path.empty() && poses_path.empty() && keys_path.empty() &&
+           !check;
   }
 };
 

@@ -25,7 +25,8 @@ struct WatchSettings {
 class FileWatcher {
  public:
   // `now`: the steady wall clock in seconds, as every call below takes it.
-  FileWatcher(const std::vector<std::string>& paths, double now, const WatchSettings& settings = {});
+  FileWatcher(const std::vector<std::string>& paths, double now,
+              const WatchSettings& settings = {});
   ~FileWatcher();
   FileWatcher(const FileWatcher&) = delete;
   FileWatcher& operator=(const FileWatcher&) = delete;

@@ -1,0 +1,639 @@
+// The viewer's OpenGL drawing (gl_renderer.hpp).
+#include "gl_renderer.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace keyframe::view {
+
+namespace {
+
+// The template's lights (templates/default.inc): a parallel sun from
+// <-0.7, 1.6, -1.0> of the path's centre, and a shadowless fill from <1.0, 0.6, -0.5>.
+// Its finishes: POV-Ray's default diffuse 0.6 and ambient 0.1 for the object, the
+// ground's diffuse 0.8 and ambient 0.05.
+constexpr const char* kLighting = R"(
+const vec3 kSunDirection = normalize(vec3(-0.7, 1.6, -1.0));
+const vec3 kSunColour = vec3(1.0, 0.97, 0.9) * 1.1;
+const vec3 kFillDirection = normalize(vec3(1.0, 0.6, -0.5));
+const vec3 kFillColour = vec3(0.35);
+// POV-Ray renders in linear light (assumed_gamma 1.0) and writes sRGB.
+vec3 to_srgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+}
+)";
+
+constexpr const char* kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat3 rotation;      // the object's orientation
+uniform vec3 offset;        // its position relative to the camera
+uniform mat4 eye;           // world (relative to the camera) to eye
+uniform mat4 projection;
+// The shadow pass: each vertex along the sun's rays down onto the ground, where the
+// object's shadow falls on the template's plane (the only surface it can fall on).
+uniform bool shadow;
+uniform float ground_height;  // the ground's y relative to the camera
+out vec3 world_normal;
+out vec3 to_camera;
+const vec3 kSun = normalize(vec3(-0.7, 1.6, -1.0));
+void main() {
+  vec3 p = rotation * position + offset;
+  if (shadow) p -= kSun * ((p.y - ground_height) / kSun.y);
+  world_normal = rotation * normal;
+  to_camera = -p;
+  gl_Position = projection * eye * vec4(p, 1.0);
+}
+)";
+
+constexpr const char* kMeshFragment = R"(
+in vec3 world_normal;
+in vec3 to_camera;
+uniform vec3 colour;
+uniform float specular;
+uniform bool transparent;
+uniform bool shadow;
+uniform vec3 shadow_factor;  // the ground's light in shadow over its light in the sun
+out vec4 result;
+void main() {
+  if (shadow) {
+    result = vec4(shadow_factor, 1.0);
+    return;
+  }
+  vec3 n = normalize(world_normal);
+  vec3 v = normalize(to_camera);
+  if (dot(n, v) < 0.0) n = -n;  // POV-Ray lights both sides of a surface
+  vec3 light = vec3(0.1);
+  vec3 highlight = vec3(0.0);
+  for (int i = 0; i < 2; ++i) {
+    vec3 l = i == 0 ? kSunDirection : kFillDirection;
+    vec3 c = i == 0 ? kSunColour : kFillColour;
+    light += c * 0.6 * max(dot(n, l), 0.0);
+    highlight += c * specular * pow(max(dot(n, normalize(l + v)), 0.0), 60.0);
+  }
+  result = vec4(to_srgb(colour * light + highlight), 1.0);
+}
+)";
+
+// A triangle over the whole viewport; each pixel's ray meets the ground or the sky.
+constexpr const char* kGroundVertex = R"(#version 330 core
+out vec2 ndc;
+void main() {
+  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
+  ndc = corner;
+  gl_Position = vec4(corner, 0.0, 1.0);
+}
+)";
+
+// The ground of templates/default.inc: a checker whose squares grow 4 times a level
+// with distance from the camera, each level alone over most of its distances and
+// blending into the next over the last quarter; the sky_sphere's gradient; the ground
+// fog. Coordinates are relative to the camera; `pattern_origin` is the camera's x, z
+// reduced modulo the coarsest checker's period, so large coordinates keep precision.
+constexpr const char* kGroundFragment = R"(
+in vec2 ndc;
+uniform vec3 right;
+uniform vec3 up;
+uniform vec3 forward;
+uniform vec2 tan_half;
+uniform float near;
+uniform float ground_height;  // the ground's y minus the camera's
+uniform vec2 pattern_origin;
+uniform float finest;
+uniform float levels;
+uniform float zoom;
+uniform float fog_distance;
+uniform float fog_altitude;
+out vec4 result;
+
+vec3 checker(vec2 p, float level) {
+  float s = finest * pow(4.0, level);
+  vec2 cell = floor(p / s);
+  return mod(cell.x + cell.y, 2.0) < 0.5 ? vec3(0.36, 0.42, 0.38) : vec3(0.82, 0.84, 0.80);
+}
+
+vec3 sky(vec3 d) {
+  float g = fract(d.y);
+  vec3 c0 = vec3(0.72, 0.82, 0.96), c1 = vec3(0.42, 0.60, 0.92), c2 = vec3(0.15, 0.30, 0.75);
+  return g < 0.12 ? mix(c0, c1, g / 0.12) : mix(c1, c2, (g - 0.12) / 0.88);
+}
+
+// POV-Ray's ground fog: density 1 below fog_offset (the ground) and exp(-h / alt)
+// above; transmission over a ray of `length` from height h0 rising by dy a unit.
+float fog_transmission(float h0, float dy, float ray_length) {
+  float a = fog_altitude;
+  float integral;
+  if (abs(dy) < 1e-6) {
+    integral = ray_length * exp(-max(h0, 0.0) / a);
+  } else {
+    float h1 = h0 + dy * ray_length;
+    integral = abs(a / dy * (exp(-max(min(h0, h1), 0.0) / a) - exp(-max(max(h0, h1), 0.0) / a)));
+  }
+  return exp(-integral / fog_distance);
+}
+
+void main() {
+  vec3 d = normalize(forward + ndc.x * tan_half.x * right + ndc.y * tan_half.y * up);
+  float camera_height = -ground_height;  // above the ground
+  vec3 colour;
+  float depth = 1.0;
+  if (d.y < 0.0 && ground_height < 0.0) {
+    float t = ground_height / d.y;
+    vec3 hit = d * t;
+    vec2 p = pattern_origin + hit.xz;
+    float f = min(1.0, log(max(1.0, zoom * t / (8.0 * finest))) / log(4.0) / levels);
+    float level = f * levels;
+    float l0 = floor(level);
+    float blend = clamp((level - l0 - 0.75) / 0.25, 0.0, 1.0);
+    vec3 pigment = mix(checker(p, l0), checker(p, l0 + 1.0), blend);
+    vec3 light = vec3(0.05) + kSunColour * 0.8 * max(kSunDirection.y, 0.0) +
+                 kFillColour * 0.8 * max(kFillDirection.y, 0.0);
+    vec3 ground = pigment * light;
+    float seen = fog_transmission(camera_height, d.y, t);
+    colour = mix(vec3(0.75, 0.84, 0.96), ground, seen);
+    float eye_depth = dot(hit, forward);
+    depth = clamp(1.0 - near / eye_depth, 0.0, 1.0);
+  } else {
+    float seen = d.y > 0.0 ? exp(-fog_altitude / d.y * exp(-max(camera_height, 0.0) / fog_altitude) / fog_distance) : 0.0;
+    colour = mix(vec3(0.75, 0.84, 0.96), sky(d), seen);
+  }
+  gl_FragDepth = depth;
+  result = vec4(to_srgb(colour), 1.0);
+}
+)";
+
+constexpr const char* kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;  // relative to the camera
+layout(location = 1) in vec4 colour;
+uniform mat4 eye;
+uniform mat4 projection;
+uniform float point_size;
+out vec4 line_colour;
+void main() {
+  line_colour = colour;
+  gl_Position = projection * eye * vec4(position, 1.0);
+  gl_PointSize = point_size;
+}
+)";
+
+constexpr const char* kLineFragment = R"(
+in vec4 line_colour;
+out vec4 result;
+void main() { result = vec4(to_srgb(line_colour.rgb), line_colour.a); }
+)";
+
+constexpr const char* kPictureVertex = R"(#version 330 core
+out vec2 uv;
+void main() {
+  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
+  uv = vec2(corner.x * 0.5 + 0.5, 0.5 - corner.y * 0.5);
+  gl_Position = vec4(corner, 0.0, 1.0);
+}
+)";
+
+constexpr const char* kPictureFragment = R"(#version 330 core
+in vec2 uv;
+uniform sampler2D picture;
+out vec4 result;
+void main() { result = texture(picture, uv); }
+)";
+
+GLuint compile(GLenum type, const std::string& source) {
+  const GLuint shader = glCreateShader(type);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("internal error: a shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+// A fragment shader's source is the version line, the lighting and its own text.
+GLuint program(const char* vertex, const char* fragment, bool with_lighting = true) {
+  const std::string fragment_source =
+      with_lighting ? std::string("#version 330 core\n") + kLighting + fragment : fragment;
+  const GLuint p = glCreateProgram();
+  const GLuint v = compile(GL_VERTEX_SHADER, vertex);
+  const GLuint f = compile(GL_FRAGMENT_SHADER, fragment_source);
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("internal error: a shader program does not link");
+  return p;
+}
+
+GLint at(GLuint p, const char* name) { return glGetUniformLocation(p, name); }
+
+void uniform(GLuint p, const char* name, Vec3 v) {
+  glUniform3f(at(p, name), static_cast<float>(v.x), static_cast<float>(v.y),
+              static_cast<float>(v.z));
+}
+
+struct Part {
+  GLuint vao = 0, buffer = 0, indices = 0;
+  GLsizei count = 0;
+  Vec3 colour;
+  double specular = 0.3;
+};
+
+}  // namespace
+
+struct Renderer::Gl {
+  GLuint mesh = 0, ground = 0, lines = 0, picture = 0;
+  GLuint empty_vao = 0;
+  GLuint line_vao = 0, line_buffer = 0;
+  std::vector<Part> parts;
+  // The offscreen framebuffers: multisampled, and resolved for reading.
+  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0, resolve_fbo = 0, resolve_colour = 0;
+  int fbo_width = 0, fbo_height = 0;
+
+  void delete_framebuffers() {
+    if (!msaa_fbo) return;
+    glDeleteFramebuffers(1, &msaa_fbo);
+    glDeleteRenderbuffers(1, &msaa_colour);
+    glDeleteRenderbuffers(1, &msaa_depth);
+    glDeleteFramebuffers(1, &resolve_fbo);
+    glDeleteRenderbuffers(1, &resolve_colour);
+    msaa_fbo = 0;
+  }
+
+  void clear_parts() {
+    for (Part& part : parts) {
+      glDeleteVertexArrays(1, &part.vao);
+      glDeleteBuffers(1, &part.buffer);
+      glDeleteBuffers(1, &part.indices);
+    }
+    parts.clear();
+  }
+};
+
+Renderer::Renderer() : gl_(new Gl) {
+  gl_->mesh = program(kMeshVertex, kMeshFragment);
+  gl_->ground = program(kGroundVertex, kGroundFragment);
+  gl_->lines = program(kLineVertex, kLineFragment);
+  gl_->picture = program(kPictureVertex, kPictureFragment, false);
+  glGenVertexArrays(1, &gl_->empty_vao);
+  glGenVertexArrays(1, &gl_->line_vao);
+  glGenBuffers(1, &gl_->line_buffer);
+  glBindVertexArray(gl_->line_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, gl_->line_buffer);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+}
+
+Renderer::~Renderer() {
+  gl_->clear_parts();
+  glDeleteProgram(gl_->mesh);
+  glDeleteProgram(gl_->ground);
+  glDeleteProgram(gl_->lines);
+  glDeleteProgram(gl_->picture);
+  glDeleteVertexArrays(1, &gl_->empty_vao);
+  glDeleteVertexArrays(1, &gl_->line_vao);
+  glDeleteBuffers(1, &gl_->line_buffer);
+  gl_->delete_framebuffers();
+  delete gl_;
+}
+
+void Renderer::set_animation(ViewedAnimation& animation) {
+  gl_->clear_parts();
+  for (const MeshPart& mesh : animation.mesh()) {
+    Part part;
+    part.colour = mesh.colour;
+    part.specular = std::clamp(0.4 * (1 - mesh.roughness), 0.0, 0.4);
+    std::vector<float> vertices;
+    vertices.reserve(mesh.positions.size() * 6);
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      for (Vec3 v : {mesh.positions[i], mesh.normals[i]}) {
+        vertices.insert(vertices.end(), {static_cast<float>(v.x), static_cast<float>(v.y),
+                                         static_cast<float>(v.z)});
+      }
+    }
+    glGenVertexArrays(1, &part.vao);
+    glBindVertexArray(part.vao);
+    glGenBuffers(1, &part.buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, part.buffer);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                 vertices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+    glGenBuffers(1, &part.indices);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, part.indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    part.count = static_cast<GLsizei>(mesh.indices.size());
+    glBindVertexArray(0);
+    gl_->parts.push_back(part);
+  }
+  trail_points_ = animation.trail_points();
+  trail_times_ = animation.trail_times();
+  key_points_ = animation.key_positions();
+  camera_path_ = animation.camera_path();
+}
+
+namespace {
+
+void push_vertex(std::vector<float>& out, Vec3 p, Vec3 camera, const std::array<float, 4>& c) {
+  const Vec3 r = p - camera;
+  out.insert(out.end(), {static_cast<float>(r.x), static_cast<float>(r.y), static_cast<float>(r.z),
+                         c[0], c[1], c[2], c[3]});
+}
+
+}  // namespace
+
+void Renderer::draw(const DrawRequest& request, int x, int y, int width, int height) {
+  glViewport(x, y, width, height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x, y, width, height);
+  if (request.transparent) {
+    glClearColor(0, 0, 0, 0);
+  } else {
+    glClearColor(0.75f, 0.84f, 0.96f, 1);
+  }
+  glClearDepth(1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+
+  const Projection& eye = request.eye;
+  const std::array<float, 16> rotation = eye_rotation(eye);
+  const std::array<float, 16> lens = infinite_perspective(eye, request.near);
+
+  if (request.scenery && !request.transparent) {
+    const GLuint p = gl_->ground;
+    glUseProgram(p);
+    uniform(p, "right", eye.right);
+    uniform(p, "up", eye.up);
+    uniform(p, "forward", eye.forward);
+    glUniform2f(at(p, "tan_half"), static_cast<float>(eye.tan_half_width),
+                static_cast<float>(eye.tan_half_height));
+    glUniform1f(at(p, "near"), static_cast<float>(request.near));
+    // The template's rule, from the animation camera (KF_Camera_Location and the rest).
+    const CameraView& camera = request.animation_camera;
+    const double r = request.object_radius;
+    const double height_above = std::max(camera.location.y - request.ground.y, r);
+    const double view_length = length(camera.look_at - camera.location);
+    // KF_Zoom, 2 tan(angle / 2) of POV-Ray's horizontal angle: the planned image's width
+    // at the vertical field of view drawn (a window of another shape keeps that one).
+    const double zoom = 2 * eye.tan_half_height * request.planned_aspect;
+    const double finest = request.ground.finest;
+    const double levels =
+        std::max(1.0, std::ceil(std::log(60 * std::max(height_above, view_length) * zoom / finest) /
+                                std::log(4)));
+    const double period = 2 * finest * std::pow(4.0, levels + 1);
+    glUniform1f(at(p, "ground_height"), static_cast<float>(request.ground.y - eye.location.y));
+    glUniform2f(at(p, "pattern_origin"), static_cast<float>(std::fmod(eye.location.x, period)),
+                static_cast<float>(std::fmod(eye.location.z, period)));
+    glUniform1f(at(p, "finest"), static_cast<float>(finest));
+    glUniform1f(at(p, "levels"), static_cast<float>(levels));
+    glUniform1f(at(p, "zoom"), static_cast<float>(zoom));
+    glUniform1f(at(p, "fog_distance"),
+                static_cast<float>(20 * std::max(height_above, view_length / 2)));
+    glUniform1f(at(p, "fog_altitude"), static_cast<float>(std::max(height_above, view_length / 2)));
+    glBindVertexArray(gl_->empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
+
+  // The object, after its shadow on the ground.
+  {
+    const GLuint p = gl_->mesh;
+    glUseProgram(p);
+    const Mat3 m = rotation_matrix(request.pose.orientation);
+    float r[9];
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 column = m.column(c);
+      r[c * 3 + 0] = static_cast<float>(column.x);
+      r[c * 3 + 1] = static_cast<float>(column.y);
+      r[c * 3 + 2] = static_cast<float>(column.z);
+    }
+    glUniformMatrix3fv(at(p, "rotation"), 1, GL_FALSE, r);
+    uniform(p, "offset", request.pose.position - eye.location);
+    glUniformMatrix4fv(at(p, "eye"), 1, GL_FALSE, rotation.data());
+    glUniformMatrix4fv(at(p, "projection"), 1, GL_FALSE, lens.data());
+    glUniform1i(at(p, "transparent"), request.transparent ? 1 : 0);
+    glUniform1f(at(p, "ground_height"), static_cast<float>(request.ground.y - eye.location.y));
+    if (request.scenery && !request.transparent && eye.location.y > request.ground.y) {
+      // Multiplies the ground by the share of its light that is not the sun's, once
+      // (the stencil keeps overlapping triangles from darkening it twice), in the
+      // sRGB values the ground was written in.
+      const Vec3 sun = normalized(Vec3{-0.7, 1.6, -1.0}), fill = normalized(Vec3{1.0, 0.6, -0.5});
+      const Vec3 sun_colour = Vec3{1.0, 0.97, 0.9} * 1.1;
+      Vec3 factor;
+      for (int c = 0; c < 3; ++c) {
+        const double sc = c == 0 ? sun_colour.x : c == 1 ? sun_colour.y : sun_colour.z;
+        const double shade = 0.05 + 0.35 * 0.8 * fill.y;
+        const double lit = shade + sc * 0.8 * sun.y;
+        const double f = std::pow(shade / lit, 1 / 2.2);
+        (c == 0 ? factor.x : c == 1 ? factor.y : factor.z) = f;
+      }
+      uniform(p, "shadow_factor", factor);
+      glUniform1i(at(p, "shadow"), 1);
+      glEnable(GL_STENCIL_TEST);
+      glClear(GL_STENCIL_BUFFER_BIT);
+      glStencilFunc(GL_EQUAL, 0, 0xff);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ZERO, GL_SRC_COLOR);
+      glDepthMask(GL_FALSE);
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(-1, -1);
+      for (const Part& part : gl_->parts) {
+        glBindVertexArray(part.vao);
+        glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, nullptr);
+      }
+      glDisable(GL_POLYGON_OFFSET_FILL);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
+      glDisable(GL_STENCIL_TEST);
+    }
+    glUniform1i(at(p, "shadow"), 0);
+    for (const Part& part : gl_->parts) {
+      uniform(p, "colour", part.colour);
+      glUniform1f(at(p, "specular"), static_cast<float>(part.specular));
+      glBindVertexArray(part.vao);
+      glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+
+  if (request.transparent || (!request.trail && !request.orbit_extras)) {
+    glBindVertexArray(0);
+    glDisable(GL_SCISSOR_TEST);
+    return;
+  }
+
+  // Lines and points, their vertices relative to the camera.
+  const Vec3 origin = eye.location;
+  std::vector<float> lines, points;
+  const std::array<float, 4> travelled{1.0f, 0.42f, 0.08f, 1}, ahead{0.05f, 0.8f, 1.0f, 1},
+      key{0.95f, 0.12f, 0.75f, 1}, camera_colour{1.0f, 0.9f, 0.1f, 1};
+  if (request.trail || request.orbit_extras) {
+    for (std::size_t i = 1; i < trail_points_.size(); ++i) {
+      const Vec3 a = trail_points_[i - 1], b = trail_points_[i];
+      const double ta = trail_times_[i - 1], tb = trail_times_[i];
+      if (tb <= request.time) {
+        push_vertex(lines, a, origin, travelled);
+        push_vertex(lines, b, origin, travelled);
+      } else if (ta >= request.time) {
+        push_vertex(lines, a, origin, ahead);
+        push_vertex(lines, b, origin, ahead);
+      } else {
+        push_vertex(lines, a, origin, travelled);
+        push_vertex(lines, request.pose.position, origin, travelled);
+        push_vertex(lines, request.pose.position, origin, ahead);
+        push_vertex(lines, b, origin, ahead);
+      }
+    }
+    for (Vec3 k : key_points_) push_vertex(points, k, origin, key);
+  }
+  if (request.orbit_extras) {
+    for (std::size_t i = 1; i < camera_path_.size(); ++i) {
+      push_vertex(lines, camera_path_[i - 1], origin, camera_colour);
+      push_vertex(lines, camera_path_[i], origin, camera_colour);
+    }
+    // The animation camera's frustum, out to the object.
+    const Projection seen =
+        projection(request.animation_camera, request.planned_aspect, request.planned_aspect);
+    const double reach = length(request.animation_camera.look_at - seen.location);
+    Vec3 corners[4];
+    for (int c = 0; c < 4; ++c) {
+      const double sx = (c == 0 || c == 3) ? -1 : 1, sy = c < 2 ? -1 : 1;
+      corners[c] = seen.location + (seen.forward + seen.right * (sx * seen.tan_half_width) +
+                                    seen.up * (sy * seen.tan_half_height)) *
+                                       reach;
+    }
+    for (int c = 0; c < 4; ++c) {
+      push_vertex(lines, seen.location, origin, camera_colour);
+      push_vertex(lines, corners[c], origin, camera_colour);
+      push_vertex(lines, corners[c], origin, camera_colour);
+      push_vertex(lines, corners[(c + 1) % 4], origin, camera_colour);
+    }
+    push_vertex(points, seen.location, origin, camera_colour);
+  }
+  const GLuint p = gl_->lines;
+  glUseProgram(p);
+  glUniformMatrix4fv(at(p, "eye"), 1, GL_FALSE, rotation.data());
+  glUniformMatrix4fv(at(p, "projection"), 1, GL_FALSE, lens.data());
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glBindVertexArray(gl_->line_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, gl_->line_buffer);
+  glUniform1f(at(p, "point_size"), 1);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(float)), lines.data(),
+               GL_STREAM_DRAW);
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 7));
+  glUniform1f(at(p, "point_size"), 7);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(float)),
+               points.data(), GL_STREAM_DRAW);
+  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points.size() / 7));
+  glBindVertexArray(0);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::draw_offscreen(const DrawRequest& request, int width, int height) {
+  if (gl_->fbo_width != width || gl_->fbo_height != height || !gl_->msaa_fbo) {
+    gl_->delete_framebuffers();
+    glGenFramebuffers(1, &gl_->msaa_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
+    glGenRenderbuffers(1, &gl_->msaa_colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_colour);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              gl_->msaa_colour);
+    glGenRenderbuffers(1, &gl_->msaa_depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH24_STENCIL8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              gl_->msaa_depth);
+    glGenFramebuffers(1, &gl_->resolve_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_fbo);
+    glGenRenderbuffers(1, &gl_->resolve_colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, gl_->resolve_colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              gl_->resolve_colour);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("cannot make an offscreen framebuffer of " + std::to_string(width) +
+                               "x" + std::to_string(height));
+    }
+    gl_->fbo_width = width;
+    gl_->fbo_height = height;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
+  draw(request, 0, 0, width, height);
+}
+
+std::vector<std::uint8_t> Renderer::draw_to_pixels(const DrawRequest& request, int width,
+                                                   int height) {
+  draw_offscreen(request, width, height);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolve_fbo);
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * height * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // GL's first row is the bottom one.
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  for (int r = 0; r < height / 2; ++r) {
+    std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(r * row),
+                     pixels.begin() + static_cast<std::ptrdiff_t>((r + 1) * row),
+                     pixels.begin() + static_cast<std::ptrdiff_t>((height - 1 - r) * row));
+  }
+  return pixels;
+}
+
+unsigned Renderer::make_texture(const std::vector<std::uint8_t>& rgba, int width, int height) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               rgba.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return texture;
+}
+
+void Renderer::delete_texture(unsigned texture) {
+  const GLuint t = texture;
+  glDeleteTextures(1, &t);
+}
+
+void Renderer::draw_picture(unsigned texture, int x, int y, int width, int height) {
+  glViewport(x, y, width, height);
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(gl_->picture);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glUniform1i(at(gl_->picture, "picture"), 0);
+  glBindVertexArray(gl_->empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+}
+
+}  // namespace keyframe::view

@@ -1,0 +1,69 @@
+// The viewer's drawing, in OpenGL 3.3 core: the object lit by the template's sun and
+// fill light, the template's checkered ground and sky (ray cast per pixel, so the
+// ground reaches the horizon at every scale), the trail, the keys, and in the orbit
+// view the animation camera's path and its view frustum. Everything is drawn relative
+// to the camera's location (view_projection.hpp). Needs a current GL context.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "keyframe/gltf/glider_mesh.hpp"
+#include "keyframe/motion/interpolate.hpp"
+#include "keyframe/view/view_projection.hpp"
+#include "keyframe/view/viewed_animation.hpp"
+
+namespace keyframe::view {
+
+// One picture's contents.
+struct DrawRequest {
+  Projection eye;
+  double near = 0.01;        // the near plane's distance
+  Pose pose;                 // the object's
+  bool scenery = true;       // the ground and the sky
+  bool transparent = false;  // the object alone, everything else at alpha 0
+  GroundRule ground;
+  double object_radius = 1;
+  // The animation camera's view at this time, for the ground's scale rule (it follows
+  // that camera, as the template does) and, in the orbit view, for its frustum.
+  CameraView animation_camera;
+  bool trail = false;         // the path, travelled and ahead, and a marker at every key
+  double time = 0;            // which part of the trail is travelled
+  bool orbit_extras = false;  // the camera's path and its frustum
+  double planned_aspect = 4.0 / 3.0;
+};
+
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // What stays between frames (again on a reload).
+  void set_animation(ViewedAnimation& animation);
+
+  // Draws into the bound framebuffer's viewport (x, y, width, height in pixels).
+  void draw(const DrawRequest& request, int x, int y, int width, int height);
+
+  // Draws into an offscreen framebuffer of width x height with 4x multisampling and
+  // returns its pixels, RGBA, top row first.
+  std::vector<std::uint8_t> draw_to_pixels(const DrawRequest& request, int width, int height);
+  // The same drawing, left in the offscreen framebuffer (the benchmark's frame).
+  void draw_offscreen(const DrawRequest& request, int width, int height);
+
+  // A texture of RGBA pixels (top row first) drawn over the viewport, for POV-Ray's
+  // picture of the same moment.
+  void draw_picture(unsigned texture, int x, int y, int width, int height);
+  unsigned make_texture(const std::vector<std::uint8_t>& rgba, int width, int height);
+  void delete_texture(unsigned texture);
+
+ private:
+  struct Gl;
+  Gl* gl_;
+  std::vector<Vec3> trail_points_, key_points_, camera_path_;
+  std::vector<double> trail_times_;
+};
+
+}  // namespace keyframe::view

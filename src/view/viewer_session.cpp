@@ -1,0 +1,86 @@
+// Loading and reloading the viewer's animation.
+#include "viewer_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "keyframe/base/number_format.hpp"
+#include "keyframe/gltf/gltf_animation.hpp"
+#include "keyframe/gltf/gltf_mesh_parts.hpp"
+#include "keyframe/load/planned_animation.hpp"
+
+namespace keyframe::view {
+
+Loaded load_viewed(const AnimationOptions& options, std::ostream& messages) {
+  Loaded loaded;
+  try {
+    std::unique_ptr<const PlannedAnimation> plan = load_animation(options, messages);
+    if (!plan) {
+      loaded.status = kExitInputError;
+      return loaded;
+    }
+    std::vector<MeshPart> mesh = options.gltf_mesh_path.empty()
+                                     ? glider_mesh(plan->scene.object_radius)
+                                     : gltf_mesh_parts(options.gltf_mesh_path);
+    loaded.animation = std::make_unique<ViewedAnimation>(std::move(plan), std::move(mesh));
+  } catch (const UsageError& e) {
+    messages << "keyframe: error: " << e.what() << '\n';
+    loaded.status = kExitUsageError;
+  } catch (const std::runtime_error& e) {  // RunError, GltfError, CameraError
+    messages << "keyframe: error: " << e.what() << '\n';
+    loaded.status = kExitInputError;
+  }
+  return loaded;
+}
+
+std::vector<std::string> watched_files(const AnimationOptions& options) {
+  std::vector<std::string> files;
+  if (options.input_path != "-") files.push_back(options.input_path);
+  if (options.ease_spec.compare(0, 6, "table:") == 0) files.push_back(options.ease_spec.substr(6));
+  if (!options.camera_path.empty()) files.push_back(options.camera_path);
+  if (!options.gltf_mesh_path.empty()) files.push_back(options.gltf_mesh_path);
+  if (!options.template_path.empty()) files.push_back(options.template_path);
+  return files;
+}
+
+std::optional<double> requested_time(const AnimationOptions& options,
+                                     const ViewedAnimation& animation, std::ostream& messages) {
+  const FrameTiming& timing = animation.timing();
+  if (options.at_frame) {
+    if (*options.at_frame >= timing.count) {
+      messages << "keyframe: error: --at-frame " << *options.at_frame << ": the animation has "
+               << timing.count << (timing.count == 1 ? " frame" : " frames") << " (0 to "
+               << timing.count - 1 << ")\n";
+      return std::nullopt;
+    }
+    return timing.time(*options.at_frame);
+  }
+  if (options.at_time) {
+    const double t = *options.at_time;
+    if (!std::isfinite(t)) {
+      messages << "keyframe: error: --at: expected a time in seconds\n";
+      return std::nullopt;
+    }
+    if (!(t >= animation.start() - 1e-9 && t <= animation.end() + 1e-9)) {
+      messages << "keyframe: error: --at " << format_number(t) << ": outside the animation, "
+               << format_number(animation.start()) << " s to " << format_number(animation.end())
+               << " s\n";
+      return std::nullopt;
+    }
+    return std::clamp(t, animation.start(), animation.end());
+  }
+  return animation.start();
+}
+
+std::string describe(const ViewedAnimation& animation) {
+  std::ostringstream out;
+  const std::size_t keys = animation.key_count();
+  out << animation.plan().source_name << ": " << keys << (keys == 1 ? " key, " : " keys, ")
+      << format_number(animation.end() - animation.start()) << " s";
+  return out.str();
+}
+
+}  // namespace keyframe::view
