@@ -74,6 +74,7 @@ include(poses/tests.cmake)
 include(gltf/tests.cmake)
 include(plots/tests.cmake)
 include(video/tests.cmake)
+include(view/window.cmake)
 include(make/tests.cmake)
 include(blender/tests.cmake)
 
