@@ -7,3 +7,10 @@ kf_add_test(view.window-session 0 "(^|\n)window-session: the title, [^\n]*polled
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE})
 # A stuck window (a key press never delivered) fails here rather than at CTest's default.
 set_tests_properties(view.window-session PROPERTIES TIMEOUT 120)
+
+# With no display the viewer says so and what to give instead, exit 1, and writes
+# nothing in its folder (tests/view/no-display).
+kf_add_test(view.no-display 1 "(^|\n)keyframe: error: cannot open a window \\(no display: neither DISPLAY nor WAYLAND_DISPLAY is set\\): give OUTPREFIX to write POV-Ray scenes, or --gltf FILE\\.glb\n"
+            LABELS view
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/no-display $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
+                    ${KF_WORK}/view/no-display)
