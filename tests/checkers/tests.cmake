@@ -8,3 +8,8 @@ endforeach()
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(gltf_check PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+# The viewer's matte test (tests/view/): the sphere it gives --gltf-mesh, written with
+# tinygltf. It keeps the sources' -Wshadow and -Wconversion too.
+add_executable(sphere_glb checkers/sphere_glb.cpp)
+target_link_libraries(sphere_glb PRIVATE TinyGLTF::TinyGLTF)
+target_compile_options(sphere_glb PRIVATE ${KF_TEST_WARNINGS} -Wshadow -Wconversion)
