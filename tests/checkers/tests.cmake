@@ -9,7 +9,13 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(gltf_check PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 # The viewer's matte test (tests/view/): the sphere it gives --gltf-mesh, written with
-# tinygltf. It keeps the sources' -Wshadow and -Wconversion too.
+# tinygltf, and the comparison of two PNGs, read with libpng (the viewer's own, among
+# KF_VIEW_LIBS). Both keep the sources' -Wshadow and -Wconversion too.
 add_executable(sphere_glb checkers/sphere_glb.cpp)
 target_link_libraries(sphere_glb PRIVATE TinyGLTF::TinyGLTF)
-target_compile_options(sphere_glb PRIVATE ${KF_TEST_WARNINGS} -Wshadow -Wconversion)
+find_package(PNG REQUIRED)
+add_executable(matte_compare checkers/matte_compare.cpp)
+target_link_libraries(matte_compare PRIVATE PNG::PNG)
+foreach(tool sphere_glb matte_compare)
+  target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS} -Wshadow -Wconversion)
+endforeach()
