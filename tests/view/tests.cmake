@@ -1,0 +1,22 @@
+# The viewer's matte and POV-Ray's frame agree (tests/view/matte-agreement): a sphere
+# as the viewer's --gltf-mesh and as POV-Ray's template, in every camera mode, on
+# paths of a millimetre, a unit and 1e5 units; one test a scale, its five modes in
+# turn (a render of a ball at 320x240 takes a fraction of a second).
+foreach(scale_case "mm|1e-3|1e-4" "unit|1|0.1" "far|1e5|1")
+  string(REPLACE "|" ";" fields "${scale_case}")
+  list(GET fields 0 scale_name)
+  list(GET fields 1 scale)
+  list(GET fields 2 radius)
+  kf_add_test(view.matte-${scale_name} 0 "(^|\n)matte-agreement: scale [^\n]*: 5 modes agree\n" SKIPPABLE
+              LABELS view povray
+              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/matte-agreement $<TARGET_FILE:keyframe>
+                      $<TARGET_FILE:sphere_glb> $<TARGET_FILE:matte_compare> ${scale} ${radius}
+                      ${KF_WORK}/view/matte-${scale_name})
+endforeach()
+
+# matte_compare tells a ball 5 % higher, one elsewhere and a place 2 px off from the
+# ball it measures (tests/view/matte-compare-check): the test above can fail.
+kf_add_test(view.matte-compare-fails 0 "(^|\n)matte-compare-check: [^\n]* told apart\n" SKIPPABLE
+            LABELS view povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/matte-compare-check $<TARGET_FILE:keyframe>
+                    $<TARGET_FILE:matte_compare> ${KF_WORK}/view/matte-compare-check)
