@@ -13,8 +13,8 @@
 //
 // What is the object: in an image with alpha (the viewer's --background transparent
 // matte), its alpha; in one without (POV-Ray's render of tests/view/ball.inc, a white
-// ball on black), its luminance. Either is read as the share of the pixel the object
-// covers, so that an antialiased edge counts for what it covers.
+// ball on black), its luminance in linear light. Either is read as the share of the
+// pixel the object covers, so that an antialiased edge counts for what it covers.
 //
 // The measures, in pixels, x to the right and y down from the image's top left
 // corner, a pixel's centre at (x + 0.5, y + 0.5):
@@ -51,8 +51,12 @@ struct Coverage {
   std::vector<double> value;  // 0 .. 1 a pixel, row by row from the top
 };
 
-// An 8-bit RGBA reading of any PNG (libpng's simplified API converts grey, palette and
-// 16-bit images), or exit 1 naming the file.
+// Any PNG (grey, palette, 8 or 16 bits) read through libpng's simplified API as 16-bit
+// linear RGBA, or exit 1 naming the file. Linear, since a pixel's share of the object
+// is linear light: POV-Ray writes an antialiased edge's value sRGB-encoded (0.5 covered
+// as 0.74), and read as it is, the edge would count for too much (the ball 1 % higher
+// at 30 px). Alpha is linear as stored; libpng premultiplies the colours by it, which
+// leaves an opaque image's as they are.
 Coverage read_coverage(const char* path) {
   png_image image;
   std::memset(&image, 0, sizeof image);
@@ -65,8 +69,8 @@ Coverage read_coverage(const char* path) {
   coverage.alpha = (image.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   coverage.width = static_cast<int>(image.width);
   coverage.height = static_cast<int>(image.height);
-  image.format = PNG_FORMAT_RGBA;
-  std::vector<unsigned char> pixels(PNG_IMAGE_SIZE(image));
+  image.format = PNG_FORMAT_LINEAR_RGB_ALPHA;
+  std::vector<png_uint_16> pixels(PNG_IMAGE_SIZE(image) / sizeof(png_uint_16));
   if (!png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr)) {
     std::cerr << "matte_compare: cannot read " << path << ": " << image.message << "\n";
     png_image_free(&image);
@@ -74,9 +78,9 @@ Coverage read_coverage(const char* path) {
   }
   coverage.value.resize(pixels.size() / 4);
   for (std::size_t i = 0; i < coverage.value.size(); ++i) {
-    const unsigned char* p = &pixels[i * 4];
+    const png_uint_16* p = &pixels[i * 4];
     coverage.value[i] =
-        coverage.alpha ? p[3] / 255.0 : (0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]) / 255.0;
+        coverage.alpha ? p[3] / 65535.0 : (0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]) / 65535.0;
   }
   return coverage;
 }
