@@ -122,15 +122,19 @@ class Viewer {
   int run(Uint32 reload_event) {
     bool quit = false;
     double last_draw = 0;
+    // Frames still to draw after the last change: ImGui's layout settles over two.
+    int redraw = 2;
     while (!quit) {
-      const double now = wall_clock();
-      clock_.update(now);
-      const bool busy =
-          clock_.playing() || dragging_ || snapshot_.poll() == PovraySnapshot::State::rendering;
+      clock_.update(wall_clock());
+      const bool busy = clock_.playing() || dragging_ ||
+                        snapshot_.poll() == PovraySnapshot::State::rendering;
       SDL_Event event;
-      // Idle, sleep until something happens; while something moves, only drain.
-      bool have = busy ? SDL_PollEvent(&event) != 0 : SDL_WaitEventTimeout(&event, 500) != 0;
+      // Idle, it sleeps until something happens (nothing is drawn for a timeout); while
+      // something moves, it only takes what has come.
+      bool have = busy || redraw > 0 ? SDL_PollEvent(&event) != 0
+                                     : SDL_WaitEventTimeout(&event, 1000) != 0;
       while (have) {
+        redraw = 2;
         if (event.type == reload_event) {
           reload();
         } else {
@@ -140,8 +144,9 @@ class Viewer {
         have = SDL_PollEvent(&event) != 0;
       }
       if (quit) break;
+      if (!busy && redraw == 0) continue;
+      if (redraw > 0) --redraw;
       clock_.update(wall_clock());
-      // Two passes of ImGui the first time something appears (its layout settles).
       draw();
       // No faster than the display; at 60 Hz where swaps do not wait for it.
       const double interval = 1.0 / refresh_rate();
