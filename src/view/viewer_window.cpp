@@ -51,20 +51,18 @@ std::string short_number(double v, int digits = 4) {
 }
 
 constexpr const char* kHelp =
-    "Space        play / pause\n"
-    "Left, Right  one frame back, on (pauses)\n"
-    "PgUp, PgDn   previous, next key\n"
-    "Home, End    first, last frame\n"
-    "[  ]         half, double the playback rate (1/8x to 8x)\n"
-    "L            loop on / off\n"
-    "T            trail: the path and the keys\n"
-    "C            animation camera / orbit camera (drag, wheel)\n"
-    "P            POV-Ray this moment (shown until the time changes)\n"
-    "V            live view and POV-Ray's picture side by side\n"
-    "S            save the view as a PNG here\n"
-    "H, F1        this help\n"
-    "Q, Esc       quit\n"
-    "Click or drag the timeline to scrub.";
+    "Space      play, pause\n"
+    "Left Right a frame back, on\n"
+    "PgUp PgDn  previous, next key\n"
+    "Home End   first, last frame\n"
+    "[ ]        half, double rate\n"
+    "L  loop    T  trail\n"
+    "C  orbit camera (drag, wheel)\n"
+    "P  POV-Ray this moment\n"
+    "V  beside the live view\n"
+    "S  save the view (PNG)\n"
+    "H  help    Q  quit\n"
+    "Drag the timeline to scrub.";
 
 // The watcher's thread: sleeps in FileWatcher::wait and posts an event to the window's
 // loop whenever a watched file has changed and settled.
@@ -466,8 +464,9 @@ class Viewer {
     }
 
     if (help_) {
-      ImGui::SetNextWindowPos(ImVec2(width / 2, (height - kTimelineHeight) / 2), ImGuiCond_Always,
-                              ImVec2(0.5f, 0.5f));
+      // Bottom right, above the timeline: the object is at the centre.
+      ImGui::SetNextWindowPos(ImVec2(width - 8, height - kTimelineHeight - 8), ImGuiCond_Always,
+                              ImVec2(1, 1));
       ImGui::SetNextWindowBgAlpha(0.75f);
       ImGui::Begin("Keys", nullptr,
                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs |
