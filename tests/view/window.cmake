@@ -14,3 +14,10 @@ kf_add_test(view.no-display 1 "(^|\n)keyframe: error: cannot open a window \\(no
             LABELS view
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/no-display $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
                     ${KF_WORK}/view/no-display)
+
+# keyframe links no window library; keyframe-view, which it starts, does
+# (tests/view/batch-libraries).
+kf_add_test(view.batch-links-no-window-library 0 "(^|\n)batch-libraries: keyframe needs [0-9]+ libraries, none of a window's"
+            LABELS view
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/batch-libraries $<TARGET_FILE:keyframe>
+                    $<TARGET_FILE:keyframe-view>)
