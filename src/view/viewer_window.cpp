@@ -122,15 +122,19 @@ class Viewer {
     double last_draw = 0;
     // Frames still to draw after the last change: ImGui's layout settles over two.
     int redraw = 2;
+    PovraySnapshot::State last_render = PovraySnapshot::State::idle;
     while (!quit) {
       clock_.update(wall_clock());
-      const bool busy = clock_.playing() || dragging_ ||
-                        snapshot_.poll() == PovraySnapshot::State::rendering;
+      // POV-Ray's picture (or its failure) is shown as soon as it comes.
+      const PovraySnapshot::State render = snapshot_.poll();
+      if (render != last_render) redraw = 2;
+      last_render = render;
+      const bool busy = clock_.playing() || dragging_ || render == PovraySnapshot::State::rendering;
       SDL_Event event;
       // Idle, it sleeps until something happens (nothing is drawn for a timeout); while
       // something moves, it only takes what has come.
-      bool have = busy || redraw > 0 ? SDL_PollEvent(&event) != 0
-                                     : SDL_WaitEventTimeout(&event, 1000) != 0;
+      bool have =
+          busy || redraw > 0 ? SDL_PollEvent(&event) != 0 : SDL_WaitEventTimeout(&event, 1000) != 0;
       while (have) {
         redraw = 2;
         if (event.type == reload_event) {
