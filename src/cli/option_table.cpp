@@ -218,7 +218,13 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
           ->type_name("FILE.png")
           ->check(CLI::Validator(
               [](std::string& typed) -> std::string {
-                return typed.empty() ? "needs a file name ending in .png" : "";
+                std::string end = typed.size() >= 4 ? typed.substr(typed.size() - 4) : "";
+                std::transform(end.begin(), end.end(), end.begin(),
+                               [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+                return end == ".png" && typed.size() > 4
+                           ? ""
+                           : "needs a file name ending in .png (the picture is a PNG), got '" +
+                                 typed + "'";
               },
               ""));
   table.at = app.add_option("--at", options.at_time,

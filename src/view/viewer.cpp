@@ -1,6 +1,7 @@
 // The viewer's entry: load, then one off-screen picture (--screenshot) or the window.
 #include "keyframe/view/viewer.hpp"
 
+#include <filesystem>
 #include <ostream>
 
 #include "gl_renderer.hpp"
@@ -30,10 +31,18 @@ int take_screenshot(const AnimationOptions& options, ViewedAnimation& animation,
     image.width = width;
     image.height = height;
     image.pixels = renderer.draw_to_pixels(request, width, height);
+    // Missing folders are made, as for OUTPREFIX.
+    const std::filesystem::path folder =
+        std::filesystem::path(options.screenshot_path).parent_path();
+    if (!folder.empty()) std::filesystem::create_directories(folder);
     write_png(options.screenshot_path, image);
   } catch (const WindowError& e) {
     messages << "keyframe: error: cannot draw off-screen (" << e.what()
              << "): give OUTPREFIX to write POV-Ray scenes, or --gltf FILE.glb\n";
+    return kExitInputError;
+  } catch (const std::filesystem::filesystem_error& e) {
+    messages << "keyframe: error: cannot make the folder of " << options.screenshot_path << ": "
+             << e.code().message() << '\n';
     return kExitInputError;
   } catch (const std::runtime_error& e) {
     messages << "keyframe: error: " << e.what() << '\n';

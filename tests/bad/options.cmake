@@ -114,3 +114,22 @@ kf_bad_test(shutter-without-blur 2 "keyframe: error: --shutter is the motion blu
             --shutter 0.5 ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(motion-blur-without-frames 2 "keyframe: error: --motion-blur writes sub-frame scenes beside the frames: give OUTPREFIX"
             --motion-blur 4 --gltf @OUT@/a.glb ${KF_EXAMPLE})
+# The viewer's options (docs/viewer.md): each refused with its reason, nothing written.
+kf_bad_test(screenshot-not-png 2 "keyframe: error: --screenshot: needs a file name ending in \\.png \\(the picture is a PNG\\), got '[^']*shot\\.jpg'"
+            --screenshot @OUT@/shot.jpg ${KF_EXAMPLE})
+kf_bad_test(screenshot-with-outprefix 2 "keyframe: error: --screenshot is the viewer's: leave out OUTPREFIX, --gltf, --poses, --keys and --check"
+            --screenshot @OUT@/shot.png ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(at-and-at-frame 2 "keyframe: error: give --at or --at-frame, not both"
+            --screenshot @OUT@/shot.png --at 1 --at-frame 3 ${KF_EXAMPLE})
+kf_bad_test(background-without-screenshot 2 "keyframe: error: --background is the --screenshot's: give --screenshot FILE\\.png too"
+            --background transparent ${KF_EXAMPLE})
+kf_bad_test(at-outside 2 "keyframe: error: --at 9: outside the animation, 0 s to 4 s"
+            --screenshot @OUT@/shot.png --at 9 ${KF_EXAMPLE})
+kf_bad_test(at-frame-past-the-end 2 "keyframe: error: --at-frame 121: the animation has 121 frames \\(0 to 120\\)"
+            --screenshot @OUT@/shot.png --at-frame 121 ${KF_EXAMPLE})
+kf_bad_test(viewer-motion-blur 2 "keyframe: error: --motion-blur writes sub-frame scenes beside the frames: give OUTPREFIX \\(the viewer shows each moment sharp\\)"
+            --motion-blur 4 ${KF_EXAMPLE})
+# The viewer reports a bad input as the batch run does, before it opens any window (so
+# whether there is a display does not matter here).
+kf_bad_test(viewer-bad-input 1 "empty-field\\.key:1:6: error: expected a number for y before ','"
+            ${CMAKE_CURRENT_SOURCE_DIR}/bad/empty-field.key)
