@@ -55,8 +55,10 @@ ENSURE   := tools/ensure-packages --stamps $(PACKAGE_STAMPS)
 SANITIZE_BUILD ?= build-sanitize
 # Every report is fatal, leaks too, with an exit status no test expects (a test that
 # expects status 1 for bad input must not pass on a sanitizer's default 1).
+# The window libraries' own lasting allocations are not reported (tests/lsan-suppressions.txt).
 SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=86 \
-                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=87
+                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=87 \
+                LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan-suppressions.txt:print_suppressions=0
 
 BENCH_BUILD  ?= build-bench
 FUZZ_BUILD   ?= build-fuzz
