@@ -338,6 +338,7 @@ class Viewer {
   void save_view() {
     int w = 0, h = 0;
     SDL_GL_GetDrawableSize(window_.window(), &w, &h);
+    if (w <= 0 || h <= 0) return;
     const std::string stem = options_.input_path == "-"
                                  ? std::string("stdin")
                                  : std::filesystem::path(options_.input_path).stem().string();
@@ -365,6 +366,7 @@ class Viewer {
   void render_moment() {
     int w = 0, h = 0;
     SDL_GL_GetDrawableSize(window_.window(), &w, &h);
+    if (w <= 0 || h <= 0) return;
     clock_.pause(wall_clock());
     drop_picture();
     if (!snapshot_.start(*animation_, clock_.time(), trail_, w, h)) {
@@ -390,6 +392,7 @@ class Viewer {
     take_snapshot();
     int w = 0, h = 0;
     SDL_GL_GetDrawableSize(window_.window(), &w, &h);
+    if (w <= 0 || h <= 0) return;  // minimised: nothing to draw into
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (picture_texture_ && side_by_side_) {
       // Each half keeps the planned shape, letterboxed.
