@@ -38,7 +38,9 @@ Loaded load_viewed(const AnimationOptions& options, std::ostream& messages) {
 
 std::vector<std::string> watched_files(const AnimationOptions& options) {
   std::vector<std::string> files;
-  if (options.input_path != "-") files.push_back(options.input_path);
+  // Keys from standard input cannot be read again: nothing reloads.
+  if (options.input_path == "-") return files;
+  files.push_back(options.input_path);
   if (options.ease_spec.compare(0, 6, "table:") == 0) files.push_back(options.ease_spec.substr(6));
   if (!options.camera_path.empty()) files.push_back(options.camera_path);
   if (!options.gltf_mesh_path.empty()) files.push_back(options.gltf_mesh_path);

@@ -22,8 +22,8 @@ struct Loaded {
 // Messages (errors, warnings) go to `messages` as the batch run writes them.
 Loaded load_viewed(const AnimationOptions& options, std::ostream& messages);
 
-// The files a reload watches: the keyframes (not standard input), an --ease table, a
-// --camera path, the --gltf-mesh and the template.
+// The files a reload watches: the keyframes, an --ease table, a --camera path, the
+// --gltf-mesh and the template; none when the keys come from standard input.
 std::vector<std::string> watched_files(const AnimationOptions& options);
 
 // The time --at or --at-frame asks for (the start without them); a message and
