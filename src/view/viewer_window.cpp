@@ -123,6 +123,7 @@ class Viewer {
     // Frames still to draw after the last change: ImGui's layout settles over two.
     int redraw = 2;
     PovraySnapshot::State last_render = PovraySnapshot::State::idle;
+    bool was_busy = false;
     while (!quit) {
       clock_.update(wall_clock());
       // POV-Ray's picture (or its failure) is shown as soon as it comes.
@@ -130,6 +131,10 @@ class Viewer {
       if (render != last_render) redraw = 2;
       last_render = render;
       const bool busy = clock_.playing() || dragging_ || render == PovraySnapshot::State::rendering;
+      // What stopped on its own (playback at the end without loop) is drawn where it
+      // stopped.
+      if (was_busy && !busy) redraw = std::max(redraw, 1);
+      was_busy = busy;
       SDL_Event event;
       // Idle, it sleeps until something happens (nothing is drawn for a timeout); while
       // something moves, it only takes what has come.
@@ -199,6 +204,8 @@ class Viewer {
       for (int n = 0; n < 6 && std::getline(lines, line); ++n) banner_ += line + "\n";
       return;
     }
+    // Its warnings, as a batch run would print them.
+    std::cerr << messages.str();
     animation_ = std::move(loaded.animation);
     renderer_.set_animation(*animation_);
     clock_.set_range(range_of(*animation_), wall_clock());
