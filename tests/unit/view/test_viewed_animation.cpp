@@ -13,6 +13,7 @@
 
 #include "keyframe/gltf/glider_mesh.hpp"
 #include "keyframe/load/planned_animation.hpp"
+#include "keyframe/output/trail_writer.hpp"
 #include "keyframe/view/view_projection.hpp"
 #include "keyframe/view/viewed_animation.hpp"
 #include "temp_folder.hpp"
@@ -129,6 +130,60 @@ TEST_F(Viewed, TheLensFramesTheObjectAsPlanned) {
     const auto right = image_point(p, object + p.right * 0.1, width, height);
     ASSERT_TRUE(right);
     EXPECT_GT(right->x, centre->x);
+  }
+}
+
+// The trail is --trail's: points on the path at the times the trail include samples
+// (every frame, or evenly spaced, and every key's), so the object moves along it and
+// it passes through every key.
+TEST_F(Viewed, TheTrailIsThePathAtTheTrailIncludesTimes) {
+  auto animation = load(kOverhead, CameraMode::frame);
+  ASSERT_TRUE(animation);
+  const std::vector<double>& times = animation->trail_times();
+  const std::vector<Vec3>& points = animation->trail_points();
+  EXPECT_EQ(times,
+            trail_times(key_passing_times(*animation->plan().interpolator), animation->timing()));
+  ASSERT_EQ(points.size(), times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const Vec3 p = animation->pose(times[i]).position;
+    EXPECT_EQ(points[i].x, p.x) << "point " << i << " at " << times[i] << " s";
+    EXPECT_EQ(points[i].y, p.y) << "point " << i;
+    EXPECT_EQ(points[i].z, p.z) << "point " << i;
+  }
+  for (const Vec3 key : animation->key_positions()) {
+    double nearest = 1e300;
+    for (const Vec3 p : points) nearest = std::min(nearest, length(p - key));
+    EXPECT_LT(nearest, 1e-9) << "key at " << key.x << ", " << key.y << ", " << key.z;
+  }
+}
+
+// The ground's rule is the template's (templates/default.inc): KF_Ground_Y below the
+// path and the camera, and squares the finest as large as the object or twice the
+// largest step a frame, whichever is larger. The step is measured here from the
+// frames' positions, not taken from the plan.
+TEST_F(Viewed, TheGroundIsTheTemplatesForFastAndSlowPaths) {
+  for (const char* keys : {kOverhead, "0, 0,0,0, 0,1,0, 0\n2, 0.2,0.1,0, 0,1,0, 0\n"}) {
+    auto animation = load(keys, CameraMode::frame);
+    ASSERT_TRUE(animation);
+    const FrameTiming& timing = animation->timing();
+    double step = 0;
+    for (std::uint64_t i = 1; i < timing.count; ++i) {
+      step = std::max(step, length(animation->pose(timing.time(i)).position -
+                                   animation->pose(timing.time(i - 1)).position));
+    }
+    const SceneSettings& scene = animation->plan().scene;
+    const double r = scene.object_radius;
+    const GroundRule ground = animation->ground();
+    // The first path's step decides, the second's object does.
+    if (keys == kOverhead) {
+      EXPECT_GT(2 * step, r);
+    } else {
+      EXPECT_LT(2 * step, r);
+    }
+    EXPECT_NEAR(ground.finest, std::max(r, 2 * step), 1e-12 * ground.finest) << keys;
+    EXPECT_DOUBLE_EQ(ground.y,
+                     std::min(scene.path.min.y - 1.05 * r, scene.camera_min.y - 0.1 * r));
+    EXPECT_LT(ground.y, scene.path.min.y - r);
   }
 }
 
