@@ -14,3 +14,13 @@ kf_add_test(view.no-display 1 "(^|\n)keyframe: error: cannot open a window \\(no
             LABELS view
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/no-display $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
                     ${KF_WORK}/view/no-display)
+
+# --at outside the animation, and --at-frame past its last frame, are usage errors
+# (exit 2, docs/viewer.md), reported before anything is drawn: no screenshot written.
+kf_expect(view.at-outside view 2 "(^|\n)keyframe: error: --at 99: outside the animation, 0 s to [0-9.]+ s\n"
+          --screenshot @OUT@/moment.png --at 99 ${KF_EXAMPLE})
+kf_expect(view.at-before-start view 2 "(^|\n)keyframe: error: --at -0\\.5: outside the animation, 0 s to [0-9.]+ s\n"
+          --screenshot @OUT@/moment.png --at=-0.5 ${KF_EXAMPLE})
+# examples/fly-by.key lasts 4 s: at 1 fps, frames 0 to 4; frame 5 is one past the last.
+kf_expect(view.at-frame-past-the-end view 2 "(^|\n)keyframe: error: --at-frame 5: the animation has 5 frames \\(0 to 4\\)\n"
+          --screenshot @OUT@/moment.png --fps 1 --at-frame 5 ${KF_EXAMPLE})
