@@ -21,3 +21,12 @@ kf_add_test(view.batch-links-no-window-library 0 "(^|\n)batch-libraries: keyfram
             LABELS view
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/batch-libraries $<TARGET_FILE:keyframe>
                     $<TARGET_FILE:keyframe-view>)
+
+# --at before the start, and --at-frame one past its last frame, are usage errors (exit
+# 2, docs/viewer.md; after the end: bad.at-outside), reported before anything is drawn:
+# no screenshot written.
+kf_expect(view.at-before-start view 2 "(^|\n)keyframe: error: --at -0\\.5: outside the animation, 0 s to [0-9.]+ s\n"
+          --screenshot @OUT@/moment.png --at=-0.5 ${KF_EXAMPLE})
+# examples/fly-by.key lasts 4 s: at 1 fps, frames 0 to 4; frame 5 is one past the last.
+kf_expect(view.at-frame-past-the-end view 2 "(^|\n)keyframe: error: --at-frame 5: the animation has 5 frames \\(0 to 4\\)\n"
+          --screenshot @OUT@/moment.png --fps 1 --at-frame 5 ${KF_EXAMPLE})
