@@ -120,15 +120,18 @@ class Viewer {
   int run(Uint32 reload_event) {
     bool quit = false;
     double last_draw = 0;
-    // Frames still to draw after the last change: ImGui's layout settles over two.
-    int redraw = 2;
+    // Frames still to draw after the last change: a window ImGui sizes to its contents
+    // is hidden in its first frame, measured, then placed by that size in the next, so
+    // the layout settles in the third.
+    constexpr int kSettleFrames = 3;
+    int redraw = kSettleFrames;
     PovraySnapshot::State last_render = PovraySnapshot::State::idle;
     bool was_busy = false;
     while (!quit) {
       clock_.update(wall_clock());
       // POV-Ray's picture (or its failure) is shown as soon as it comes.
       const PovraySnapshot::State render = snapshot_.poll();
-      if (render != last_render) redraw = 2;
+      if (render != last_render) redraw = kSettleFrames;
       last_render = render;
       const bool busy = clock_.playing() || dragging_ || render == PovraySnapshot::State::rendering;
       // What stopped on its own (playback at the end without loop) is drawn where it
@@ -141,7 +144,7 @@ class Viewer {
       bool have =
           busy || redraw > 0 ? SDL_PollEvent(&event) != 0 : SDL_WaitEventTimeout(&event, 1000) != 0;
       while (have) {
-        redraw = 2;
+        redraw = kSettleFrames;
         if (event.type == reload_event) {
           reload();
         } else {
