@@ -1,6 +1,6 @@
-// sphere_glb OUT.glb RADIUS
+// sphere_glb OUT.glb RADIUS [X Y Z]
 //
-// Writes a UV sphere about the origin as a binary glTF 2.0 asset: 64 segments around
+// Writes a UV sphere about the origin, or about (X, Y, Z), as a binary glTF 2.0 asset: 64 segments around
 // y and 32 stacks from pole to pole, POSITION and NORMAL (float32) and uint16
 // triangle indices, one node, one mesh, one white material (baseColorFactor 1, 1, 1, 1).
 // It is the --gltf-mesh of the viewer's matte test (tests/view/matte-agreement), where
@@ -14,6 +14,10 @@
 // vertex). The vertices are put at v = 2 RADIUS / (1 + cos^2(pi/64)), so that the
 // silhouette is within 0.12 % of the true sphere's either way, where vertices on the
 // sphere would make the mesh up to 0.24 % smaller than it.
+//
+// (X, Y, Z) is the centre in the object's own POV-Ray axes, as a template would place
+// it (tests/view/ball-offset.inc): the asset holds it mirrored, at (X, Y, -Z) in glTF's
+// axes, which keyframe mirrors back (docs/gltf.md).
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -54,10 +58,16 @@ int add_view(tinygltf::Model& model, std::size_t offset, std::size_t length, int
 }  // namespace
 
 int main(int argc, char** argv) {
-  const keyframe::test::Checker checker{"sphere_glb", "OUT.glb RADIUS"};
-  checker.expect_arguments(argc, {2});
+  const keyframe::test::Checker checker{"sphere_glb", "OUT.glb RADIUS [X Y Z]"};
+  checker.expect_arguments(argc, {2, 5});
   const double radius = checker.number(argv[2], "RADIUS");
   if (!(radius > 0)) checker.refuse("RADIUS", argv[2], "not greater than 0");
+  double centre[3] = {0, 0, 0};  // in glTF's axes: POV-Ray's z mirrored
+  if (argc == 6) {
+    centre[0] = checker.number(argv[3], "X");
+    centre[1] = checker.number(argv[4], "Y");
+    centre[2] = -checker.number(argv[5], "Z");
+  }
   const double step = kPi / kStacks;  // the same angle a segment spans around y
   const double vertex_radius = 2 * radius / (1 + std::cos(step / 2) * std::cos(step / 2));
 
@@ -76,7 +86,7 @@ int main(int argc, char** argv) {
       const double n[3] = {std::sin(polar) * std::cos(azimuth), std::cos(polar),
                            -std::sin(polar) * std::sin(azimuth)};
       for (int c = 0; c < 3; ++c) {
-        const float p = static_cast<float>(vertex_radius * n[c]);
+        const float p = static_cast<float>(centre[c] + vertex_radius * n[c]);
         positions.push_back(p);
         normals.push_back(static_cast<float>(n[c]));
         low[c] = std::min(low[c], p);
@@ -162,7 +172,8 @@ int main(int argc, char** argv) {
     std::cerr << "sphere_glb: cannot write " << argv[1] << "\n";
     return 1;
   }
-  std::cout << "sphere_glb: wrote " << argv[1] << ": radius " << radius << " (vertices at "
+  std::cout << "sphere_glb: wrote " << argv[1] << ": radius " << radius << " about (" << centre[0]
+            << ", " << centre[1] << ", " << centre[2] << ") in glTF's axes (vertices at "
             << vertex_radius << "), " << position.count << " vertices, " << indices.size() / 3
             << " triangles\n";
   return 0;

@@ -14,6 +14,15 @@ foreach(scale_case "mm|1e-3|1e-4" "unit|1|0.1" "far|1e5|1")
                       ${KF_WORK}/view/matte-${scale_name})
 endforeach()
 
+# The same with the ball off the object's origin (tests/view/ball-offset.inc), at unit
+# scale in frame and chase, at frame 27, where the path has the object turned about y
+# and x: the ball is where the object's orientation puts it, in both.
+kf_add_test(view.matte-offset 0 "(^|\n)matte-agreement: scale 1, [^\n]*off the object's origin: 2 modes agree\n"
+            SKIPPABLE LABELS view povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/matte-agreement $<TARGET_FILE:keyframe>
+                    $<TARGET_FILE:sphere_glb> $<TARGET_FILE:matte_compare> 1 0.1
+                    ${KF_WORK}/view/matte-offset --offset frame chase)
+
 # matte_compare tells a ball 5 % higher, one elsewhere and a place 2 px off from the
 # ball it measures (tests/view/matte-compare-check): the test above can fail.
 kf_add_test(view.matte-compare-fails 0 "(^|\n)matte-compare-check: [^\n]* told apart\n" SKIPPABLE
