@@ -23,6 +23,13 @@ kf_add_test(view.matte-offset 0 "(^|\n)matte-agreement: scale 1, [^\n]*off the o
                     $<TARGET_FILE:sphere_glb> $<TARGET_FILE:matte_compare> 1 0.1
                     ${KF_WORK}/view/matte-offset --offset frame chase)
 
+# The viewer's shadow where POV-Ray's is (tests/view/shadow-agreement): frame 36 of
+# examples/fly-by.key, the default template, at 320x240.
+kf_add_test(view.shadow-agreement 0 "(^|\n)shadow-agreement: [^\n]*: the shadows agree\n" SKIPPABLE
+            LABELS view povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/shadow-agreement $<TARGET_FILE:keyframe>
+                    $<TARGET_FILE:shadow_compare> ${KF_EXAMPLE} 36 ${KF_WORK}/view/shadow-agreement)
+
 # matte_compare tells a ball 5 % higher, one elsewhere and a place 2 px off from the
 # ball it measures (tests/view/matte-compare-check): the test above can fail.
 kf_add_test(view.matte-compare-fails 0 "(^|\n)matte-compare-check: [^\n]* told apart\n" SKIPPABLE
