@@ -1,10 +1,12 @@
 # The viewer's window on a private Xvfb display, driven by key presses
 # (tests/view/window-session): the title, pause, play and a frame on seen in S's
 # screenshots, saves by rename and in place reloaded within 1 s (with inotify, then
-# with KF_WATCH=poll), a bad save and a deleted file survived, Q's exit status 0.
+# with KF_WATCH=poll), a bad save and a deleted file survived, the --template copy's
+# saves reloaded and one without KF_Object survived, Q's exit status 0.
 kf_add_test(view.window-session 0 "(^|\n)window-session: the title, [^\n]*polled: 2 reloads; [0-9]+ ms\n"
             SKIPPABLE LABELS view
-            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE})
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
+                    ${PROJECT_SOURCE_DIR}/templates/default.inc)
 # A stuck window (a key press never delivered) fails here rather than at CTest's default.
 set_tests_properties(view.window-session PROPERTIES TIMEOUT 120)
 
