@@ -181,8 +181,7 @@ TEST_F(Viewed, TheGroundIsTheTemplatesForFastAndSlowPaths) {
       EXPECT_LT(2 * step, r);
     }
     EXPECT_NEAR(ground.finest, std::max(r, 2 * step), 1e-12 * ground.finest) << keys;
-    EXPECT_DOUBLE_EQ(ground.y,
-                     std::min(scene.path.min.y - 1.05 * r, scene.camera_min.y - 0.1 * r));
+    EXPECT_DOUBLE_EQ(ground.y, std::min(scene.path.min.y - 1.05 * r, scene.camera_min.y - 0.1 * r));
     EXPECT_LT(ground.y, scene.path.min.y - r);
   }
 }
