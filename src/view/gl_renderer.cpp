@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gl_leak_scope.hpp"
+
 namespace keyframe::view {
 
 namespace {
@@ -282,6 +284,7 @@ struct Renderer::Gl {
 };
 
 Renderer::Renderer() : gl_(new Gl) {
+  const GlLeakScope gl_calls;
   gl_->mesh = program(kMeshVertex, kMeshFragment);
   gl_->ground = program(kGroundVertex, kGroundFragment);
   gl_->lines = program(kLineVertex, kLineFragment);
@@ -300,6 +303,7 @@ Renderer::Renderer() : gl_(new Gl) {
 }
 
 Renderer::~Renderer() {
+  const GlLeakScope gl_calls;
   gl_->clear_parts();
   glDeleteProgram(gl_->mesh);
   glDeleteProgram(gl_->ground);
@@ -313,6 +317,7 @@ Renderer::~Renderer() {
 }
 
 void Renderer::set_animation(ViewedAnimation& animation) {
+  const GlLeakScope gl_calls;
   gl_->clear_parts();
   for (const MeshPart& mesh : animation.mesh()) {
     Part part;
@@ -363,6 +368,7 @@ void push_vertex(std::vector<float>& out, Vec3 p, Vec3 camera, const std::array<
 }  // namespace
 
 void Renderer::draw(const DrawRequest& request, int x, int y, int width, int height) {
+  const GlLeakScope gl_calls;
   glViewport(x, y, width, height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(x, y, width, height);
@@ -552,6 +558,7 @@ void Renderer::draw(const DrawRequest& request, int x, int y, int width, int hei
 }
 
 void Renderer::draw_offscreen(const DrawRequest& request, int width, int height) {
+  const GlLeakScope gl_calls;
   if (gl_->fbo_width != width || gl_->fbo_height != height || !gl_->msaa_fbo) {
     gl_->delete_framebuffers();
     glGenFramebuffers(1, &gl_->msaa_fbo);
@@ -586,6 +593,7 @@ void Renderer::draw_offscreen(const DrawRequest& request, int width, int height)
 
 std::vector<std::uint8_t> Renderer::draw_to_pixels(const DrawRequest& request, int width,
                                                    int height) {
+  const GlLeakScope gl_calls;
   draw_offscreen(request, width, height);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo);
@@ -606,6 +614,7 @@ std::vector<std::uint8_t> Renderer::draw_to_pixels(const DrawRequest& request, i
 }
 
 unsigned Renderer::make_texture(const std::vector<std::uint8_t>& rgba, int width, int height) {
+  const GlLeakScope gl_calls;
   GLuint texture = 0;
   glGenTextures(1, &texture);
   glBindTexture(GL_TEXTURE_2D, texture);
@@ -620,11 +629,13 @@ unsigned Renderer::make_texture(const std::vector<std::uint8_t>& rgba, int width
 }
 
 void Renderer::delete_texture(unsigned texture) {
+  const GlLeakScope gl_calls;
   const GLuint t = texture;
   glDeleteTextures(1, &t);
 }
 
 void Renderer::draw_picture(unsigned texture, int x, int y, int width, int height) {
+  const GlLeakScope gl_calls;
   glViewport(x, y, width, height);
   glDisable(GL_DEPTH_TEST);
   glUseProgram(gl_->picture);

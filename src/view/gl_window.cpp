@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "gl_leak_scope.hpp"
+
 namespace keyframe::view {
 
 namespace {
@@ -16,6 +18,7 @@ std::string sdl_error() {
 }  // namespace
 
 GlWindow::GlWindow(const std::string& title, int width, int height, bool offscreen) {
+  const GlLeakScope gl_calls;
   if (offscreen) {
     SDL_SetHint(SDL_HINT_VIDEODRIVER, "offscreen");
   } else if (!std::getenv("SDL_VIDEODRIVER")) {
@@ -73,6 +76,7 @@ GlWindow::GlWindow(const std::string& title, int width, int height, bool offscre
 }
 
 GlWindow::~GlWindow() {
+  const GlLeakScope gl_calls;
   SDL_GL_DeleteContext(context_);
   SDL_DestroyWindow(window_);
   SDL_Quit();

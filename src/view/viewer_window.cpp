@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -20,6 +21,7 @@
 
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
+#include "gl_leak_scope.hpp"
 #include "gl_renderer.hpp"
 #include "gl_window.hpp"
 #include "keyframe/base/number_format.hpp"
@@ -399,6 +401,7 @@ class Viewer {
   }
 
   void draw() {
+    const GlLeakScope gl_calls;
     take_snapshot();
     int w = 0, h = 0;
     SDL_GL_GetDrawableSize(window_.window(), &w, &h);
@@ -550,11 +553,13 @@ int run_window(const AnimationOptions& options, std::unique_ptr<ViewedAnimation>
     return kExitInputError;
   }
   IMGUI_CHECKVERSION();
+  std::optional<GlLeakScope> gl_calls(std::in_place);
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the user's folder
   ImGui::StyleColorsDark();
   ImGui_ImplSDL2_InitForOpenGL(window->window(), window->context());
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  gl_calls.reset();
   int status = kExitSuccess;
   {
     const Uint32 reload_event = SDL_RegisterEvents(1);
@@ -562,6 +567,7 @@ int run_window(const AnimationOptions& options, std::unique_ptr<ViewedAnimation>
     WatchThread watch(watched_files(options), reload_event);
     status = viewer.run(reload_event);
   }
+  gl_calls.emplace();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplSDL2_Shutdown();
   ImGui::DestroyContext();
