@@ -28,6 +28,21 @@ vec3 to_srgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
   return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
 }
+uniform float fog_distance;
+uniform float fog_altitude;
+// POV-Ray's ground fog: density 1 below fog_offset (the ground) and exp(-h / alt)
+// above; transmission over a ray of `length` from height h0 rising by dy a unit.
+float fog_transmission(float h0, float dy, float ray_length) {
+  float a = fog_altitude;
+  float integral;
+  if (abs(dy) < 1e-6) {
+    integral = ray_length * exp(-max(h0, 0.0) / a);
+  } else {
+    float h1 = h0 + dy * ray_length;
+    integral = abs(a / dy * (exp(-max(min(h0, h1), 0.0) / a) - exp(-max(max(h0, h1), 0.0) / a)));
+  }
+  return exp(-integral / fog_distance);
+}
 )";
 
 constexpr const char* kMeshVertex = R"(#version 330 core
@@ -61,10 +76,15 @@ uniform float specular;
 uniform bool transparent;
 uniform bool shadow;
 uniform vec3 shadow_factor;  // the ground's light in shadow over its light in the sun
+uniform float ground_height;  // the ground's y relative to the camera
 out vec4 result;
 void main() {
   if (shadow) {
-    result = vec4(shadow_factor, 1.0);
+    // The fog between the camera and the shadow is not in shadow: only the ground's
+    // share of the pixel, what the fog lets through, is darkened.
+    float distance = length(to_camera);
+    float seen = fog_transmission(-ground_height, -to_camera.y / max(distance, 1e-30), distance);
+    result = vec4(mix(vec3(1.0), shadow_factor, seen), 1.0);
     return;
   }
   vec3 n = normalize(world_normal);
@@ -109,8 +129,6 @@ uniform vec2 pattern_origin;
 uniform float finest;
 uniform float levels;
 uniform float zoom;
-uniform float fog_distance;
-uniform float fog_altitude;
 out vec4 result;
 
 vec3 checker(vec2 p, float level) {
@@ -125,19 +143,6 @@ vec3 sky(vec3 d) {
   return g < 0.12 ? mix(c0, c1, g / 0.12) : mix(c1, c2, (g - 0.12) / 0.88);
 }
 
-// POV-Ray's ground fog: density 1 below fog_offset (the ground) and exp(-h / alt)
-// above; transmission over a ray of `length` from height h0 rising by dy a unit.
-float fog_transmission(float h0, float dy, float ray_length) {
-  float a = fog_altitude;
-  float integral;
-  if (abs(dy) < 1e-6) {
-    integral = ray_length * exp(-max(h0, 0.0) / a);
-  } else {
-    float h1 = h0 + dy * ray_length;
-    integral = abs(a / dy * (exp(-max(min(h0, h1), 0.0) / a) - exp(-max(max(h0, h1), 0.0) / a)));
-  }
-  return exp(-integral / fog_distance);
-}
 
 void main() {
   vec3 d = normalize(forward + ndc.x * tan_half.x * right + ndc.y * tan_half.y * up);
@@ -388,6 +393,14 @@ void Renderer::draw(const DrawRequest& request, int x, int y, int width, int hei
   const std::array<float, 16> rotation = eye_rotation(eye);
   const std::array<float, 16> lens = infinite_perspective(eye, request.near);
 
+  // The template's fog, from the animation camera (KF_Camera_Location and the rest):
+  // the ground's and the shadow's.
+  const CameraView& camera = request.animation_camera;
+  const double height_above = std::max(camera.location.y - request.ground.y, request.object_radius);
+  const double view_length = length(camera.look_at - camera.location);
+  const float fog_distance = static_cast<float>(20 * std::max(height_above, view_length / 2));
+  const float fog_altitude = static_cast<float>(std::max(height_above, view_length / 2));
+
   if (request.scenery && !request.transparent) {
     const GLuint p = gl_->ground;
     glUseProgram(p);
@@ -397,11 +410,7 @@ void Renderer::draw(const DrawRequest& request, int x, int y, int width, int hei
     glUniform2f(at(p, "tan_half"), static_cast<float>(eye.tan_half_width),
                 static_cast<float>(eye.tan_half_height));
     glUniform1f(at(p, "near"), static_cast<float>(request.near));
-    // The template's rule, from the animation camera (KF_Camera_Location and the rest).
-    const CameraView& camera = request.animation_camera;
-    const double r = request.object_radius;
-    const double height_above = std::max(camera.location.y - request.ground.y, r);
-    const double view_length = length(camera.look_at - camera.location);
+    // The template's rule for the squares, from the same camera.
     // KF_Zoom, 2 tan(angle / 2) of POV-Ray's horizontal angle: the planned image's width
     // at the vertical field of view drawn (a window of another shape keeps that one).
     const double zoom = 2 * eye.tan_half_height * request.planned_aspect;
@@ -416,9 +425,8 @@ void Renderer::draw(const DrawRequest& request, int x, int y, int width, int hei
     glUniform1f(at(p, "finest"), static_cast<float>(finest));
     glUniform1f(at(p, "levels"), static_cast<float>(levels));
     glUniform1f(at(p, "zoom"), static_cast<float>(zoom));
-    glUniform1f(at(p, "fog_distance"),
-                static_cast<float>(20 * std::max(height_above, view_length / 2)));
-    glUniform1f(at(p, "fog_altitude"), static_cast<float>(std::max(height_above, view_length / 2)));
+    glUniform1f(at(p, "fog_distance"), fog_distance);
+    glUniform1f(at(p, "fog_altitude"), fog_altitude);
     glBindVertexArray(gl_->empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
@@ -456,6 +464,8 @@ void Renderer::draw(const DrawRequest& request, int x, int y, int width, int hei
         (c == 0 ? factor.x : c == 1 ? factor.y : factor.z) = f;
       }
       uniform(p, "shadow_factor", factor);
+      glUniform1f(at(p, "fog_distance"), fog_distance);
+      glUniform1f(at(p, "fog_altitude"), fog_altitude);
       glUniform1i(at(p, "shadow"), 1);
       glEnable(GL_STENCIL_TEST);
       glClear(GL_STENCIL_BUFFER_BIT);
