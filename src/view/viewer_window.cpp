@@ -448,8 +448,7 @@ class Viewer {
                      ImGuiWindowFlags_NoNav);
     const std::size_t segment = a.segment(t);
     const MotionRates rates = a.rates(t);
-    ImGui::Text("t %s / %s s   frame %llu / %llu",
-                short_number(t - a.start() + a.start(), 6).c_str(),
+    ImGui::Text("t %s / %s s   frame %llu / %llu", short_number(t, 6).c_str(),
                 short_number(a.end(), 6).c_str(), static_cast<unsigned long long>(clock_.frame()),
                 static_cast<unsigned long long>(clock_.frame_count()));
     if (a.key_count() > 1) {
