@@ -53,9 +53,13 @@ bool PovraySnapshot::start(ViewedAnimation& animation, double t, bool trail, int
   time_ = t;
   const PlannedAnimation& plan = animation.plan();
   try {
-    char pattern[] = "/tmp/keyframe-view-XXXXXX";
-    if (!::mkdtemp(pattern))
-      throw std::runtime_error(std::string("mkdtemp: ") + std::strerror(errno));
+    // In TMPDIR (or /tmp), removed when the render ends.
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "keyframe-view-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) {
+      throw std::runtime_error("cannot make a folder like " + pattern + ": " +
+                               std::strerror(errno));
+    }
     folder_ = pattern;
     SceneSettings scene = plan.scene;
     write_file_if_changed(folder_ + "/" + scene.template_include, plan.template_text);
