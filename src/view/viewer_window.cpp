@@ -381,6 +381,7 @@ class Viewer {
     if (w <= 0 || h <= 0) return;
     clock_.pause(wall_clock());
     drop_picture();
+    render_start_ = wall_clock();
     if (!snapshot_.start(*animation_, clock_.time(), trail_, w, h)) {
       std::cerr << "keyframe: error: " << snapshot_.error() << '\n' << std::flush;
     }
@@ -393,6 +394,10 @@ class Viewer {
       if (std::abs(t - clock_.time()) <= 1e-12) {
         picture_texture_ = renderer_.make_texture(picture.pixels, picture.width, picture.height);
         picture_time_ = t;
+        std::cout << "keyframe: POV-Ray's frame of " << short_number(t, 6) << " s, "
+                  << picture.width << "x" << picture.height << ", in "
+                  << short_number(wall_clock() - render_start_, 3) << " s\n"
+                  << std::flush;
       }
     } else if (snapshot_.poll() == PovraySnapshot::State::failed) {
       std::cerr << "keyframe: error: " << snapshot_.error() << '\n' << std::flush;
@@ -530,6 +535,7 @@ class Viewer {
   std::string banner_;
   unsigned picture_texture_ = 0;
   double picture_time_ = 0;
+  double render_start_ = 0;
   bool trail_ = false;
   bool orbit_view_ = false;
   bool help_ = false;
