@@ -209,8 +209,6 @@ class Viewer {
       for (int n = 0; n < 6 && std::getline(lines, line); ++n) banner_ += line + "\n";
       return;
     }
-    // Its warnings, as a batch run would print them.
-    std::cerr << messages.str();
     animation_ = std::move(loaded.animation);
     renderer_.set_animation(*animation_);
     clock_.set_range(range_of(*animation_), wall_clock());
@@ -218,7 +216,17 @@ class Viewer {
     drop_picture();
     snapshot_.cancel();
     set_title();
-    std::cerr << "keyframe: reloaded " << describe(*animation_) << '\n' << std::flush;
+    // One line a reload, with the file's first warning if it has any.
+    std::string warnings = messages.str();
+    std::size_t more = 0;
+    for (std::size_t at = 0; (at = warnings.find('\n', at)) != std::string::npos; ++at) ++more;
+    const std::string first = warnings.substr(0, warnings.find('\n'));
+    std::cerr << "keyframe: reloaded " << describe(*animation_);
+    if (!first.empty()) {
+      std::cerr << "; " << first;
+      if (more > 1) std::cerr << " (and " << more - 1 << " more)";
+    }
+    std::cerr << '\n' << std::flush;
   }
 
   // A key or the mouse; true to quit.
