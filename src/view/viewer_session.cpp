@@ -32,6 +32,10 @@ Loaded load_viewed(const AnimationOptions& options, std::ostream& messages) {
   } catch (const std::runtime_error& e) {  // RunError, GltfError, CameraError
     messages << "keyframe: error: " << e.what() << '\n';
     loaded.status = kExitInputError;
+  } catch (const std::logic_error& e) {
+    // As the batch run reports it; a reload that meets one keeps the last animation.
+    messages << "keyframe: " << e.what() << "; this is a bug in keyframe, please report it\n";
+    loaded.status = kExitInternalError;
   }
   return loaded;
 }
