@@ -23,6 +23,12 @@ const vec3 kSunDirection = normalize(vec3(-0.7, 1.6, -1.0));
 const vec3 kSunColour = vec3(1.0, 0.97, 0.9) * 1.1;
 const vec3 kFillDirection = normalize(vec3(1.0, 0.6, -0.5));
 const vec3 kFillColour = vec3(0.35);
+// The ground's light (its finish: diffuse 0.8, ambient 0.05), in the sun or in the
+// object's shadow, where only the shadowless fill and the ambient reach it.
+vec3 ground_light(bool in_sun) {
+  vec3 shade = vec3(0.05) + kFillColour * 0.8 * max(kFillDirection.y, 0.0);
+  return in_sun ? shade + kSunColour * 0.8 * max(kSunDirection.y, 0.0) : shade;
+}
 // POV-Ray renders in linear light (assumed_gamma 1.0) and writes sRGB.
 vec3 to_srgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
@@ -58,7 +64,7 @@ uniform bool shadow;
 uniform float ground_height;  // the ground's y relative to the camera
 out vec3 world_normal;
 out vec3 to_camera;
-const vec3 kSun = normalize(vec3(-0.7, 1.6, -1.0));
+const vec3 kSun = normalize(vec3(-0.7, 1.6, -1.0));  // kLighting's kSunDirection
 void main() {
   vec3 p = rotation * position + offset;
   if (shadow) p -= kSun * ((p.y - ground_height) / kSun.y);
@@ -75,7 +81,6 @@ uniform vec3 colour;
 uniform float specular;
 uniform bool transparent;
 uniform bool shadow;
-uniform vec3 shadow_factor;  // the ground's light in shadow over its light in the sun
 uniform float ground_height;  // the ground's y relative to the camera
 out vec4 result;
 void main() {
@@ -84,7 +89,10 @@ void main() {
     // share of the pixel, what the fog lets through, is darkened.
     float distance = length(to_camera);
     float seen = fog_transmission(-ground_height, -to_camera.y / max(distance, 1e-30), distance);
-    result = vec4(mix(vec3(1.0), shadow_factor, seen), 1.0);
+    // The ground's light in shadow over its light in the sun, in the sRGB values the
+    // ground was written in.
+    vec3 factor = pow(ground_light(false) / ground_light(true), vec3(1.0 / 2.2));
+    result = vec4(mix(vec3(1.0), factor, seen), 1.0);
     return;
   }
   vec3 n = normalize(world_normal);
@@ -158,9 +166,7 @@ void main() {
     float l0 = floor(level);
     float blend = clamp((level - l0 - 0.75) / 0.25, 0.0, 1.0);
     vec3 pigment = mix(checker(p, l0), checker(p, l0 + 1.0), blend);
-    vec3 light = vec3(0.05) + kSunColour * 0.8 * max(kSunDirection.y, 0.0) +
-                 kFillColour * 0.8 * max(kFillDirection.y, 0.0);
-    vec3 ground = pigment * light;
+    vec3 ground = pigment * ground_light(true);
     float seen = fog_transmission(camera_height, d.y, t);
     colour = mix(vec3(0.75, 0.84, 0.96), ground, seen);
     float eye_depth = dot(hit, forward);
@@ -451,19 +457,7 @@ void Renderer::draw(const DrawRequest& request, int x, int y, int width, int hei
     glUniform1f(at(p, "ground_height"), static_cast<float>(request.ground.y - eye.location.y));
     if (request.scenery && !request.transparent && eye.location.y > request.ground.y) {
       // Multiplies the ground by the share of its light that is not the sun's, once
-      // (the stencil keeps overlapping triangles from darkening it twice), in the
-      // sRGB values the ground was written in.
-      const Vec3 sun = normalized(Vec3{-0.7, 1.6, -1.0}), fill = normalized(Vec3{1.0, 0.6, -0.5});
-      const Vec3 sun_colour = Vec3{1.0, 0.97, 0.9} * 1.1;
-      Vec3 factor;
-      for (int c = 0; c < 3; ++c) {
-        const double sc = c == 0 ? sun_colour.x : c == 1 ? sun_colour.y : sun_colour.z;
-        const double shade = 0.05 + 0.35 * 0.8 * fill.y;
-        const double lit = shade + sc * 0.8 * sun.y;
-        const double f = std::pow(shade / lit, 1 / 2.2);
-        (c == 0 ? factor.x : c == 1 ? factor.y : factor.z) = f;
-      }
-      uniform(p, "shadow_factor", factor);
+      // (the stencil keeps overlapping triangles from darkening it twice).
       glUniform1f(at(p, "fog_distance"), fog_distance);
       glUniform1f(at(p, "fog_altitude"), fog_altitude);
       glUniform1i(at(p, "shadow"), 1);

@@ -396,7 +396,8 @@ class Viewer {
   }
 
   void take_snapshot() {
-    if (snapshot_.poll() == PovraySnapshot::State::done) {
+    const PovraySnapshot::State state = snapshot_.poll();
+    if (state == PovraySnapshot::State::done) {
       const double t = snapshot_.time();
       RgbaImage picture = snapshot_.take_picture();
       if (std::abs(t - clock_.time()) <= 1e-12) {
@@ -407,7 +408,7 @@ class Viewer {
                   << short_number(wall_clock() - render_start_, 3) << " s\n"
                   << std::flush;
       }
-    } else if (snapshot_.poll() == PovraySnapshot::State::failed) {
+    } else if (state == PovraySnapshot::State::failed) {
       std::cerr << "keyframe: error: " << snapshot_.error() << '\n' << std::flush;
       snapshot_.cancel();
     }
