@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <initializer_list>
 #include <stdexcept>
 
 namespace keyframe {
@@ -31,14 +32,23 @@ std::string format_number(double value) {
   return out;
 }
 
-void append_vector(std::string& out, Vec3 v) {
+namespace {
+
+void append_components(std::string& out, std::initializer_list<double> components) {
   out += '<';
-  append_number(out, v.x);
-  out += ", ";
-  append_number(out, v.y);
-  out += ", ";
-  append_number(out, v.z);
+  const char* separator = "";
+  for (const double c : components) {
+    out += separator;
+    append_number(out, c);
+    separator = ", ";
+  }
   out += '>';
 }
+
+}  // namespace
+
+void append_vector(std::string& out, Vec3 v) { append_components(out, {v.x, v.y, v.z}); }
+
+void append_vector2(std::string& out, double x, double y) { append_components(out, {x, y}); }
 
 }  // namespace keyframe

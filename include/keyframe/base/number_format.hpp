@@ -17,7 +17,8 @@ constexpr int kSceneDecimals = 10;
 // std::logic_error rather than write a scene POV-Ray would misread.
 void append_number(std::string& out, double value);
 std::string format_number(double value);
-// A POV-Ray vector of three such numbers: "<x, y, z>".
+// A POV-Ray vector of three such numbers: "<x, y, z>"; of two (a UV vector): "<x, y>".
 void append_vector(std::string& out, Vec3 v);
+void append_vector2(std::string& out, double x, double y);
 
 }  // namespace keyframe

@@ -32,6 +32,13 @@ TEST(FormatNumber, RefusesNonFiniteValues) {
   EXPECT_THROW(format_number(-INFINITY), std::logic_error);
 }
 
+TEST(FormatNumber, VectorsOfThreeAndTwo) {
+  std::string out = "v ";
+  append_vector(out, {0.5, -0.0, 1.0 / 3.0});
+  append_vector2(out, -0.4375, 2);
+  EXPECT_EQ(out, "v <0.5, 0, 0.3333333333><-0.4375, 2>");
+}
+
 TEST(FormatNumber, HandlesTheLargestDoubles) {
   const std::string text = format_number(1.7976931348623157e308);
   EXPECT_EQ(text.size(), 309u);
