@@ -1,6 +1,8 @@
 // Writing stage: one frame's POV-Ray scene.
 #include "keyframe/output/scene_writer.hpp"
 
+#include "keyframe/motion/subframe_offset.hpp"
+
 namespace keyframe {
 
 PovMatrix pov_matrix(const Pose& pose) {
@@ -18,6 +20,8 @@ void append_value(std::string& out, double v) { append_number(out, v); }
 
 void append_value(std::string& out, Vec3 v) { append_vector(out, v); }
 
+void append_value(std::string& out, PixelOffset v) { append_vector2(out, v.x, v.y); }
+
 template <typename Value>
 void append_declare(std::string& out, const char* name, Value value) {
   out += "#declare ";
@@ -25,6 +29,37 @@ void append_declare(std::string& out, const char* name, Value value) {
   out += " = ";
   append_value(out, value);
   out += ";\n";
+}
+
+// The look_at camera's own vectors, built as POV-Ray builds them (right = sky x forward,
+// up = forward x right, the direction's length from the horizontal angle), with the
+// sub-frame's offset added to the direction: the ray of screen point (u, v) in
+// [-0.5, 0.5]^2 is direction + u right + v up, so offset / image size of right and up
+// moves every sample by the offset in pixels, at any resolution. With the offset <0, 0>
+// it renders the frame's look_at camera pixel for pixel (render.subframe-offset).
+void append_subframe_camera(std::string& out, double aspect) {
+  out +=
+      "// This sub-frame's view is shifted by KF_Subframe_Offset pixels (a stratified pattern\n"
+      "// across the sub-frames, docs/motion-blur.md), so that their mean antialiases the\n"
+      "// frame: the look_at camera's own vectors, with the shift added to the direction.\n"
+      "#declare KF_Camera_Forward = vnormalize(KF_Camera_Look_At - KF_Camera_Location);\n"
+      "#declare KF_Camera_Right = vnormalize(vcross(KF_Camera_Sky, KF_Camera_Forward)) * ";
+  append_number(out, aspect);
+  out +=
+      ";\n"
+      "#declare KF_Camera_Up = vnormalize(vcross(KF_Camera_Forward, KF_Camera_Right));\n"
+      "camera {\n"
+      "  perspective\n"
+      "  location KF_Camera_Location\n"
+      "  right KF_Camera_Right\n"
+      "  up KF_Camera_Up\n"
+      "  direction KF_Camera_Forward * ";
+  append_number(out, aspect);
+  out +=
+      " / (2 * tan(radians(KF_Camera_Angle) / 2))\n"
+      "    + KF_Subframe_Offset.x / image_width * KF_Camera_Right"
+      " + KF_Subframe_Offset.y / image_height * KF_Camera_Up\n"
+      "}\n\n";
 }
 
 }  // namespace
@@ -61,6 +96,8 @@ void write_scene(std::string& out, const SceneSettings& settings, const FrameSta
   if (subframe) {
     append_declare(out, "KF_Subframe", static_cast<double>(frame.subframe));
     append_declare(out, "KF_Subframes", static_cast<double>(settings.blur.subframes));
+    append_declare(out, "KF_Subframe_Offset",
+                   subframe_offset(settings.blur.subframes, frame.subframe));
   }
   append_declare(out, "KF_Time", frame.time);
   append_declare(out, "KF_Position", frame.pose.position);
@@ -104,10 +141,14 @@ void write_scene(std::string& out, const SceneSettings& settings, const FrameSta
   out += settings.template_include;
   out += " declares no KF_Object\"\n#end\n\n";
 
-  out += "camera {\n  perspective\n  location KF_Camera_Location\n  sky KF_Camera_Sky\n";
-  out += "  up y\n  right x * ";
-  append_number(out, settings.aspect);
-  out += "\n  angle KF_Camera_Angle\n  look_at KF_Camera_Look_At\n}\n\n";
+  if (subframe) {
+    append_subframe_camera(out, settings.aspect);
+  } else {
+    out += "camera {\n  perspective\n  location KF_Camera_Location\n  sky KF_Camera_Sky\n";
+    out += "  up y\n  right x * ";
+    append_number(out, settings.aspect);
+    out += "\n  angle KF_Camera_Angle\n  look_at KF_Camera_Look_At\n}\n\n";
+  }
   out += "object { KF_Object transform { KF_Transform } }\n";
 }
 

@@ -80,8 +80,12 @@ bool read_frame(const std::filesystem::path& path, Frame& frame) {
     const std::string prefix = "#declare ";
     if (line.compare(0, prefix.size(), prefix) == 0) {
       const std::size_t equals = line.find(" = ");
-      declared[line.substr(prefix.size(), equals - prefix.size())] =
-          numbers_in(line.substr(equals + 3));
+      const std::string name = line.substr(prefix.size(), equals - prefix.size());
+      declared[name] = numbers_in(line.substr(equals + 3));
+      // A sub-frame's camera is written out (to take its sub-pixel offset), its right
+      // vector declared as a unit vector times the aspect.
+      if (name == "KF_Camera_Right")
+        frame.aspect = numbers_in(line.substr(line.rfind('*') + 1)).at(0);
     } else if (line.compare(0, 10, "  right x ") == 0) {
       frame.aspect = numbers_in(line.substr(line.find('*') + 1)).at(0);
     }

@@ -14,7 +14,9 @@
 namespace keyframe {
 
 // The whole scene file of one frame, or of one of its sub-frames (which also declares
-// KF_Subframe and KF_Subframes), replacing the contents of `out`.
+// KF_Subframe, KF_Subframes and KF_Subframe_Offset, and writes its camera out with that
+// offset in its direction rather than as a look_at camera), replacing the contents of
+// `out`.
 void write_scene(std::string& out, const SceneSettings& settings, const FrameState& frame);
 
 // POV-Ray `matrix` triples for a pose: images of x, y, z, then the translation.

@@ -105,10 +105,51 @@ TEST(WriteScene, SubframesSayWhichAndFramesSayTheyAreBlurred) {
   write_scene(subframe, settings, frame);
   EXPECT_EQ(subframe.rfind("// Frame 7, sub-frame 3 of 8 (motion blur), of an animation", 0), 0u);
   EXPECT_NE(subframe.find("#declare KF_Frame = 7;\n"), std::string::npos);
-  EXPECT_NE(subframe.find("#declare KF_Subframe = 3;\n#declare KF_Subframes = 8;\n"),
+  // Sub-frame 3 of 8's offset (subframe_offset.hpp), right after the count.
+  EXPECT_NE(subframe.find("#declare KF_Subframe = 3;\n#declare KF_Subframes = 8;\n"
+                          "#declare KF_Subframe_Offset = <0.4375, 0.1875>;\n"),
             std::string::npos);
   EXPECT_NE(subframe.find("#declare KF_Time = 0.2421875;\n"), std::string::npos);
   EXPECT_EQ(subframe.find("// Motion blur"), std::string::npos);
+}
+
+// A sub-frame's camera is the look_at camera written out, its direction shifted by the
+// offset (render.subframe-offset renders it against the look_at camera); a frame's own
+// is the look_at camera, with or without blur.
+TEST(WriteScene, SubframesShiftTheirCameraByTheirOffset) {
+  SceneSettings settings;
+  settings.template_include = "t.inc";
+  settings.aspect = 16.0 / 9.0;
+  settings.blur = {4, 0.5};
+  FrameState frame;
+  std::string blurred, subframe;
+  write_scene(blurred, settings, frame);
+  EXPECT_NE(blurred.find("  right x * 1.7777777778\n  angle KF_Camera_Angle\n"
+                         "  look_at KF_Camera_Look_At\n}\n"),
+            std::string::npos);
+  EXPECT_EQ(blurred.find("KF_Camera_Forward"), std::string::npos);
+
+  frame.subframe = 1;
+  write_scene(subframe, settings, frame);
+  const std::string camera =
+      "#declare KF_Camera_Forward = vnormalize(KF_Camera_Look_At - KF_Camera_Location);\n"
+      "#declare KF_Camera_Right = vnormalize(vcross(KF_Camera_Sky, KF_Camera_Forward)) * "
+      "1.7777777778;\n"
+      "#declare KF_Camera_Up = vnormalize(vcross(KF_Camera_Forward, KF_Camera_Right));\n"
+      "camera {\n"
+      "  perspective\n"
+      "  location KF_Camera_Location\n"
+      "  right KF_Camera_Right\n"
+      "  up KF_Camera_Up\n"
+      "  direction KF_Camera_Forward * 1.7777777778 / (2 * tan(radians(KF_Camera_Angle) / 2))\n"
+      "    + KF_Subframe_Offset.x / image_width * KF_Camera_Right + KF_Subframe_Offset.y / "
+      "image_height * KF_Camera_Up\n"
+      "}\n\n"
+      "object { KF_Object transform { KF_Transform } }\n";
+  ASSERT_GE(subframe.size(), camera.size());
+  EXPECT_EQ(subframe.substr(subframe.size() - camera.size()), camera);
+  EXPECT_EQ(subframe.find("look_at KF_Camera_Look_At"), std::string::npos);
+  EXPECT_EQ(subframe.find("camera {"), subframe.rfind("camera {"));  // one camera
 }
 
 TEST(WriteScene, ReplacesTheBuffer) {
