@@ -123,6 +123,14 @@ kf_add_test(render.motion-blur-ball 0 "(^|\n)blur_check: streak [^\n]*: ok\n" SK
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/motion-blur-check $<TARGET_FILE:keyframe>
                     ${PROJECT_SOURCE_DIR}/tools/render-frames $<TARGET_FILE:blur_check> ${KF_WORK}/motion-blur-ball)
 
+# A sub-frame's camera, written out to take its sub-pixel offset: with the offset 0 it is
+# the look_at camera pixel for pixel, and the offset moves the image by whole pixels
+# along its axes (tests/render/subframe-offset-check).
+kf_add_test(render.subframe-offset 0 "subframe-offset-check: the offset <0, 0> renders the look_at camera's image. <1, 0> moves it one pixel left, <0, 1> one pixel down"
+            SKIPPABLE LABELS render povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/subframe-offset-check $<TARGET_FILE:keyframe>
+                    ${KF_EXAMPLE} ${KF_WORK}/subframe-offset)
+
 # Editing one key re-renders only the frames whose scene changed.
 kf_add_test(render.incremental 0 "edited one key: [1-9][0-9]* of [0-9]+ frames rewritten and re-rendered"
             SKIPPABLE LABELS render povray
