@@ -35,9 +35,14 @@ ifeq ($(filter $(SCHEDULER),local slurm),)
 endif
 SLURM_TASKS ?= 32
 SLURM_ARGS ?=
-# make preview: POV-Ray's quality for the drafts (render-chunk's KF_QUALITY; make
-# render's is +A0.3). +Q8 leaves out media, radiosity and fog, keeps the patterns.
-PREVIEW_QUALITY ?= -A +Q8
+# POV-Ray's settings (render-chunk's KF_QUALITY and KF_SUBFRAME_QUALITY): QUALITY for
+# make render's frames, SUBFRAME_QUALITY for each sub-frame of a blurred one,
+# PREVIEW_QUALITY for make preview's drafts. Their defaults are in tools/render-quality,
+# chosen by quality per CPU second (tools/bench-quality, docs/benchmarks.md).
+quality_default = $(shell . tools/render-quality && echo "$$KF_DEFAULT_$(1)")
+QUALITY ?= $(or $(KF_QUALITY),$(call quality_default,QUALITY))
+SUBFRAME_QUALITY ?= $(or $(KF_SUBFRAME_QUALITY),$(call quality_default,SUBFRAME_QUALITY))
+PREVIEW_QUALITY ?= $(call quality_default,PREVIEW_QUALITY)
 PREVIEW_WIDTH  := $(shell echo $$(( $(WIDTH) / 2 > 0 ? $(WIDTH) / 2 : 1 )))
 PREVIEW_HEIGHT := $(shell echo $$(( $(HEIGHT) / 2 > 0 ? $(HEIGHT) / 2 : 1 )))
 CTEST_JOBS ?= $(shell echo $$(( $(CORES) * 2 )))
@@ -195,7 +200,7 @@ scenes: deps-build build
 	@$(KEYFRAME) --fps $(FPS) --width $(WIDTH) --height $(HEIGHT) $(KFLAGS) $(call blur_flags,$(MOTION_BLUR)) \
 	  --poses "$(POSES)" --keys "$(KEYTABLE)" --gltf "$(GLTF)" $(GLTF_FLAGS) "$(KEYS)" "$(OUT)/$(NAME)_"
 render: deps-render scenes
-	@$(call render_frames,$(OUT),$(WIDTH),$(HEIGHT))
+	@KF_QUALITY="$(QUALITY)" KF_SUBFRAME_QUALITY="$(SUBFRAME_QUALITY)" $(call render_frames,$(OUT),$(WIDTH),$(HEIGHT))
 
 # The animation in a window, playing in real time, reloaded whenever KEYS (or a file
 # KFLAGS names) is saved; H there lists the keys (docs/viewer.md).
@@ -219,7 +224,7 @@ gif: deps-video render
 preview: deps-preview build
 	@$(KEYFRAME) --fps $(FPS) --width $(PREVIEW_WIDTH) --height $(PREVIEW_HEIGHT) $(KFLAGS) \
 	  $(call blur_flags,$(PREVIEW_BLUR)) "$(KEYS)" "$(OUT)/preview/$(NAME)_"
-	@KF_QUALITY="$(PREVIEW_QUALITY)" $(call render_frames,$(OUT)/preview,$(PREVIEW_WIDTH),$(PREVIEW_HEIGHT))
+	@KF_QUALITY="$(PREVIEW_QUALITY)" KF_SUBFRAME_QUALITY="$(SUBFRAME_QUALITY)" $(call render_frames,$(OUT)/preview,$(PREVIEW_WIDTH),$(PREVIEW_HEIGHT))
 	@tools/encode gif "$(OUT)/preview" "$(NAME)_" "$(OUT)/$(NAME)-preview.gif" $(FPS)
 
 # 12 frames on one page, keys first, each with its frame number and time.

@@ -2,8 +2,8 @@
 
 Renders the frames that need it (plan.py) as a Slurm job array, one task a chunk (at
 most CHUNKS), each task one POV-Ray process over its chunk (tools/render-chunk) with
-the threads Slurm gave it. SBATCH_OPTIONS (make's SLURM_ARGS) go to sbatch; KF_QUALITY
-is written into the task script (sbatch's --export may drop it).
+the threads Slurm gave it. SBATCH_OPTIONS (make's SLURM_ARGS) go to sbatch; KF_QUALITY and
+KF_SUBFRAME_QUALITY, when set, are written into the task script (sbatch's --export may drop them).
 
 DIR must be on a file system the nodes share: the tasks read the frames from it and
 write the PNGs into it, and each task first says it has seen it. sbatch --wait keeps
@@ -11,7 +11,7 @@ this process until the job ends, with the progress meanwhile; a failed task name
 frame and POV-Ray's message; finished frames are kept, also when the job is cancelled
 or a task killed (SIGTERM before SIGKILL: render-chunk moves what is finished into
 place). Ctrl-C here cancels the job. What runs on a node is the task script and
-render-chunk, both copied beside the frames.
+render-chunk (with render-quality, its defaults), copied beside the frames.
 """
 import os
 import shlex
@@ -71,7 +71,9 @@ def main(argv):
     with open(os.path.join(job, "chunks"), "w") as stream:
         stream.writelines("%d %d\n" % chunk for chunk in plan.chunks)
     tasks = len(plan.chunks)
-    shutil.copy(os.path.join(tools, "render-chunk"), os.path.join(job, "render-chunk"))
+    # render-chunk reads its default settings from render-quality beside it.
+    for name in ("render-chunk", "render-quality"):
+        shutil.copy(os.path.join(tools, name), os.path.join(job, name))
     driver = common.write_driver(directory, prefix, m)
     command = common.chunk_command(job, directory, driver, "WORK", os.path.join(job, "state"),
                                    width, height, "THREADS", m, "FIRST", "LAST")
@@ -84,7 +86,10 @@ def main(argv):
     with open(script, "w", encoding="utf-8", errors="surrogateescape") as stream:
         stream.write("#!/usr/bin/env bash\n# One task of the array: the chunk on line SLURM_ARRAY_TASK_ID + 1 of chunks.\n")
         stream.write("job=%s\n" % shlex.quote(job))
-        stream.write("export KF_QUALITY=%s\n" % shlex.quote(os.environ.get("KF_QUALITY", "+A0.3")))
+        # The settings given here, else render-chunk's own defaults on the node.
+        for name in ("KF_QUALITY", "KF_SUBFRAME_QUALITY"):
+            if os.environ.get(name):
+                stream.write("export %s=%s\n" % (name, shlex.quote(os.environ[name])))
         stream.write(TASK)
         stream.write("exec " + " ".join(quoted) + "\n")
     os.chmod(script, 0o755)
