@@ -219,6 +219,49 @@ def test_render_frames_with_subframes_walks_them(tmp_path, env):
     assert sorted(n for n in os.listdir(tmp_path) if n.endswith(".png")) == ["f_%04d.png" % i for i in range(5)]
 
 
+
+def default_settings(name):
+    """A default of tools/render-quality (KF_DEFAULT_QUALITY, ...), as its line says it."""
+    with open(os.path.join(TOOLS, "render-quality")) as stream:
+        return re.search(r'^KF_DEFAULT_%s="([^"]*)"$' % name, stream.read(), re.M).group(1).split()
+
+
+def povray_words(env):
+    """The words of each POV-Ray call the stand-in recorded."""
+    with open(env["KF_FAKE_LOG"]) as stream:
+        return [line.split() for line in stream if line.startswith("+I")]
+
+
+@pytest.mark.parametrize("value", [None, "", "  "], ids=["unset", "empty", "blank"])
+def test_unset_and_empty_settings_are_the_defaults(tmp_path, env, value):
+    """KF_QUALITY and KF_SUBFRAME_QUALITY set empty mean their defaults, as unset does
+    (and as make's QUALITY= does): an empty variable never renders with no settings."""
+    for name in ("KF_QUALITY", "KF_SUBFRAME_QUALITY"):
+        env.pop(name, None)
+        if value is not None:
+            env[name] = value
+    write_frames(tmp_path / "plain", frames=2)
+    write_frames(tmp_path / "blur", frames=2, subframes=2)
+    for folder, settings in (("plain", "QUALITY"), ("blur", "SUBFRAME_QUALITY")):
+        open(env["KF_FAKE_LOG"], "w").close()
+        result = render_frames(tmp_path / folder, "f_", 1, env)
+        assert result.returncode == 0, result.stderr
+        words = default_settings(settings)
+        assert words and words != default_settings("QUALITY" if settings != "QUALITY" else "SUBFRAME_QUALITY")
+        for call in povray_words(env):
+            chosen = [w for w in call if re.match(r"^[+-](A|AM|R|J|Q)", w)]
+            assert chosen == words, (folder, call)
+
+
+def test_settings_given_reach_povray_in_place_of_the_defaults(tmp_path, env):
+    env["KF_QUALITY"] = "+A0.5 +R3"
+    write_frames(tmp_path, frames=2)
+    result = render_frames(tmp_path, "f_", 1, env)
+    assert result.returncode == 0, result.stderr
+    for call in povray_words(env):
+        assert [w for w in call if re.match(r"^[+-](A|AM|R|J|Q)", w)] == ["+A0.5", "+R3"]
+
+
 # The failure path.
 
 def test_a_failing_frame_is_named_and_the_frames_before_it_kept(tmp_path, env):
@@ -262,8 +305,7 @@ def wait_for(condition, what):
 
 def processes_in(directory):
     """Chunks and POV-Rays working in DIRECTORY (render-chunk's first step is to cd
-    there). The stand-in's own sleep, orphaned for the rest of its 0.3 s when the
-    stand-in is stopped, is not one: POV-Ray is one process."""
+    there)."""
     found = []
     for pid in os.listdir("/proc"):
         try:
@@ -277,7 +319,18 @@ def processes_in(directory):
     return found
 
 
-@pytest.mark.parametrize("signal_number", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def lock_is_free(directory, prefix="f_"):
+    """Whether the folder's lock can be taken at once (then let go again)."""
+    with open(os.path.join(directory, ".kf-render", prefix + "lock"), "a") as stream:
+        try:
+            fcntl.flock(stream, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return False
+    return True
+
+
+@pytest.mark.parametrize("signal_number", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP],
+                         ids=["SIGINT", "SIGTERM", "SIGHUP"])
 def test_an_interrupt_keeps_finished_frames_and_leaves_nothing_else(tmp_path, env, signal_number):
     write_frames(tmp_path, frames=31)
     touch_pngs(tmp_path, frames=31)
@@ -285,6 +338,8 @@ def test_an_interrupt_keeps_finished_frames_and_leaves_nothing_else(tmp_path, en
         os.remove(tmp_path / ("f_%04d.png" % i))  # 15 chunks of one frame
     age_all(tmp_path, 1000, 2000)
     env["KF_FAKE_SECONDS"] = "0.3"
+    # Each stand-in leaves behind a process that holds the lock and ignores SIGTERM.
+    env["KF_FAKE_LINGER"] = "60"
     before = len([n for n in os.listdir(tmp_path) if n.endswith(".png")])
     process = subprocess.Popen([os.path.join(TOOLS, "render-frames"), str(tmp_path), "f_", "32", "24", "2"],
                                env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -295,7 +350,9 @@ def test_an_interrupt_keeps_finished_frames_and_leaves_nothing_else(tmp_path, en
     out, err = process.communicate(timeout=DEADLINE)
     assert process.returncode == 130, err
     assert "render-frames: interrupted; the frames rendered so far are kept" in err
-    # Every chunk has ended with the driver: none is left to go on.
+    # Everything the driver started has ended with it, the stand-in's sleep too (it holds
+    # the lock): the folder is free the moment the driver has returned.
+    assert lock_is_free(tmp_path)
     assert processes_in(tmp_path) == []
     assert leftovers(tmp_path) == []
     kept = [n for n in os.listdir(tmp_path) if n.endswith(".png")]
@@ -306,6 +363,7 @@ def test_an_interrupt_keeps_finished_frames_and_leaves_nothing_else(tmp_path, en
     assert 31 - len(kept) < 15
     os.remove(env["KF_FAKE_LOG"])
     env.pop("KF_FAKE_SECONDS")
+    env.pop("KF_FAKE_LINGER")
     result = render_frames(tmp_path, "f_", 2, env)
     assert "rendering %d of 31 frames" % (31 - len(kept)) in result.stdout
 
@@ -322,3 +380,101 @@ def test_an_interrupt_stops_a_running_chunk_mid_way(tmp_path, env):
     kept = [n for n in os.listdir(tmp_path) if n.endswith(".png")]
     assert 0 < len(kept) < 31, "the chunk was not stopped: %d frames" % len(kept)
     assert processes_in(tmp_path) == [] and leftovers(tmp_path) == []
+
+
+# The lock across a stop.
+
+PR_SET_CHILD_SUBREAPER = 36
+
+
+def chunk_groups(directory):
+    """The process groups of the chunks working in DIRECTORY."""
+    groups = set()
+    for pid in os.listdir("/proc"):
+        try:
+            if pid.isdigit() and os.readlink("/proc/%s/cwd" % pid) == str(directory):
+                with open("/proc/%s/cmdline" % pid, "rb") as stream:
+                    if b"render-chunk" in stream.read():
+                        groups.add(os.getpgid(int(pid)))
+        except OSError:
+            pass
+    return groups
+
+
+def test_a_chunk_outliving_a_driver_killed_outright_keeps_the_folder(tmp_path, env):
+    """SIGKILL leaves the driver no time to stop its chunks: the one running goes on
+    with the lock it was given, and a second render is refused while it lives."""
+    import ctypes
+    # Orphans come to this process, which can then wait for them.
+    assert ctypes.CDLL(None, use_errno=True).prctl(PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0) == 0
+    write_frames(tmp_path, frames=31)
+    env["KF_FAKE_SECONDS"] = "0.3"  # one chunk of 31 frames: 9 s
+    process = subprocess.Popen([os.path.join(TOOLS, "render-frames"), str(tmp_path), "f_", "32", "24", "1"],
+                               env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        wait_for(lambda: os.path.exists(tmp_path / "f_0000.png") or process.poll() is not None, "the first frame")
+        assert process.poll() is None, "the render ended before the signal"
+        process.kill()
+        process.wait()
+        groups = chunk_groups(tmp_path)
+        assert len(groups) == 1, "no chunk lives on: %s" % processes_in(tmp_path)
+        second = render_frames(tmp_path, "f_", 1, env)
+        assert second.returncode == 1
+        assert "render-frames: error: another render of f_NNNN.pov is running in %s" % tmp_path in second.stderr
+        assert "waiting" not in second.stderr
+    finally:
+        for group in chunk_groups(tmp_path):
+            os.killpg(group, signal.SIGKILL)
+            while True:
+                try:
+                    os.waitpid(-group, 0)
+                except ChildProcessError:
+                    break
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_CHILD_SUBREAPER, 0, 0, 0, 0)
+    env.pop("KF_FAKE_SECONDS")
+    third = render_frames(tmp_path, "f_", 1, env)
+    assert third.returncode == 0, third.stderr
+
+
+def hold_lock(directory, text, prefix="f_"):
+    """The folder's lock, taken here, its file saying TEXT; closed to let it go."""
+    os.makedirs(os.path.join(directory, ".kf-render"), exist_ok=True)
+    stream = open(os.path.join(directory, ".kf-render", prefix + "lock"), "w")
+    fcntl.flock(stream, fcntl.LOCK_EX)
+    stream.write(text)
+    stream.flush()
+    return stream
+
+
+def test_a_render_that_is_stopping_is_waited_for(tmp_path, env):
+    write_frames(tmp_path, frames=3)
+    held = hold_lock(tmp_path, "stopping %d\n" % os.getpid())
+    process = subprocess.Popen([os.path.join(TOOLS, "render-frames"), str(tmp_path), "f_", "32", "24", "1"],
+                               env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        said = process.stderr.readline()
+        assert said == ("render-frames: the render of f_NNNN.pov in %s is stopping (process %d);"
+                        " waiting for it to end\n" % (tmp_path, os.getpid())), said
+        assert process.poll() is None
+    finally:
+        held.close()
+    out, err = process.communicate(timeout=DEADLINE)
+    assert process.returncode == 0, err
+    assert "rendering 3 of 3 frames" in out
+    with open(tmp_path / ".kf-render" / "f_lock") as stream:
+        assert stream.read() == "rendering %d\n" % process.pid
+
+
+def test_a_render_that_renders_or_whose_driver_has_gone_is_refused_at_once(tmp_path, env):
+    write_frames(tmp_path, frames=3)
+    gone = subprocess.Popen(["true"])
+    gone.wait()
+    for text in ("rendering %d\n" % os.getpid(), "stopping %d\n" % gone.pid, ""):
+        held = hold_lock(tmp_path, text)
+        try:
+            result = render_frames(tmp_path, "f_", 1, env)
+        finally:
+            held.close()
+        assert result.returncode == 1, text
+        assert result.stderr == ("render-frames: error: another render of f_NNNN.pov is running in %s\n"
+                                 % tmp_path), text

@@ -99,6 +99,13 @@ endforeach()
 kf_add_test(render.driver-pytest 0 "[1-9][0-9]* passed" SKIPPABLE LABELS render
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/driver-pytest)
 
+# make render stopped by SIGTERM to the driver alone and rerun at once, 20 times, with
+# POV-Ray: the rerun always finds the folder free.
+kf_add_test(render.stop-rerun 0 "stop-rerun-check: 20 renders stopped by SIGTERM and rerun at once" SKIPPABLE
+            LABELS render povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/stop-rerun-check $<TARGET_FILE:keyframe>
+                    ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/stop-rerun)
+
 # make render with sub-frames (keyframe --motion-blur N): the frames, the mean in linear
 # light, and interrupts; three tests that run side by side (tests/render/blur-render-check).
 foreach(part frames linear interrupt)

@@ -8,9 +8,11 @@ frames (docs/rendering.md has the figures). A failed or interrupted frame leaves
 partial PNG; finished frames are kept; on the first failure the run stops, naming the
 frame and quoting POV-Ray. KF_QUALITY goes to the chunks (tools/render-chunk).
 
-The chunks are this process's own children: an interrupt stops starting new ones,
-tells each running one (SIGTERM: it moves what it finished into place and tidies up)
-and waits for it.
+The chunks are this process's own children, each in a process group of its own: an
+interrupt (SIGINT, SIGTERM, SIGHUP) stops starting new ones, tells each running one
+(SIGTERM: it moves what it finished into place and tidies up) and waits for it, and
+then for everything it started (POV-Ray, ImageMagick), which this process adopts when
+their parent ends: the folder's lock, which they all hold, is free when it returns.
 """
 import os
 import selectors
@@ -19,10 +21,63 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 
 from . import common
 
 TOOL = "render-frames"
+# How long what is left of a chunk's process group, once the chunk has ended, has to
+# end after SIGTERM before it is killed.
+STRAY_GRACE = 1  # s
+PR_SET_CHILD_SUBREAPER = 36
+
+
+def adopt_orphans():
+    """Makes this process the parent of every process its chunks leave behind, so that
+    it can wait for them (Linux's child subreaper). False where that is not to be had."""
+    try:
+        import ctypes
+        return ctypes.CDLL(None, use_errno=True).prctl(PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0) == 0
+    except (OSError, AttributeError):
+        return False
+
+
+def reap(group, seconds):
+    """Waits for every process of process GROUP, at most SECONDS (None: as long as it
+    takes). True once none is left. Each of them is this process's child, or the child
+    of one in the group: orphans are adopted (adopt_orphans), so waiting for the group's
+    children one by one reaches them all."""
+    deadline = None if seconds is None else time.monotonic() + seconds
+    while True:
+        left = None if deadline is None else deadline - time.monotonic()
+        if left is not None and left <= 0:
+            return False
+        try:
+            if common.wait_with_timeout(lambda: os.waitpid(-group, 0), left) is None:
+                return False
+        except ChildProcessError:
+            try:
+                os.killpg(group, 0)
+            except ProcessLookupError:
+                return True
+            # Members that are not ours (no subreaper here): looked for again shortly.
+            time.sleep(0.02)
+
+
+def end_group(group):
+    """What is left of a chunk's process group once the chunk has ended (a stand-in's
+    sleep, a POV-Ray the chunk could not stop) told to stop, waited for, and killed if
+    it does not end within STRAY_GRACE."""
+    try:
+        os.killpg(group, signal.SIGTERM)
+    except ProcessLookupError:
+        return
+    if not reap(group, STRAY_GRACE):
+        try:
+            os.killpg(group, signal.SIGKILL)
+        except ProcessLookupError:
+            return
+        reap(group, None)
 
 
 class Chunks:
@@ -41,7 +96,10 @@ class Chunks:
 
     def start_more(self):
         while self.waiting and len(self.running) < self.jobs and not self.stopping and not self.failed():
-            process = subprocess.Popen(self.waiting.pop(0), stdout=subprocess.PIPE, pass_fds=common.held)
+            # A group of its own: a terminal's Ctrl-C reaches this process alone, which tells
+            # the chunk, and what the chunk leaves behind is found by its group.
+            process = subprocess.Popen(self.waiting.pop(0), stdout=subprocess.PIPE, pass_fds=common.held,
+                                       process_group=0)
             self.running[process] = b""
             self.selector.register(process.stdout, selectors.EVENT_READ, process)
 
@@ -59,6 +117,7 @@ class Chunks:
                 self.selector.unregister(key.fileobj)
                 key.fileobj.close()
                 process.wait()
+                end_group(process.pid)
                 del self.running[process]
         return out
 
@@ -100,8 +159,9 @@ def main(argv):
         return 1
 
     interrupted = []
-    signal.signal(signal.SIGINT, lambda number, frame: interrupted.append(number))
-    signal.signal(signal.SIGTERM, lambda number, frame: interrupted.append(number))
+    for number in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(number, lambda number, frame: interrupted.append(number))
+    adopt_orphans()
     state = tempfile.mkdtemp()
     try:
         driver = common.write_driver(directory, prefix, m)
@@ -119,9 +179,16 @@ def main(argv):
 def run(chunks, todo, total, directory, interrupted):
     terminal = sys.stdout.isatty()
     count = 0
+    said_stopping = False
     while True:
         if interrupted and not chunks.stopping:
+            common.stopping()
             chunks.stop()
+        elif not said_stopping and chunks.failed():
+            # The chunks stop themselves on a failure (render-chunk), the failing one first
+            # saying why: none is signalled, so that nothing cuts its message short.
+            common.stopping()
+            said_stopping = True
         chunks.start_more()
         if not chunks.busy():
             break
