@@ -82,13 +82,15 @@ kf_add_test(render.render-frames 0 "broken template stopped cleanly" SKIPPABLE L
 # The plan's up-to-date rule, the chunks and an interrupt with more chunks than
 # processes, with stand-ins for POV-Ray and ImageMagick (tests/checkers/fake/): on every
 # machine, POV-Ray or not, beside the real renders above.
-foreach(part up-to-date chunks interrupt)
+foreach(part up-to-date chunks interrupt percent)
   if(part STREQUAL up-to-date)
     set(pass "fake-render-check: up to date: nothing rendered when nothing changed. a newer scene, a scene as old as its PNG, a missing PNG and a newer sub-frame rendered their frame alone. a newer template and a newer .inc beside it rendered all")
   elseif(part STREQUAL chunks)
     set(pass "fake-render-check: chunks: 31 frames in 4 chunks \\(0-7 8-15 16-23 24-30\\), 14 with gaps in 2-4 10-10 17-20 21-24 25-26, 31 blurred frames")
-  else()
+  elseif(part STREQUAL interrupt)
     set(pass "fake-render-check: interrupt: 15 chunks on 2 processes interrupted [^\n]*: none went on, nothing left behind. the rerun rendered the other")
+  else()
+    set(pass "fake-render-check: percent: the prefixes [^\n]* rendered end to end, plain and with 3 sub-frames")
   endif()
   kf_add_test(render.stand-ins-${part} 0 "${pass}" LABELS render
               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/fake-render-check ${part} $<TARGET_FILE:keyframe>
