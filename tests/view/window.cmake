@@ -2,13 +2,19 @@
 # (tests/view/window-session): the title, pause, play and a frame on seen in S's
 # screenshots, saves by rename and in place reloaded within 1 s (with inotify, then
 # with KF_WATCH=poll), a bad save and a deleted file survived, the --template copy's
-# saves reloaded and one without KF_Object survived, Q's exit status 0.
+# saves reloaded and one without KF_Object survived, Q's exit status 0: all but P, so
+# that it runs without POV-Ray. view.window-povray-frame is P alone (POV-Ray's frame
+# shown, its folder gone).
 kf_add_test(view.window-session 0 "(^|\n)window-session: the title, [^\n]*polled: 2 reloads; [0-9]+ ms\n"
             SKIPPABLE LABELS view
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
-                    ${PROJECT_SOURCE_DIR}/templates/default.inc)
+                    ${PROJECT_SOURCE_DIR}/templates/default.inc session)
+kf_add_test(view.window-povray-frame 0 "(^|\n)window-session: P: POV-Ray's frame shown [^\n]*; Q; [0-9]+ ms\n"
+            SKIPPABLE LABELS view povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
+                    ${PROJECT_SOURCE_DIR}/templates/default.inc p)
 # A stuck window (a key press never delivered) fails here rather than at CTest's default.
-set_tests_properties(view.window-session PROPERTIES TIMEOUT 120)
+set_tests_properties(view.window-session view.window-povray-frame PROPERTIES TIMEOUT 120)
 
 # With no display the viewer says so and what to give instead, exit 1, and writes
 # nothing in its folder (tests/view/no-display).
