@@ -98,8 +98,14 @@ CameraPlanner::CameraPlanner(const Interpolator& interpolator, const FrameTiming
   const bool moves = timing.count > 1;
   switch (settings.mode) {
     case CameraMode::frame:
+      // A smoothing shorter than a frame is not seen in the frames; at least one frame
+      // (as the chase camera's), so that the smoothed path's grid costs what the frames
+      // need: a few frames far apart in time never pay for a grid of sigma / 8 over the
+      // whole clip (seconds of planning once, found by make fuzz).
       follow_.emplace(interpolator, framing_distance(settings), normalized(settings.direction),
-                      moves ? settings.smooth_seconds : 0);
+                      moves && settings.smooth_seconds > 0
+                          ? std::max(settings.smooth_seconds, 1 / timing.fps)
+                          : 0);
       break;
     case CameraMode::chase:
       chase_.emplace(interpolator, framing_distance(settings), settings.smooth_seconds,

@@ -137,6 +137,32 @@ TEST(Camera, FrameTravelsWithTheObjectFromItsDirection) {
             1e-9);
 }
 
+// A smoothing shorter than a frame is the smoothing of one frame (camera.cpp): the same
+// views, bit for bit, so that planning a few frames far apart never pays for a grid of
+// sigma / 8 over the whole clip.
+TEST(Camera, TheFrameCameraSmoothsOverAtLeastOneFrame) {
+  CameraSettings shorter, one_frame;
+  const double fps = 2;
+  shorter.smooth_seconds = 0.01;
+  one_frame.smooth_seconds = 1 / fps;
+  const CameraRun a = run_camera(kFlyBy, shorter, fps), b = run_camera(kFlyBy, one_frame, fps);
+  ASSERT_EQ(a.views.size(), b.views.size());
+  for (std::size_t i = 0; i < a.views.size(); ++i) {
+    EXPECT_EQ(a.views[i].location.x, b.views[i].location.x) << i;
+    EXPECT_EQ(a.views[i].location.y, b.views[i].location.y) << i;
+    EXPECT_EQ(a.views[i].location.z, b.views[i].location.z) << i;
+  }
+  // and longer than a frame it is as asked: not the one-frame smoothing.
+  CameraSettings longer;
+  longer.smooth_seconds = 2 / fps;
+  const CameraRun c = run_camera(kFlyBy, longer, fps);
+  double largest = 0;
+  for (std::size_t i = 0; i < b.views.size(); ++i) {
+    largest = std::max(largest, length(c.views[i].location - b.views[i].location));
+  }
+  EXPECT_GT(largest, 1e-3);
+}
+
 TEST(Camera, TrackStandsStillAndFixedLooksAtThePathCentre) {
   CameraSettings settings;
   settings.mode = CameraMode::track;
