@@ -16,6 +16,14 @@ kf_add_test(view.window-povray-frame 0 "(^|\n)window-session: P: POV-Ray's frame
 # A stuck window (a key press never delivered) fails here rather than at CTest's default.
 set_tests_properties(view.window-session view.window-povray-frame PROPERTIES TIMEOUT 120)
 
+# The window on Wayland, under private weston compositors (tests/view/wayland-session):
+# on one with no seat it says it cannot and names X11; on one with a seat it opens, plays,
+# reloads a save, survives a broken one and ends with status 0 on SIGTERM.
+kf_add_test(view.wayland-session 0 "(^|\n)wayland-session: [^\n]*SIGTERM: status 0, TMPDIR empty\n"
+            SKIPPABLE LABELS view
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/wayland-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE})
+set_tests_properties(view.wayland-session PROPERTIES TIMEOUT 120)
+
 # With no display the viewer says so and what to give instead, exit 1, and writes
 # nothing in its folder (tests/view/no-display).
 kf_add_test(view.no-display 1 "(^|\n)keyframe: error: cannot open a window \\(no display: neither DISPLAY nor WAYLAND_DISPLAY is set\\): give OUTPREFIX to write POV-Ray scenes, or --gltf FILE\\.glb\n"
