@@ -177,6 +177,19 @@ def test_a_missing_scene_and_a_missing_manifest_say_to_rerun_keyframe(tmp_path):
 
 # The chunks.
 
+def test_a_pattern_with_a_lone_percent_is_refused(tmp_path, env):
+    """A manifest whose patterns do not take exactly their numbers (a prefix's '%' not
+    doubled) is an error naming it, not a traceback."""
+    write_frames(tmp_path, prefix="a%b_", frames=2)
+    file = tmp_path / "a%b_frames.txt"
+    file.write_text(file.read_text().replace("a%%b_", "a%b_"))
+    result = render_frames(tmp_path, "a%b_", 1, env)
+    assert result.returncode == 1
+    assert result.stderr.startswith("render-frames: error: %s: scene=a%%b_%%04d.pov is not a pattern of 1 number"
+                                    % file), result.stderr
+    assert "Traceback" not in result.stderr
+
+
 def test_chunks_of_consecutive_frames_and_new_ones_after_a_gap():
     assert plan.chunk(list(range(31)), 4) == [(0, 7), (8, 15), (16, 23), (24, 30)]
     assert plan.chunk([2, 3, 4, 10] + list(range(17, 27)), 4) == [(2, 4), (10, 10), (17, 20), (21, 24), (25, 26)]

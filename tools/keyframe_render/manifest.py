@@ -37,6 +37,15 @@ class Manifest:
         except (KeyError, ValueError) as error:
             raise ManifestError("%s: a bad or missing value (%s): rerun keyframe"
                                 % (path(directory, prefix), error)) from None
+        # Each pattern takes its numbers and nothing else (a '%' of the prefix doubled,
+        # as keyframe writes it): else every name made from it would be wrong.
+        for key, numbers in (("scene", 1), ("subframe_scene", 2), ("image", 1)):
+            try:
+                values[key] % ((0,) * numbers)
+            except (TypeError, ValueError) as error:
+                raise ManifestError("%s: %s=%s is not a pattern of %d number%s (%s): rerun keyframe"
+                                    % (path(directory, prefix), key, values[key], numbers,
+                                       "s" if numbers > 1 else "", error)) from None
 
     @property
     def pov_scene(self):
