@@ -1,5 +1,9 @@
 // Runs the fuzz entry point over saved inputs, for ctest: every file named, and every
 // file in every directory named. Without libFuzzer, so it builds with any compiler.
+// It names the slowest input and its time (make fuzz's corpus replayed under
+// make sanitize's build: no input may take more than 0.1 s, docs/testing.md); the time
+// is reported, never tested.
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +26,8 @@ int main(int argc, char** argv) {
       inputs.emplace_back(argv[i]);
     }
   }
+  double slowest_ms = 0;
+  fs::path slowest;
   for (const fs::path& path : inputs) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
@@ -31,8 +37,16 @@ int main(int argc, char** argv) {
     std::stringstream buffer;
     buffer << in.rdbuf();
     const std::string bytes = buffer.str();
+    const auto start = std::chrono::steady_clock::now();
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (ms >= slowest_ms) {
+      slowest_ms = ms;
+      slowest = path;
+    }
   }
-  std::printf("%zu inputs replayed\n", inputs.size());
+  std::printf("%zu inputs replayed; the slowest, %s, in %.1f ms\n", inputs.size(),
+              slowest.filename().c_str(), slowest_ms);
   return 0;
 }
