@@ -121,7 +121,7 @@ kf_add_test(cli.frame-times 0 "frame_times_check: 3001 frames at 30/1 fps, 3001 
 kf_add_test(cli.kill 0 "[0-9]+ kills, [1-9][0-9]* while frames were being written, 0 failures"
             LABELS cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill-test $<TARGET_FILE:keyframe>
                                ${KF_EXAMPLE} ${KF_WORK}/kill)
-set_tests_properties(cli.kill PROPERTIES COST 100)  # the longest test: start it first
+set_tests_properties(cli.kill PROPERTIES COST 100)  # among the longest tests: started early
 
 # A full disk, a read-only filesystem and a failing close(): caught, and no half file.
 add_library(fail_io MODULE checkers/fail_io.cpp)

@@ -107,6 +107,8 @@ kf_add_test(render.stop-rerun 0 "stop-rerun-check: 20 renders stopped by SIGTERM
             LABELS render povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/stop-rerun-check $<TARGET_FILE:keyframe>
                     ${PROJECT_SOURCE_DIR}/tools/render-frames ${KF_EXAMPLE} ${KF_WORK}/stop-rerun)
+# The longest test (90 to 150 s, most of it POV-Ray's start-up, not CPU): started first.
+set_tests_properties(render.stop-rerun PROPERTIES COST 200)
 
 # make render with sub-frames (keyframe --motion-blur N): the frames, the mean in linear
 # light, and interrupts; three tests that run side by side (tests/render/blur-render-check).
