@@ -316,20 +316,22 @@ def wait_for(condition, what):
         time.sleep(0.02)
 
 
-def processes_in(directory):
-    """Chunks and POV-Rays working in DIRECTORY (render-chunk's first step is to cd
-    there)."""
-    found = []
+def working_in(directory):
+    """(pid, command line) of each process working in DIRECTORY (render-chunk's first
+    step is to cd there)."""
     for pid in os.listdir("/proc"):
         try:
             if pid.isdigit() and os.readlink("/proc/%s/cwd" % pid) == str(directory):
                 with open("/proc/%s/cmdline" % pid, "rb") as stream:
-                    command = stream.read().replace(b"\0", b" ").decode(errors="replace")
-                if "render-chunk" in command or "povray" in command or "convert" in command:
-                    found.append(command)
+                    yield int(pid), stream.read().replace(b"\0", b" ").decode(errors="replace")
         except OSError:
             pass
-    return found
+
+
+def processes_in(directory):
+    """Chunks and POV-Rays working in DIRECTORY."""
+    return [command for _, command in working_in(directory)
+            if "render-chunk" in command or "povray" in command or "convert" in command]
 
 
 def lock_is_free(directory, prefix="f_"):
@@ -403,14 +405,12 @@ PR_SET_CHILD_SUBREAPER = 36
 def chunk_groups(directory):
     """The process groups of the chunks working in DIRECTORY."""
     groups = set()
-    for pid in os.listdir("/proc"):
-        try:
-            if pid.isdigit() and os.readlink("/proc/%s/cwd" % pid) == str(directory):
-                with open("/proc/%s/cmdline" % pid, "rb") as stream:
-                    if b"render-chunk" in stream.read():
-                        groups.add(os.getpgid(int(pid)))
-        except OSError:
-            pass
+    for pid, command in working_in(directory):
+        if "render-chunk" in command:
+            try:
+                groups.add(os.getpgid(pid))
+            except ProcessLookupError:
+                pass
     return groups
 
 

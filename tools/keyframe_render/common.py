@@ -107,15 +107,13 @@ def lock(tool, directory, prefix):
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
         word, pid = holder(directory, prefix)
-        if word == STOPPING and alive(pid):
+        ending = word == STOPPING and alive(pid)
+        if ending:
             print("%s: the render of %sNNNN.pov in %s is stopping (process %d); waiting for it to end"
                   % (tool, prefix, directory, pid), file=sys.stderr, flush=True)
-            taken = wait_with_timeout(lambda: fcntl.flock(fd, fcntl.LOCK_EX) or True, STOPPING_WAIT)
-        else:
-            taken = None
-        if not taken:
+        if not (ending and wait_with_timeout(lambda: fcntl.flock(fd, fcntl.LOCK_EX) or True, STOPPING_WAIT)):
             os.close(fd)
-            if word == STOPPING and alive(pid):
+            if ending:
                 error(tool, "the render of %sNNNN.pov in %s is still stopping after %d s (process %d)"
                       % (prefix, directory, STOPPING_WAIT, pid))
             else:
