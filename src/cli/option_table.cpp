@@ -29,7 +29,64 @@ GivenOptions OptionTable::given() const {
   return given;
 }
 
-void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
+namespace {
+
+// --camera: a mode's word (any case, a near miss suggested), or path:FILE.
+CLI::Validator camera_word_check(AnimationOptions& options) {
+  return CLI::Validator(
+      [&options](std::string& typed) -> std::string {
+        std::string word = typed;
+        std::transform(word.begin(), word.end(), word.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        using keyframe::CameraMode;
+        const std::pair<const char*, CameraMode> modes[] = {{"frame", CameraMode::frame},
+                                                            {"chase", CameraMode::chase},
+                                                            {"track", CameraMode::track},
+                                                            {"fixed", CameraMode::fixed}};
+        for (const auto& [name, mode] : modes) {
+          if (word == name) {
+            options.camera.mode = mode;
+            return {};
+          }
+        }
+        if (word.compare(0, 5, "path:") == 0) {
+          if (typed.size() == 5) return "path: needs a file, e.g. path:camera.txt";
+          options.camera.mode = CameraMode::path;
+          options.camera_path = typed.substr(5);
+          return {};
+        }
+        std::string closest;
+        for (const auto& [name, mode] : modes) {
+          if (edit_distance(word, name) <= 2) closest = name;
+        }
+        return "'" + typed + "' is not one of frame, chase, track, fixed, path:FILE" +
+               (closest.empty() ? "" : "; did you mean '" + closest + "'?");
+      },
+      "");
+}
+
+// A file name that is not empty; `needs` says what it needs when it is.
+CLI::Validator file_name_check(const std::string& needs) {
+  return CLI::Validator(
+      [needs](std::string& typed) -> std::string { return typed.empty() ? needs : ""; }, "");
+}
+
+// --screenshot: a name ending in .png (any case) before which there is a name.
+CLI::Validator png_name_check() {
+  return CLI::Validator(
+      [](std::string& typed) -> std::string {
+        std::string end = typed.size() >= 4 ? typed.substr(typed.size() - 4) : "";
+        std::transform(end.begin(), end.end(), end.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        return end == ".png" && typed.size() > 4
+                   ? ""
+                   : "needs a file name ending in .png (the picture is a PNG), got '" + typed + "'";
+      },
+      "");
+}
+
+// The input, the frames and the object: what every run needs.
+void add_scene_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
   app.add_flag("--version", table.version, "Print the version and exit");
   app.add_option("INFILE", options.input_path, "Keyframe file, or - for standard input")
       ->type_name("")
@@ -63,6 +120,10 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
       ->capture_default_str()
       ->check(positive_up_to(1e9));
   app.add_flag("--radians", table.radians, "theta is in radians (default: degrees)");
+}
+
+// The camera: its mode and how it frames and moves.
+void add_camera_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
   app.add_option("--camera", table.camera_word,
                  "frame: travel with the object, framed from --camera-direction, smoothed "
                  "over the clip; chase: behind and above its direction of travel; track: "
@@ -71,36 +132,7 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
                  "object")
       ->type_name("frame|chase|track|fixed|path:FILE")
       ->capture_default_str()
-      ->check(CLI::Validator(
-          [&options](std::string& typed) -> std::string {
-            std::string word = typed;
-            std::transform(word.begin(), word.end(), word.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            using keyframe::CameraMode;
-            const std::pair<const char*, CameraMode> modes[] = {{"frame", CameraMode::frame},
-                                                                {"chase", CameraMode::chase},
-                                                                {"track", CameraMode::track},
-                                                                {"fixed", CameraMode::fixed}};
-            for (const auto& [name, mode] : modes) {
-              if (word == name) {
-                options.camera.mode = mode;
-                return {};
-              }
-            }
-            if (word.compare(0, 5, "path:") == 0) {
-              if (typed.size() == 5) return "path: needs a file, e.g. path:camera.txt";
-              options.camera.mode = CameraMode::path;
-              options.camera_path = typed.substr(5);
-              return {};
-            }
-            std::string closest;
-            for (const auto& [name, mode] : modes) {
-              if (edit_distance(word, name) <= 2) closest = name;
-            }
-            return "'" + typed + "' is not one of frame, chase, track, fixed, path:FILE" +
-                   (closest.empty() ? "" : "; did you mean '" + closest + "'?");
-          },
-          ""));
+      ->check(camera_word_check(options));
   table.framing =
       app.add_option("--framing", options.camera.framing,
                      "Share of the image height the object's bounding sphere fills (of the "
@@ -128,6 +160,10 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
           ->type_name("SECONDS")
           ->capture_default_str()
           ->check(zero_up_to(1e6));
+}
+
+// The motion between the keys: path, orientation, timing and motion blur.
+void add_motion_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
   add_choice(app, "--translation", options.interpolation.translation,
              {{"linear", TranslationMode::linear},
               {"catmull-rom", TranslationMode::catmull_rom},
@@ -173,13 +209,13 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
           ->type_name("S")
           ->capture_default_str()
           ->check(share_up_to_one());
+}
+
+// What else a run writes beside the frames.
+void add_file_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
   app.add_flag("--trail", options.trail,
                "Draw the path and the keys in every frame (one include beside the frames)");
-  const CLI::Validator a_path(
-      [](std::string& typed) -> std::string {
-        return typed.empty() ? "needs a file name (or - for standard output)" : "";
-      },
-      "");
+  const CLI::Validator a_path = file_name_check("needs a file name (or - for standard output)");
   app.add_option("--poses", options.poses_path,
                  "Also write a CSV row a frame: time, position, orientation, camera, speed "
                  "(units/s) and angular speed (degrees/s); - for standard output")
@@ -196,11 +232,7 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
                      "for 3D viewers and Blender: .glb (one file) or .gltf (with a .bin); "
                      "OUTPREFIX may then be left out")
           ->type_name("FILE.glb")
-          ->check(CLI::Validator(
-              [](std::string& typed) -> std::string {
-                return typed.empty() ? "needs a file name ending in .glb or .gltf" : "";
-              },
-              ""));
+          ->check(file_name_check("needs a file name ending in .glb or .gltf"));
   table.gltf_mesh =
       app.add_option("--gltf-mesh", options.gltf_mesh_path,
                      "The object's model in the --gltf asset, a .glb or .gltf (default: the "
@@ -211,22 +243,16 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
       "--gltf-bake", options.gltf_bake,
       "In the --gltf asset, every channel one key a frame, also where glTF could hold the "
       "curve itself: for importers that interpolate otherwise (Blender 3.4)");
+}
+
+// The window and its screenshot.
+void add_window_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
   table.screenshot =
       app.add_option("--screenshot", options.screenshot_path,
                      "With no OUTPREFIX: draw the viewer's view at --at (or --at-frame) into "
                      "this PNG, off-screen, and exit (no window, no display needed)")
           ->type_name("FILE.png")
-          ->check(CLI::Validator(
-              [](std::string& typed) -> std::string {
-                std::string end = typed.size() >= 4 ? typed.substr(typed.size() - 4) : "";
-                std::transform(end.begin(), end.end(), end.begin(),
-                               [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-                return end == ".png" && typed.size() > 4
-                           ? ""
-                           : "needs a file name ending in .png (the picture is a PNG), got '" +
-                                 typed + "'";
-              },
-              ""));
+          ->check(png_name_check());
   table.at = app.add_option("--at", options.at_time,
                             "The time shown, in seconds: the --screenshot's, or where the window "
                             "starts, paused (default: the first frame)")
@@ -240,6 +266,10 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
                  {{"scene", false}, {"transparent", true}},
                  "scene: the ground and the sky; transparent (with --screenshot): the object "
                  "alone on alpha 0, a matte for compositing");
+}
+
+// How a run checks and reports.
+void add_run_options(CLI::App& app, AnimationOptions& options) {
   app.add_flag("--check", options.check,
                "Check the keyframe file, the options and the template; write nothing");
   app.add_flag("--quiet", options.quiet, "Print no warnings");
@@ -248,6 +278,18 @@ void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
       ->type_name("N")
       ->capture_default_str()
       ->check(whole_number(std::uint64_t{1}, std::uint64_t{1} << 53));
+}
+
+}  // namespace
+
+void add_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
+  // In this order in --help.
+  add_scene_options(app, options, table);
+  add_camera_options(app, options, table);
+  add_motion_options(app, options, table);
+  add_file_options(app, options, table);
+  add_window_options(app, options, table);
+  add_run_options(app, options);
 }
 
 }  // namespace keyframe::cli
