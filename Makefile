@@ -174,7 +174,7 @@ bench: deps-bench
 	@tools/bench $(BENCH_BUILD)
 
 # shellcheck on every shell script, clang-format (.clang-format) on every C++ file git
-# tracks; not in .ci/run until the sources are formatted.
+# tracks; .ci/run runs it first.
 lint: deps-lint
 	@tools/lint
 
