@@ -78,6 +78,7 @@ include(view/window.cmake)
 include(make/tests.cmake)
 include(blender/tests.cmake)
 include(view/tests.cmake)
+include(docs/tests.cmake)
 
 # Every test with a pass regex checks its exit status: it was added by kf_add_test or
 # kf_expect, which run it under a wrapper that prints "test failed: " on a wrong
