@@ -40,6 +40,6 @@ kf_broken_readme(readme-names-broken
   "$a\\    make no-such-target NO_SUCH_VARIABLE=1 KFLAGS=\"--no-such-option\""
   -- ${KF_README_CHECK} names @COPY@ ${PROJECT_SOURCE_DIR} $<TARGET_FILE:keyframe>)
 kf_broken_readme(readme-tests-broken
-  "lists the label no-such-label, which no test has.*does not list the label view.*names the test render.no-such-test.*says 1 tests, ctest lists"
-  "s/`view`, `docs`)/`docs`, `no-such-label`)/" "s/`render.stop-rerun`/`render.no-such-test`/" "s/([0-9]* tests/(1 tests/"
+  "lists the label no-such-label, which no test has.*does not list the label style.*names the test render.no-such-test.*says 1 tests, ctest lists"
+  "s/`docs`, `style`)/`docs`, `no-such-label`)/" "s/`render.stop-rerun`/`render.no-such-test`/" "s/([0-9]* tests/(1 tests/"
   -- ${KF_README_CHECK} tests @COPY@ ${CMAKE_BINARY_DIR})
