@@ -18,6 +18,52 @@
 // centre, the part already travelled in orange and the rest in cyan, with a small
 // magenta marker at every key.
 
+// The scenery's numbers. The viewer (keyframe-view) reads the block between the two
+// marker lines below from the template it is given and draws its window's ground, sky,
+// fog, lights and trail with them, so an edit here changes the window as well as
+// POV-Ray's frames; a template without the block is drawn with these defaults. Inside
+// it only comments, blank lines and `#declare KF_Name = number;` or
+// `#declare KF_Name = <x, y, z>;` may stand (docs/viewer.md): keyframe reports any
+// other line as an error, since the viewer could not draw what it says.
+// keyframe-scenery: begin
+// The ground: a checker of these two colours, diffuse and ambient as its finish says.
+#declare KF_Ground_Light = <0.82, 0.84, 0.80>;
+#declare KF_Ground_Dark = <0.36, 0.42, 0.38>;
+#declare KF_Ground_Diffuse = 0.8;
+#declare KF_Ground_Ambient = 0.05;
+// Its height: this many object radii below the path's lowest point, and below the
+// camera's lowest by the second.
+#declare KF_Ground_Below_Path = 1.05;
+#declare KF_Ground_Below_Camera = 0.1;
+// The squares' rule (below): the finest at least this many largest steps a frame
+// across, each level this many times the last, squares about 1 / KF_Square_Distance of
+// their distance from the camera, enough levels to reach KF_Square_Reach times the
+// camera's height or view, and each level alone up to this share of its distances.
+#declare KF_Square_Steps = 2;
+#declare KF_Square_Growth = 4;
+#declare KF_Square_Distance = 8;
+#declare KF_Square_Reach = 60;
+#declare KF_Square_Blend = 0.75;
+// The sky's gradient, from the horizon up: KF_Sky_Band at KF_Sky_Band_At of the way.
+#declare KF_Sky_Horizon = <0.72, 0.82, 0.96>;
+#declare KF_Sky_Band = <0.42, 0.60, 0.92>;
+#declare KF_Sky_Band_At = 0.12;
+#declare KF_Sky_Zenith = <0.15, 0.30, 0.75>;
+// Ground fog: its colour, and its distance in fog heights.
+#declare KF_Fog_Colour = <0.75, 0.84, 0.96>;
+#declare KF_Fog_Distance = 20;
+// The sun and the fill light: where they shine from, seen from the path's centre.
+#declare KF_Sun_Direction = <-0.7, 1.6, -1.0>;
+#declare KF_Sun_Colour = <1.0, 0.97, 0.9>;
+#declare KF_Sun_Brightness = 1.1;
+#declare KF_Fill_Direction = <1.0, 0.6, -0.5>;
+#declare KF_Fill_Colour = 0.35;
+// The trail (--trail): travelled, ahead, and the keys' markers.
+#declare KF_Trail_Travelled_Colour = <1.0, 0.42, 0.08>;
+#declare KF_Trail_Ahead_Colour = <0.05, 0.8, 1.0>;
+#declare KF_Trail_Key_Colour = <0.95, 0.12, 0.75>;
+// keyframe-scenery: end
+
 #ifndef (KF_Scenery)
   #declare KF_Scenery = true;
 #end
@@ -52,7 +98,7 @@ global_settings { assumed_gamma 1.0 }
 
   // The ground stays just below the lowest point the object reaches, and below every
   // place the camera goes (a camera under the ground would see nothing).
-  #local KF_Ground_Y = min(KF_Path_Min.y - 1.05 * KF_R, KF_Camera_Min.y - 0.1 * KF_R);
+  #local KF_Ground_Y = min(KF_Path_Min.y - KF_Ground_Below_Path * KF_R, KF_Camera_Min.y - KF_Ground_Below_Camera * KF_R);
   // The camera's height above it, and how far it looks: the squares and the fog
   // scale with these, not with the path.
   #local KF_Height = max(KF_Camera_Location.y - KF_Ground_Y, KF_R);
@@ -71,8 +117,8 @@ global_settings { assumed_gamma 1.0 }
   // frame, if that is more: ground that passes by more than half a square a frame only
   // flickers. (Smaller squares would read as well but cost antialiasing: every edge in
   // view is supersampled.)
-  #local KF_Finest = max(KF_R, 2 * KF_Path_Step);
-  #local KF_Levels = max(1, ceil(ln(60 * max(KF_Height, KF_View) * KF_Zoom / KF_Finest) / ln(4)));
+  #local KF_Finest = max(KF_R, KF_Square_Steps * KF_Path_Step);
+  #local KF_Levels = max(1, ceil(ln(KF_Square_Reach * max(KF_Height, KF_View) * KF_Zoom / KF_Finest) / ln(KF_Square_Growth)));
   #local KF_CX = KF_Camera_Location.x;
   #local KF_CY = KF_Camera_Location.y;
   #local KF_CZ = KF_Camera_Location.z;
@@ -82,7 +128,7 @@ global_settings { assumed_gamma 1.0 }
       pigment {
         function {
           min(1, ln(max(1, KF_Zoom * sqrt((x - KF_CX) * (x - KF_CX) + (y - KF_CY) * (y - KF_CY) + (z - KF_CZ) * (z - KF_CZ))
-                           / (8 * KF_Finest))) / ln(4) / KF_Levels)
+                           / (KF_Square_Distance * KF_Finest))) / ln(KF_Square_Growth) / KF_Levels)
         }
         pigment_map {
           #local KF_L = 0;
@@ -90,32 +136,32 @@ global_settings { assumed_gamma 1.0 }
             // Each level alone over most of its distances, blending into the next only
             // over the last quarter: a crisp checker, with no hard seam.
             #local KF_Checker = pigment {
-              checker rgb <0.82, 0.84, 0.80>, rgb <0.36, 0.42, 0.38>
+              checker rgb KF_Ground_Light, rgb KF_Ground_Dark
               // Half a square up: the plane cuts the pattern mid-cell, not on a
               // boundary where rounding would speckle it.
-              translate 0.5 * y scale KF_Finest * pow(4, KF_L) translate KF_Ground_Y * y
+              translate 0.5 * y scale KF_Finest * pow(KF_Square_Growth, KF_L) translate KF_Ground_Y * y
             }
             [KF_L / KF_Levels KF_Checker]
-            [(KF_L + 0.75) / KF_Levels KF_Checker]
+            [(KF_L + KF_Square_Blend) / KF_Levels KF_Checker]
             #local KF_L = KF_L + 1;
           #end
         }
       }
-      finish { diffuse 0.8 ambient 0.05 }
+      finish { diffuse KF_Ground_Diffuse ambient KF_Ground_Ambient }
     }
   }
 
   sky_sphere {
     pigment {
       gradient y
-      color_map { [0.0 rgb <0.72, 0.82, 0.96>] [0.12 rgb <0.42, 0.60, 0.92>] [1.0 rgb <0.15, 0.30, 0.75>] }
+      color_map { [0.0 rgb KF_Sky_Horizon] [KF_Sky_Band_At rgb KF_Sky_Band] [1.0 rgb KF_Sky_Zenith] }
     }
   }
 
   // Haze towards the horizon, where even the scaled squares are foreshortened into
   // noise; ground fog thins with height, so the sky above and the object stay clear.
   fog {
-    fog_type 2 distance 20 * max(KF_Height, KF_View / 2) rgb <0.75, 0.84, 0.96>
+    fog_type 2 distance KF_Fog_Distance * max(KF_Height, KF_View / 2) rgb KF_Fog_Colour
     fog_offset KF_Ground_Y fog_alt max(KF_Height, KF_View / 2)
   }
 
@@ -123,12 +169,12 @@ global_settings { assumed_gamma 1.0 }
   // view; parallel, so it lights every part of a long path from the same side.
   #local KF_Reach = KF_Path_Radius + KF_R + vlength(KF_Camera_Max - KF_Camera_Min);
   light_source {
-    KF_Path_Center + <-0.7, 1.6, -1.0> * 8 * KF_Reach rgb <1.0, 0.97, 0.9> * 1.1
+    KF_Path_Center + KF_Sun_Direction * 8 * KF_Reach rgb KF_Sun_Colour * KF_Sun_Brightness
     parallel point_at KF_Path_Center
   }
   // Fill from the other side without shadows, so no face goes black.
   light_source {
-    KF_Path_Center + <1.0, 0.6, -0.5> * 8 * KF_Reach rgb 0.35 shadowless
+    KF_Path_Center + KF_Fill_Direction * 8 * KF_Reach rgb KF_Fill_Colour shadowless
     parallel point_at KF_Path_Center
   }
 #end
@@ -144,9 +190,9 @@ global_settings { assumed_gamma 1.0 }
   // Lit by its own emission alone, so it reads the same in sun and in shade, and
   // nothing in the scene changes it but fog.
   #local KF_Trail_Finish = finish { emission 1 diffuse 0 ambient 0 specular 0 }
-  #local KF_Trail_Travelled = texture { pigment { rgb <1.0, 0.42, 0.08> } finish { KF_Trail_Finish } }
-  #local KF_Trail_Ahead = texture { pigment { rgb <0.05, 0.8, 1.0> } finish { KF_Trail_Finish } }
-  #local KF_Trail_Key = texture { pigment { rgb <0.95, 0.12, 0.75> } finish { KF_Trail_Finish } }
+  #local KF_Trail_Travelled = texture { pigment { rgb KF_Trail_Travelled_Colour } finish { KF_Trail_Finish } }
+  #local KF_Trail_Ahead = texture { pigment { rgb KF_Trail_Ahead_Colour } finish { KF_Trail_Finish } }
+  #local KF_Trail_Key = texture { pigment { rgb KF_Trail_Key_Colour } finish { KF_Trail_Finish } }
 
   // From A to B: a cone between their radii, and a sphere at B that rounds the joint
   // with the next piece. A piece shorter than a millionth of its width is left to the
