@@ -19,6 +19,12 @@ struct LineFormat {
   const char* record;  // "a keyframe", "a table line"
 };
 
+enum class NumberStatus { ok, not_a_number, not_finite, out_of_range };
+
+// A number as the keyframe files write it (a leading '+' allowed), in `value` when the
+// status is ok.
+NumberStatus parse_number(std::string_view token, double& value);
+
 // Parses one line of `format` (comments, blank lines, comma and/or space separators;
 // docs/file-format.md). True when it held a whole record, with `values` and
 // `columns` filled; false for a blank or comment line, or after reporting an error.

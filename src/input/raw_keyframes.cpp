@@ -26,7 +26,7 @@ namespace {
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 bool ends_token(char c) { return is_space(c) || c == ',' || c == '#'; }
 
-enum class NumberStatus { ok, not_a_number, not_finite, out_of_range };
+}  // namespace
 
 NumberStatus parse_number(std::string_view token, double& value) {
   std::string_view digits = token;
@@ -44,6 +44,8 @@ NumberStatus parse_number(std::string_view token, double& value) {
   if (!std::isfinite(value)) return NumberStatus::not_finite;
   return NumberStatus::ok;
 }
+
+namespace {
 
 // The length of the UTF-8 sequence starting at text[i], or 0 when it is not one
 // (overlong forms, surrogates and code points past U+10FFFF included, as RFC 3629

@@ -62,6 +62,16 @@ std::string read_template(const std::string& path) {
   return text;
 }
 
+// The template's scenery block, which the viewer draws with, checked in every run: a
+// block the viewer cannot read is an error in the batch run too, so that the window
+// and the frames never disagree about one template. False after reporting its errors.
+bool load_scenery(const AnimationOptions& options, PlannedAnimation& plan, std::ostream& messages) {
+  Diagnostics diagnostics(options.template_path);
+  const std::optional<Scenery> scenery = read_scenery(plan.template_text, diagnostics);
+  if (scenery) plan.scenery = *scenery;
+  return !report(diagnostics, {options.quiet, options.werror}, messages) && scenery;
+}
+
 // --camera path:FILE: read, parsed and checked like the keyframes, and against the
 // object's path (no key inside the object). False after reporting its errors.
 bool load_camera_path(const AnimationOptions& options, PlannedAnimation& plan,
@@ -144,6 +154,7 @@ std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& o
   if (!load_track(options, *plan, messages)) return nullptr;
 
   plan->template_text = read_template(options.template_path);
+  if (!load_scenery(options, *plan, messages)) return nullptr;
   plan->scene.template_include = include_file_name(options.template_path, "template");
   plan->timing = checked_timing(options, *plan->track);
   plan->interpolator.emplace(*plan->track, interpolation);

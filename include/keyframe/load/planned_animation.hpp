@@ -13,6 +13,7 @@
 
 #include "keyframe/camera/camera.hpp"
 #include "keyframe/camera/camera_path.hpp"
+#include "keyframe/input/scenery.hpp"
 #include "keyframe/input/track.hpp"
 #include "keyframe/load/animation_options.hpp"
 #include "keyframe/motion/interpolate.hpp"
@@ -63,6 +64,7 @@ struct PlannedAnimation {
   std::optional<CameraPlanner> camera;     // every view of the clip, checked
   SceneSettings scene;                     // its trail_include is the writers' to set
   std::string template_text;               // --template, which declares KF_Object
+  Scenery scenery;                         // its block (input/scenery.hpp), or the defaults
 };
 
 // Reads every input the options name (the keyframes, an --ease table, a --camera path,
