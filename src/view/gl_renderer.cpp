@@ -14,20 +14,21 @@ namespace keyframe::view {
 
 namespace {
 
-// The template's lights (templates/default.inc): a parallel sun from
-// <-0.7, 1.6, -1.0> of the path's centre, and a shadowless fill from <1.0, 0.6, -0.5>.
-// Its finishes: POV-Ray's default diffuse 0.6 and ambient 0.1 for the object, the
-// ground's diffuse 0.8 and ambient 0.05.
+// The template's lights, a parallel sun and a shadowless parallel fill, and the
+// ground's finish: uniforms from its scenery block (set_scenery). The object's finish
+// is POV-Ray's default, diffuse 0.6 and ambient 0.1, as the template gives it none.
 constexpr const char* kLighting = R"(
-const vec3 kSunDirection = normalize(vec3(-0.7, 1.6, -1.0));
-const vec3 kSunColour = vec3(1.0, 0.97, 0.9) * 1.1;
-const vec3 kFillDirection = normalize(vec3(1.0, 0.6, -0.5));
-const vec3 kFillColour = vec3(0.35);
-// The ground's light (its finish: diffuse 0.8, ambient 0.05), in the sun or in the
-// object's shadow, where only the shadowless fill and the ambient reach it.
+uniform vec3 sun_direction;  // towards the sun, normalised
+uniform vec3 sun_colour;     // times its brightness
+uniform vec3 fill_direction;
+uniform vec3 fill_colour;
+uniform float ground_diffuse;
+uniform float ground_ambient;
+// The ground's light, in the sun or in the object's shadow, where only the shadowless
+// fill and the ambient reach it.
 vec3 ground_light(bool in_sun) {
-  vec3 shade = vec3(0.05) + kFillColour * 0.8 * max(kFillDirection.y, 0.0);
-  return in_sun ? shade + kSunColour * 0.8 * max(kSunDirection.y, 0.0) : shade;
+  vec3 shade = vec3(ground_ambient) + fill_colour * ground_diffuse * max(fill_direction.y, 0.0);
+  return in_sun ? shade + sun_colour * ground_diffuse * max(sun_direction.y, 0.0) : shade;
 }
 // POV-Ray renders in linear light (assumed_gamma 1.0) and writes sRGB.
 vec3 to_srgb(vec3 c) {
@@ -62,12 +63,12 @@ uniform mat4 projection;
 // object's shadow falls on the template's plane (the only surface it can fall on).
 uniform bool shadow;
 uniform float ground_height;  // the ground's y relative to the camera
+uniform vec3 sun_direction;   // kLighting's
 out vec3 world_normal;
 out vec3 to_camera;
-const vec3 kSun = normalize(vec3(-0.7, 1.6, -1.0));  // kLighting's kSunDirection
 void main() {
   vec3 p = rotation * position + offset;
-  if (shadow) p -= kSun * ((p.y - ground_height) / kSun.y);
+  if (shadow) p -= sun_direction * ((p.y - ground_height) / sun_direction.y);
   world_normal = rotation * normal;
   to_camera = -p;
   gl_Position = projection * eye * vec4(p, 1.0);
@@ -79,7 +80,6 @@ in vec3 world_normal;
 in vec3 to_camera;
 uniform vec3 colour;
 uniform float specular;
-uniform bool transparent;
 uniform bool shadow;
 uniform float ground_height;  // the ground's y relative to the camera
 out vec4 result;
@@ -101,8 +101,8 @@ void main() {
   vec3 light = vec3(0.1);
   vec3 highlight = vec3(0.0);
   for (int i = 0; i < 2; ++i) {
-    vec3 l = i == 0 ? kSunDirection : kFillDirection;
-    vec3 c = i == 0 ? kSunColour : kFillColour;
+    vec3 l = i == 0 ? sun_direction : fill_direction;
+    vec3 c = i == 0 ? sun_colour : fill_colour;
     light += c * 0.6 * max(dot(n, l), 0.0);
     highlight += c * specular * pow(max(dot(n, normalize(l + v)), 0.0), 60.0);
   }
@@ -120,10 +120,10 @@ void main() {
 }
 )";
 
-// The ground of templates/default.inc: a checker whose squares grow 4 times a level
-// with distance from the camera, each level alone over most of its distances and
-// blending into the next over the last quarter; the sky_sphere's gradient; the ground
-// fog. Coordinates are relative to the camera; `pattern_origin` is the camera's x, z
+// The ground of templates/default.inc: a checker whose squares grow square_growth
+// times a level with distance from the camera, each level alone over the first
+// square_blend of its distances and blending into the next over the rest; the
+// sky_sphere's gradient; the ground fog. Coordinates are relative to the camera; `pattern_origin` is the camera's x, z
 // reduced modulo the coarsest checker's period, so large coordinates keep precision.
 constexpr const char* kGroundFragment = R"(
 in vec2 ndc;
@@ -137,20 +137,29 @@ uniform vec2 pattern_origin;
 uniform float finest;
 uniform float levels;
 uniform float zoom;
+uniform vec3 ground_light_colour;
+uniform vec3 ground_dark_colour;
+uniform float square_growth;
+uniform float square_distance;
+uniform float square_blend;
+uniform vec3 sky_horizon;
+uniform vec3 sky_band;
+uniform float sky_band_at;
+uniform vec3 sky_zenith;
+uniform vec3 fog_colour;
 out vec4 result;
 
 vec3 checker(vec2 p, float level) {
-  float s = finest * pow(4.0, level);
+  float s = finest * pow(square_growth, level);
   vec2 cell = floor(p / s);
-  return mod(cell.x + cell.y, 2.0) < 0.5 ? vec3(0.36, 0.42, 0.38) : vec3(0.82, 0.84, 0.80);
+  return mod(cell.x + cell.y, 2.0) < 0.5 ? ground_dark_colour : ground_light_colour;
 }
 
 vec3 sky(vec3 d) {
   float g = fract(d.y);
-  vec3 c0 = vec3(0.72, 0.82, 0.96), c1 = vec3(0.42, 0.60, 0.92), c2 = vec3(0.15, 0.30, 0.75);
-  return g < 0.12 ? mix(c0, c1, g / 0.12) : mix(c1, c2, (g - 0.12) / 0.88);
+  return g < sky_band_at ? mix(sky_horizon, sky_band, g / sky_band_at)
+                         : mix(sky_band, sky_zenith, (g - sky_band_at) / (1.0 - sky_band_at));
 }
-
 
 void main() {
   vec3 d = normalize(forward + ndc.x * tan_half.x * right + ndc.y * tan_half.y * up);
@@ -161,19 +170,19 @@ void main() {
     float t = ground_height / d.y;
     vec3 hit = d * t;
     vec2 p = pattern_origin + hit.xz;
-    float f = min(1.0, log(max(1.0, zoom * t / (8.0 * finest))) / log(4.0) / levels);
+    float f = min(1.0, log(max(1.0, zoom * t / (square_distance * finest))) / log(square_growth) / levels);
     float level = f * levels;
     float l0 = floor(level);
-    float blend = clamp((level - l0 - 0.75) / 0.25, 0.0, 1.0);
+    float blend = clamp((level - l0 - square_blend) / (1.0 - square_blend), 0.0, 1.0);
     vec3 pigment = mix(checker(p, l0), checker(p, l0 + 1.0), blend);
     vec3 ground = pigment * ground_light(true);
     float seen = fog_transmission(camera_height, d.y, t);
-    colour = mix(vec3(0.75, 0.84, 0.96), ground, seen);
+    colour = mix(fog_colour, ground, seen);
     float eye_depth = dot(hit, forward);
     depth = clamp(1.0 - near / eye_depth, 0.0, 1.0);
   } else {
     float seen = d.y > 0.0 ? exp(-fog_altitude / d.y * exp(-max(camera_height, 0.0) / fog_altitude) / fog_distance) : 0.0;
-    colour = mix(vec3(0.75, 0.84, 0.96), sky(d), seen);
+    colour = mix(fog_colour, sky(d), seen);
   }
   gl_FragDepth = depth;
   result = vec4(to_srgb(colour), 1.0);
@@ -370,23 +379,79 @@ void Renderer::set_animation(ViewedAnimation& animation) {
 
 namespace {
 
-void push_vertex(std::vector<float>& out, Vec3 p, Vec3 camera, const std::array<float, 4>& c) {
+void push_vertex(std::vector<float>& out, Vec3 p, Vec3 camera, Vec3 colour) {
   const Vec3 r = p - camera;
   out.insert(out.end(), {static_cast<float>(r.x), static_cast<float>(r.y), static_cast<float>(r.z),
-                         c[0], c[1], c[2], c[3]});
+                         static_cast<float>(colour.x), static_cast<float>(colour.y),
+                         static_cast<float>(colour.z), 1.0f});
+}
+
+// The template's scenery block, for the shaders that draw with it.
+void set_scenery(GLuint p, const Scenery& scenery) {
+  uniform(p, "sun_direction", normalized(scenery.sun_direction));
+  uniform(p, "sun_colour", scenery.sun_colour * scenery.sun_brightness);
+  uniform(p, "fill_direction", normalized(scenery.fill_direction));
+  uniform(p, "fill_colour", scenery.fill_colour);
+  glUniform1f(at(p, "ground_diffuse"), static_cast<float>(scenery.ground_diffuse));
+  glUniform1f(at(p, "ground_ambient"), static_cast<float>(scenery.ground_ambient));
 }
 
 }  // namespace
 
+// What every pass of one picture shares.
+struct Renderer::Frame {
+  const DrawRequest& request;
+  const Projection& eye;
+  std::array<float, 16> rotation;
+  std::array<float, 16> lens;
+  // The template's fog, from the animation camera (KF_Camera_Location and the rest):
+  // the ground's and the shadow's.
+  float fog_distance;
+  float fog_altitude;
+  double height_above;  // KF_Height
+  double view_length;   // KF_View
+
+  explicit Frame(const DrawRequest& r)
+      : request(r),
+        eye(r.eye),
+        rotation(eye_rotation(r.eye)),
+        lens(infinite_perspective(r.eye, r.near)),
+        height_above(std::max(r.animation_camera.location.y - r.ground.y, r.object_radius)),
+        view_length(length(r.animation_camera.look_at - r.animation_camera.location)) {
+    const double altitude = std::max(height_above, view_length / 2);
+    fog_distance = static_cast<float>(r.scenery.fog_distance * altitude);
+    fog_altitude = static_cast<float>(altitude);
+  }
+};
+
 void Renderer::draw(const DrawRequest& request, int x, int y, int width, int height) {
   const GlLeakScope gl_calls;
+  const Frame frame(request);
+  begin(frame, x, y, width, height);
+  if (!request.transparent) draw_ground(frame);
+  // The object, after its shadow on the ground.
+  if (!request.transparent && request.eye.location.y > request.ground.y) draw_shadow(frame);
+  draw_mesh(frame);
+  if (!request.transparent && (request.trail || request.orbit_extras)) {
+    std::vector<float> lines, points;
+    add_trail(frame, lines, points);
+    if (request.orbit_extras) add_camera(frame, lines, points);
+    draw_lines(frame, lines, points);
+  }
+  glBindVertexArray(0);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::begin(const Frame& frame, int x, int y, int width, int height) {
   glViewport(x, y, width, height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(x, y, width, height);
-  if (request.transparent) {
+  if (frame.request.transparent) {
     glClearColor(0, 0, 0, 0);
   } else {
-    glClearColor(0.75f, 0.84f, 0.96f, 1);
+    const Vec3 fog = frame.request.scenery.fog_colour;
+    glClearColor(static_cast<float>(fog.x), static_cast<float>(fog.y), static_cast<float>(fog.z),
+                 1);
   }
   glClearDepth(1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -394,158 +459,177 @@ void Renderer::draw(const DrawRequest& request, int x, int y, int width, int hei
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
+}
 
-  const Projection& eye = request.eye;
-  const std::array<float, 16> rotation = eye_rotation(eye);
-  const std::array<float, 16> lens = infinite_perspective(eye, request.near);
+// The sky, the fog and the ground, ray cast for every pixel.
+void Renderer::draw_ground(const Frame& frame) {
+  const DrawRequest& request = frame.request;
+  const Projection& eye = frame.eye;
+  const Scenery& scenery = request.scenery;
+  const GLuint p = gl_->ground;
+  glUseProgram(p);
+  set_scenery(p, scenery);
+  uniform(p, "right", eye.right);
+  uniform(p, "up", eye.up);
+  uniform(p, "forward", eye.forward);
+  glUniform2f(at(p, "tan_half"), static_cast<float>(eye.tan_half_width),
+              static_cast<float>(eye.tan_half_height));
+  glUniform1f(at(p, "near"), static_cast<float>(request.near));
+  // The template's rule for the squares, from the same camera.
+  // KF_Zoom, 2 tan(angle / 2) of POV-Ray's horizontal angle: the planned image's width
+  // at the vertical field of view drawn (a window of another shape keeps that one).
+  const double zoom = 2 * eye.tan_half_height * request.planned_aspect;
+  const double finest = request.ground.finest;
+  const double growth = scenery.square_growth;
+  const double reach = scenery.square_reach * std::max(frame.height_above, frame.view_length);
+  const double levels =
+      std::max(1.0, std::ceil(std::log(reach * zoom / finest) / std::log(growth)));
+  const double period = 2 * finest * std::pow(growth, levels + 1);
+  glUniform1f(at(p, "ground_height"), static_cast<float>(request.ground.y - eye.location.y));
+  glUniform2f(at(p, "pattern_origin"), static_cast<float>(std::fmod(eye.location.x, period)),
+              static_cast<float>(std::fmod(eye.location.z, period)));
+  glUniform1f(at(p, "finest"), static_cast<float>(finest));
+  glUniform1f(at(p, "levels"), static_cast<float>(levels));
+  glUniform1f(at(p, "zoom"), static_cast<float>(zoom));
+  glUniform1f(at(p, "fog_distance"), frame.fog_distance);
+  glUniform1f(at(p, "fog_altitude"), frame.fog_altitude);
+  uniform(p, "ground_light_colour", scenery.ground_light);
+  uniform(p, "ground_dark_colour", scenery.ground_dark);
+  glUniform1f(at(p, "square_growth"), static_cast<float>(growth));
+  glUniform1f(at(p, "square_distance"), static_cast<float>(scenery.square_distance));
+  glUniform1f(at(p, "square_blend"), static_cast<float>(scenery.square_blend));
+  uniform(p, "sky_horizon", scenery.sky_horizon);
+  uniform(p, "sky_band", scenery.sky_band);
+  glUniform1f(at(p, "sky_band_at"), static_cast<float>(scenery.sky_band_at));
+  uniform(p, "sky_zenith", scenery.sky_zenith);
+  uniform(p, "fog_colour", scenery.fog_colour);
+  glBindVertexArray(gl_->empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
 
-  // The template's fog, from the animation camera (KF_Camera_Location and the rest):
-  // the ground's and the shadow's.
-  const CameraView& camera = request.animation_camera;
-  const double height_above = std::max(camera.location.y - request.ground.y, request.object_radius);
-  const double view_length = length(camera.look_at - camera.location);
-  const float fog_distance = static_cast<float>(20 * std::max(height_above, view_length / 2));
-  const float fog_altitude = static_cast<float>(std::max(height_above, view_length / 2));
-
-  if (request.scenery && !request.transparent) {
-    const GLuint p = gl_->ground;
-    glUseProgram(p);
-    uniform(p, "right", eye.right);
-    uniform(p, "up", eye.up);
-    uniform(p, "forward", eye.forward);
-    glUniform2f(at(p, "tan_half"), static_cast<float>(eye.tan_half_width),
-                static_cast<float>(eye.tan_half_height));
-    glUniform1f(at(p, "near"), static_cast<float>(request.near));
-    // The template's rule for the squares, from the same camera.
-    // KF_Zoom, 2 tan(angle / 2) of POV-Ray's horizontal angle: the planned image's width
-    // at the vertical field of view drawn (a window of another shape keeps that one).
-    const double zoom = 2 * eye.tan_half_height * request.planned_aspect;
-    const double finest = request.ground.finest;
-    const double levels =
-        std::max(1.0, std::ceil(std::log(60 * std::max(height_above, view_length) * zoom / finest) /
-                                std::log(4)));
-    const double period = 2 * finest * std::pow(4.0, levels + 1);
-    glUniform1f(at(p, "ground_height"), static_cast<float>(request.ground.y - eye.location.y));
-    glUniform2f(at(p, "pattern_origin"), static_cast<float>(std::fmod(eye.location.x, period)),
-                static_cast<float>(std::fmod(eye.location.z, period)));
-    glUniform1f(at(p, "finest"), static_cast<float>(finest));
-    glUniform1f(at(p, "levels"), static_cast<float>(levels));
-    glUniform1f(at(p, "zoom"), static_cast<float>(zoom));
-    glUniform1f(at(p, "fog_distance"), fog_distance);
-    glUniform1f(at(p, "fog_altitude"), fog_altitude);
-    glBindVertexArray(gl_->empty_vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+// The mesh program with the object's pose and the camera, for its shadow and itself.
+void Renderer::use_mesh(const Frame& frame) {
+  const DrawRequest& request = frame.request;
+  const GLuint p = gl_->mesh;
+  glUseProgram(p);
+  set_scenery(p, request.scenery);
+  const Mat3 m = rotation_matrix(request.pose.orientation);
+  float r[9];
+  for (int c = 0; c < 3; ++c) {
+    const Vec3 column = m.column(c);
+    r[c * 3 + 0] = static_cast<float>(column.x);
+    r[c * 3 + 1] = static_cast<float>(column.y);
+    r[c * 3 + 2] = static_cast<float>(column.z);
   }
+  glUniformMatrix3fv(at(p, "rotation"), 1, GL_FALSE, r);
+  uniform(p, "offset", request.pose.position - frame.eye.location);
+  glUniformMatrix4fv(at(p, "eye"), 1, GL_FALSE, frame.rotation.data());
+  glUniformMatrix4fv(at(p, "projection"), 1, GL_FALSE, frame.lens.data());
+  glUniform1f(at(p, "ground_height"), static_cast<float>(request.ground.y - frame.eye.location.y));
+}
 
-  // The object, after its shadow on the ground.
-  {
-    const GLuint p = gl_->mesh;
-    glUseProgram(p);
-    const Mat3 m = rotation_matrix(request.pose.orientation);
-    float r[9];
-    for (int c = 0; c < 3; ++c) {
-      const Vec3 column = m.column(c);
-      r[c * 3 + 0] = static_cast<float>(column.x);
-      r[c * 3 + 1] = static_cast<float>(column.y);
-      r[c * 3 + 2] = static_cast<float>(column.z);
-    }
-    glUniformMatrix3fv(at(p, "rotation"), 1, GL_FALSE, r);
-    uniform(p, "offset", request.pose.position - eye.location);
-    glUniformMatrix4fv(at(p, "eye"), 1, GL_FALSE, rotation.data());
-    glUniformMatrix4fv(at(p, "projection"), 1, GL_FALSE, lens.data());
-    glUniform1i(at(p, "transparent"), request.transparent ? 1 : 0);
-    glUniform1f(at(p, "ground_height"), static_cast<float>(request.ground.y - eye.location.y));
-    if (request.scenery && !request.transparent && eye.location.y > request.ground.y) {
-      // Multiplies the ground by the share of its light that is not the sun's, once
-      // (the stencil keeps overlapping triangles from darkening it twice).
-      glUniform1f(at(p, "fog_distance"), fog_distance);
-      glUniform1f(at(p, "fog_altitude"), fog_altitude);
-      glUniform1i(at(p, "shadow"), 1);
-      glEnable(GL_STENCIL_TEST);
-      glClear(GL_STENCIL_BUFFER_BIT);
-      glStencilFunc(GL_EQUAL, 0, 0xff);
-      glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_ZERO, GL_SRC_COLOR);
-      glDepthMask(GL_FALSE);
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(-1, -1);
-      for (const Part& part : gl_->parts) {
-        glBindVertexArray(part.vao);
-        glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, nullptr);
-      }
-      glDisable(GL_POLYGON_OFFSET_FILL);
-      glDepthMask(GL_TRUE);
-      glDisable(GL_BLEND);
-      glDisable(GL_STENCIL_TEST);
-    }
-    glUniform1i(at(p, "shadow"), 0);
-    for (const Part& part : gl_->parts) {
-      uniform(p, "colour", part.colour);
-      glUniform1f(at(p, "specular"), static_cast<float>(part.specular));
-      glBindVertexArray(part.vao);
-      glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, nullptr);
-    }
+// Multiplies the ground by the share of its light that is not the sun's, once (the
+// stencil keeps overlapping triangles from darkening it twice).
+void Renderer::draw_shadow(const Frame& frame) {
+  use_mesh(frame);
+  const GLuint p = gl_->mesh;
+  glUniform1f(at(p, "fog_distance"), frame.fog_distance);
+  glUniform1f(at(p, "fog_altitude"), frame.fog_altitude);
+  glUniform1i(at(p, "shadow"), 1);
+  glEnable(GL_STENCIL_TEST);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glStencilFunc(GL_EQUAL, 0, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ZERO, GL_SRC_COLOR);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(-1, -1);
+  for (const Part& part : gl_->parts) {
+    glBindVertexArray(part.vao);
+    glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, nullptr);
   }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glDisable(GL_STENCIL_TEST);
+}
 
-  if (request.transparent || (!request.trail && !request.orbit_extras)) {
-    glBindVertexArray(0);
-    glDisable(GL_SCISSOR_TEST);
-    return;
+void Renderer::draw_mesh(const Frame& frame) {
+  use_mesh(frame);
+  const GLuint p = gl_->mesh;
+  glUniform1i(at(p, "shadow"), 0);
+  for (const Part& part : gl_->parts) {
+    uniform(p, "colour", part.colour);
+    glUniform1f(at(p, "specular"), static_cast<float>(part.specular));
+    glBindVertexArray(part.vao);
+    glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, nullptr);
   }
+}
 
-  // Lines and points, their vertices relative to the camera.
-  const Vec3 origin = eye.location;
-  std::vector<float> lines, points;
-  const std::array<float, 4> travelled{1.0f, 0.42f, 0.08f, 1}, ahead{0.05f, 0.8f, 1.0f, 1},
-      key{0.95f, 0.12f, 0.75f, 1}, camera_colour{1.0f, 0.9f, 0.1f, 1};
-  if (request.trail || request.orbit_extras) {
-    for (std::size_t i = 1; i < trail_points_.size(); ++i) {
-      const Vec3 a = trail_points_[i - 1], b = trail_points_[i];
-      const double ta = trail_times_[i - 1], tb = trail_times_[i];
-      if (tb <= request.time) {
-        push_vertex(lines, a, origin, travelled);
-        push_vertex(lines, b, origin, travelled);
-      } else if (ta >= request.time) {
-        push_vertex(lines, a, origin, ahead);
-        push_vertex(lines, b, origin, ahead);
-      } else {
-        push_vertex(lines, a, origin, travelled);
-        push_vertex(lines, request.pose.position, origin, travelled);
-        push_vertex(lines, request.pose.position, origin, ahead);
-        push_vertex(lines, b, origin, ahead);
-      }
+// The path, travelled and ahead of the object, and a point at every key; vertices
+// relative to the camera.
+void Renderer::add_trail(const Frame& frame, std::vector<float>& lines,
+                         std::vector<float>& points) const {
+  const DrawRequest& request = frame.request;
+  const Vec3 origin = frame.eye.location;
+  const Vec3 travelled = request.scenery.trail_travelled_colour;
+  const Vec3 ahead = request.scenery.trail_ahead_colour;
+  for (std::size_t i = 1; i < trail_points_.size(); ++i) {
+    const Vec3 a = trail_points_[i - 1], b = trail_points_[i];
+    const double ta = trail_times_[i - 1], tb = trail_times_[i];
+    if (tb <= request.time) {
+      push_vertex(lines, a, origin, travelled);
+      push_vertex(lines, b, origin, travelled);
+    } else if (ta >= request.time) {
+      push_vertex(lines, a, origin, ahead);
+      push_vertex(lines, b, origin, ahead);
+    } else {
+      push_vertex(lines, a, origin, travelled);
+      push_vertex(lines, request.pose.position, origin, travelled);
+      push_vertex(lines, request.pose.position, origin, ahead);
+      push_vertex(lines, b, origin, ahead);
     }
-    for (Vec3 k : key_points_) push_vertex(points, k, origin, key);
   }
-  if (request.orbit_extras) {
-    for (std::size_t i = 1; i < camera_path_.size(); ++i) {
-      push_vertex(lines, camera_path_[i - 1], origin, camera_colour);
-      push_vertex(lines, camera_path_[i], origin, camera_colour);
-    }
-    // The animation camera's frustum, out to the object.
-    const Projection seen =
-        projection(request.animation_camera, request.planned_aspect, request.planned_aspect);
-    const double reach = length(request.animation_camera.look_at - seen.location);
-    Vec3 corners[4];
-    for (int c = 0; c < 4; ++c) {
-      const double sx = (c == 0 || c == 3) ? -1 : 1, sy = c < 2 ? -1 : 1;
-      corners[c] = seen.location + (seen.forward + seen.right * (sx * seen.tan_half_width) +
-                                    seen.up * (sy * seen.tan_half_height)) *
-                                       reach;
-    }
-    for (int c = 0; c < 4; ++c) {
-      push_vertex(lines, seen.location, origin, camera_colour);
-      push_vertex(lines, corners[c], origin, camera_colour);
-      push_vertex(lines, corners[c], origin, camera_colour);
-      push_vertex(lines, corners[(c + 1) % 4], origin, camera_colour);
-    }
-    push_vertex(points, seen.location, origin, camera_colour);
+  for (Vec3 k : key_points_) push_vertex(points, k, origin, request.scenery.trail_key_colour);
+}
+
+// The orbit view's: the animation camera's path, and its frustum out to the object.
+void Renderer::add_camera(const Frame& frame, std::vector<float>& lines,
+                          std::vector<float>& points) const {
+  const DrawRequest& request = frame.request;
+  const Vec3 origin = frame.eye.location;
+  const Vec3 yellow{1.0, 0.9, 0.1};  // the viewer's own: no template draws a camera
+  for (std::size_t i = 1; i < camera_path_.size(); ++i) {
+    push_vertex(lines, camera_path_[i - 1], origin, yellow);
+    push_vertex(lines, camera_path_[i], origin, yellow);
   }
+  const Projection seen =
+      projection(request.animation_camera, request.planned_aspect, request.planned_aspect);
+  const double reach = length(request.animation_camera.look_at - seen.location);
+  Vec3 corners[4];
+  for (int c = 0; c < 4; ++c) {
+    const double sx = (c == 0 || c == 3) ? -1 : 1, sy = c < 2 ? -1 : 1;
+    corners[c] = seen.location + (seen.forward + seen.right * (sx * seen.tan_half_width) +
+                                  seen.up * (sy * seen.tan_half_height)) *
+                                     reach;
+  }
+  for (int c = 0; c < 4; ++c) {
+    push_vertex(lines, seen.location, origin, yellow);
+    push_vertex(lines, corners[c], origin, yellow);
+    push_vertex(lines, corners[c], origin, yellow);
+    push_vertex(lines, corners[(c + 1) % 4], origin, yellow);
+  }
+  push_vertex(points, seen.location, origin, yellow);
+}
+
+// Lines of 1 pixel and points of 7, all in one draw each.
+void Renderer::draw_lines(const Frame& frame, const std::vector<float>& lines,
+                          const std::vector<float>& points) {
   const GLuint p = gl_->lines;
   glUseProgram(p);
-  glUniformMatrix4fv(at(p, "eye"), 1, GL_FALSE, rotation.data());
-  glUniformMatrix4fv(at(p, "projection"), 1, GL_FALSE, lens.data());
+  glUniformMatrix4fv(at(p, "eye"), 1, GL_FALSE, frame.rotation.data());
+  glUniformMatrix4fv(at(p, "projection"), 1, GL_FALSE, frame.lens.data());
   glEnable(GL_PROGRAM_POINT_SIZE);
   glBindVertexArray(gl_->line_vao);
   glBindBuffer(GL_ARRAY_BUFFER, gl_->line_buffer);
@@ -557,8 +641,6 @@ void Renderer::draw(const DrawRequest& request, int x, int y, int width, int hei
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(float)),
                points.data(), GL_STREAM_DRAW);
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points.size() / 7));
-  glBindVertexArray(0);
-  glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::draw_offscreen(const DrawRequest& request, int width, int height) {

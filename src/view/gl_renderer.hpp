@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "keyframe/gltf/glider_mesh.hpp"
+#include "keyframe/input/scenery.hpp"
 #include "keyframe/motion/interpolate.hpp"
 #include "keyframe/view/view_projection.hpp"
 #include "keyframe/view/viewed_animation.hpp"
@@ -21,9 +22,9 @@ struct DrawRequest {
   Projection eye;
   double near = 0.01;        // the near plane's distance
   Pose pose;                 // the object's
-  bool scenery = true;       // the ground and the sky
-  bool transparent = false;  // the object alone, everything else at alpha 0
+  bool transparent = false;  // the object alone, no scenery: everything else at alpha 0
   GroundRule ground;
+  Scenery scenery;  // the template's block: colours, lights, fog, the squares' rule
   double object_radius = 1;
   // The animation camera's view at this time, for the ground's scale rule (it follows
   // that camera, as the template does) and, in the orbit view, for its frustum.
@@ -60,6 +61,18 @@ class Renderer {
   void delete_texture(unsigned texture);
 
  private:
+  // One picture's passes, in order.
+  struct Frame;
+  void begin(const Frame& frame, int x, int y, int width, int height);  // GL state, clear
+  void draw_ground(const Frame& frame);                                 // fog, sky, ground
+  void draw_shadow(const Frame& frame);
+  void use_mesh(const Frame& frame);
+  void draw_mesh(const Frame& frame);
+  void add_trail(const Frame& frame, std::vector<float>& lines, std::vector<float>& points) const;
+  void add_camera(const Frame& frame, std::vector<float>& lines, std::vector<float>& points) const;
+  void draw_lines(const Frame& frame, const std::vector<float>& lines,
+                  const std::vector<float>& points);
+
   struct Gl;
   Gl* gl_;
   std::vector<Vec3> trail_points_, key_points_, camera_path_;

@@ -14,6 +14,7 @@ DrawRequest common(ViewedAnimation& animation, double t) {
   request.pose = animation.pose(t);
   request.animation_camera = animation.camera(t);
   request.ground = animation.ground();
+  request.scenery = animation.plan().scenery;
   request.object_radius = scene.object_radius;
   request.planned_aspect = scene.aspect;
   request.time = t;

@@ -76,10 +76,12 @@ std::size_t ViewedAnimation::segment(double t) const {
 
 GroundRule ViewedAnimation::ground() const {
   const SceneSettings& scene = plan_->scene;
+  const Scenery& scenery = plan_->scenery;
   const double r = scene.object_radius;
   GroundRule rule;
-  rule.y = std::min(scene.path.min.y - 1.05 * r, scene.camera_min.y - 0.1 * r);
-  rule.finest = std::max(r, 2 * scene.path.largest_step);
+  rule.y = std::min(scene.path.min.y - scenery.ground_below_path * r,
+                    scene.camera_min.y - scenery.ground_below_camera * r);
+  rule.finest = std::max(r, scenery.square_steps * scene.path.largest_step);
   return rule;
 }
 

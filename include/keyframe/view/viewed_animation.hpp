@@ -18,7 +18,8 @@
 
 namespace keyframe::view {
 
-// The default template's ground (templates/default.inc), as numbers for the shader.
+// The template's ground (templates/default.inc), as numbers for the shader: its height
+// and squares by the rule of the template's scenery block.
 struct GroundRule {
   double y = 0;       // KF_Ground_Y: below the lowest point of the path and the camera
   double finest = 1;  // KF_Finest: the smallest squares' side
