@@ -71,6 +71,8 @@ kf_bad_test(template-without-object 1 "keyframe: error: template '[^']*' declare
             --template ${CMAKE_CURRENT_SOURCE_DIR}/cli/no-object.inc ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(template-with-longer-name 1 "keyframe: error: template '[^']*objects-only.inc' declares no KF_Object"
             --template ${CMAKE_CURRENT_SOURCE_DIR}/cli/objects-only.inc ${KF_EXAMPLE} @OUT@/a_)
+kf_bad_test(template-bad-scenery-block 1 "(^|\n)[^\n]*bad-scenery.inc:6:31: error: expected ';' in the scenery block, found '\\*'\n"
+            --template ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-scenery.inc ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(too-many-frames 1
             "keyframe: error: the animation would have 1200002 frames \\(4 s at 300000.25 fps\\), more than the limit of 1000000"
             --fps 300000.25 ${KF_EXAMPLE} @OUT@/a_)

@@ -36,3 +36,13 @@ kf_add_test(view.matte-compare-fails 0 "(^|\n)matte-compare-check: [^\n]* told a
             LABELS view povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/matte-compare-check $<TARGET_FILE:keyframe>
                     $<TARGET_FILE:matte_compare> ${KF_WORK}/view/matte-compare-check)
+
+# An edit of the template's scenery block (its dark squares made red) shows in the
+# ground's pixels of POV-Ray's frame, of the viewer's screenshot and, saved over the
+# window's template, of the window; a malformed block line saved there is an error at
+# its line and column, and the red animation stays (tests/view/scenery-edit).
+kf_add_test(view.scenery-edit 0 "(^|\n)scenery-edit: [^\n]*: red ground in POV-Ray's frame, the screenshot and the window\n"
+            SKIPPABLE LABELS view povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/scenery-edit $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
+                    ${PROJECT_SOURCE_DIR}/templates/default.inc 36 ${KF_WORK}/view/scenery-edit)
+set_tests_properties(view.scenery-edit PROPERTIES TIMEOUT 120)
