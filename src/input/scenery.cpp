@@ -72,7 +72,7 @@ class LineReader {
   std::size_t column() const { return at_ + 1; }
   bool starts_with(std::string_view text) const { return line_.substr(at_, text.size()) == text; }
   bool take(std::string_view text) {
-    if (line_.substr(at_, text.size()) != text) return false;
+    if (!starts_with(text)) return false;
     at_ += text.size();
     return true;
   }
