@@ -1,6 +1,6 @@
 # The viewer's window on a private Xvfb display, driven by key presses
 # (tests/view/window-session): the title, pause, play and a frame on seen in S's
-# screenshots, saves by rename and in place reloaded within 1 s (with inotify, then
+# screenshots, saves by rename and in place reloaded within 3 s (with inotify, then
 # with KF_WATCH=poll), a bad save and a deleted file survived, the --template copy's
 # saves reloaded and one without KF_Object survived, Q's exit status 0: all but P, so
 # that it runs without POV-Ray. view.window-povray-frame is P alone (POV-Ray's frame
