@@ -35,11 +35,13 @@ ifeq ($(filter $(SCHEDULER),local slurm),)
 endif
 SLURM_TASKS ?= 32
 SLURM_ARGS ?=
-# POV-Ray's settings (render-chunk's KF_QUALITY and KF_SUBFRAME_QUALITY): QUALITY for
+# POV-Ray's settings (the chunks' KF_QUALITY and KF_SUBFRAME_QUALITY): QUALITY for
 # make render's frames, SUBFRAME_QUALITY for each sub-frame of a blurred one,
-# PREVIEW_QUALITY for make preview's drafts. Their defaults are in tools/render-quality,
-# chosen by quality per CPU second (tools/bench-quality, docs/benchmarks.md).
-quality_default = $(shell . tools/render-quality && echo "$$KF_DEFAULT_$(1)")
+# PREVIEW_QUALITY for make preview's drafts. Their defaults are in
+# tools/keyframe_render/quality.py, chosen by quality per CPU second (tools/bench-quality,
+# docs/benchmarks.md). Debian's python3, which deps-render and deps-preview install, not
+# the first on PATH (a pyenv shim there costs 0.4 s a start).
+quality_default = $(shell PYTHONPATH=tools /usr/bin/python3 -m keyframe_render.quality $(1))
 QUALITY ?= $(or $(KF_QUALITY),$(call quality_default,QUALITY))
 SUBFRAME_QUALITY ?= $(or $(KF_SUBFRAME_QUALITY),$(call quality_default,SUBFRAME_QUALITY))
 PREVIEW_QUALITY ?= $(call quality_default,PREVIEW_QUALITY)

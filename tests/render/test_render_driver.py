@@ -234,9 +234,10 @@ def test_render_frames_with_subframes_walks_them(tmp_path, env):
 
 
 def default_settings(name):
-    """A default of tools/render-quality (KF_DEFAULT_QUALITY, ...), as its line says it."""
-    with open(os.path.join(TOOLS, "render-quality")) as stream:
-        return re.search(r'^KF_DEFAULT_%s="([^"]*)"$' % name, stream.read(), re.M).group(1).split()
+    """A default of keyframe_render/quality.py (QUALITY, ...), as make reads it."""
+    result = subprocess.run([sys.executable, "-m", "keyframe_render.quality", name], env=dict(os.environ, PYTHONPATH=TOOLS),
+                            capture_output=True, text=True, check=True)
+    return result.stdout.split()
 
 
 def povray_words(env):

@@ -1,5 +1,5 @@
-"""What the local and the Slurm render share: the lock, the working names, the driver
-scene, and the checks before anything starts."""
+"""What the local and the Slurm render share: the lock, the working names, and the
+checks before anything starts."""
 import fcntl
 import glob
 import os
@@ -147,38 +147,6 @@ def work_stem(prefix):
 def work_folder(prefix, first, last):
     """A chunk's working folder, relative to the frames' folder."""
     return "%s%d-%d" % (work_stem(prefix), first, last)
-
-
-def write_driver(directory, prefix, m):
-    """The scene POV-Ray's animation loop renders: it includes the frame (or sub-frame)
-    frame_number stands for, named by the manifest's own expression. Written whole and
-    renamed: chunks on other nodes may be reading it. Returns its path relative to
-    DIRECTORY."""
-    name = os.path.join(WORK, safe(prefix) + "driver.pov")
-    if m.subframes == 1:
-        text = ("// Renders frame frame_number - 1 of %s (tools/keyframe_render).\n"
-                "#declare KF_Render_Frame = frame_number - 1;\n"
-                "#include %s\n" % (m.prefix, m.pov_scene))
-    else:
-        text = ("// Renders sub-frame mod(frame_number - 1, %d) of frame div(frame_number - 1, %d)"
-                " of %s (tools/keyframe_render).\n"
-                "#declare KF_Render_Frame = div(frame_number - 1, %d);\n"
-                "#declare KF_Render_Subframe = mod(frame_number - 1, %d);\n"
-                "#include %s\n" % (m.subframes, m.subframes, m.prefix, m.subframes, m.subframes,
-                                   m.pov_subframe_scene))
-    target = os.path.join(directory, name)
-    temporary = "%s.%d" % (target, os.getpid())
-    with open(temporary, "w", encoding="utf-8", errors="surrogateescape") as stream:
-        stream.write(text)
-    os.replace(temporary, target)
-    return name
-
-
-def chunk_command(tools, directory, driver, work, state, width, height, threads, m, first, last):
-    """render-chunk's arguments for one chunk: every name it needs comes from here."""
-    return [os.path.join(tools, "render-chunk"), directory, driver, work, state, str(width), str(height),
-            str(threads), str(m.final), str(m.subframes), m.scene_pattern, m.subframe_pattern,
-            m.image_pattern, str(first), str(last)]
 
 
 def start(tool, directory, prefix, chunks):

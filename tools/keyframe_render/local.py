@@ -23,7 +23,9 @@ import sys
 import tempfile
 import time
 
+from . import chunk
 from . import common
+from . import povray
 
 TOOL = "render-frames"
 # How long what is left of a chunk's process group, once the chunk has ended, has to
@@ -164,10 +166,9 @@ def main(argv):
     adopt_orphans()
     state = tempfile.mkdtemp()
     try:
-        driver = common.write_driver(directory, prefix, m)
-        commands = [common.chunk_command(tools, directory, driver, common.work_folder(prefix, first, last),
-                                         state, width, height, 1, m, first, last)
-                    for first, last in plan.chunks]
+        povray.write_driver(directory, prefix, m)
+        commands = [chunk.command(os.path.join(tools, "render-chunk"), directory, prefix, width, height, state,
+                                  first, last) for first, last in plan.chunks]
         print("render-frames: rendering %d of %d frames in %s (%sx%s%s, %d chunks, %d processes)"
               % (len(plan.todo), plan.total, directory, width, height, common.blur_words(m),
                  len(plan.chunks), jobs), flush=True)

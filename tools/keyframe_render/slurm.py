@@ -21,7 +21,9 @@ import subprocess
 import sys
 import time
 
+from . import chunk
 from . import common
+from . import povray
 
 TOOL = "render-slurm"
 # These are ours to set: the array is the chunks, the output is where the task logs
@@ -35,7 +37,6 @@ if [ ! -d "$job/state" ]; then
   exit 1
 fi
 touch "$job/state/seen-$SLURM_ARRAY_TASK_ID"
-read -r first last < <(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" "$job/chunks")
 """
 
 
@@ -69,19 +70,16 @@ def main(argv):
     state = os.path.join(job, "state")
     os.makedirs(state)
     with open(os.path.join(job, "chunks"), "w") as stream:
-        stream.writelines("%d %d\n" % chunk for chunk in plan.chunks)
+        stream.writelines("%d %d\n" % run for run in plan.chunks)
     tasks = len(plan.chunks)
-    # render-chunk reads its default settings from render-quality beside it.
-    for name in ("render-chunk", "render-quality"):
-        shutil.copy(os.path.join(tools, name), os.path.join(job, name))
-    driver = common.write_driver(directory, prefix, m)
-    command = common.chunk_command(job, directory, driver, "WORK", os.path.join(job, "state"),
-                                   width, height, "THREADS", m, "FIRST", "LAST")
-    quoted = [shlex.quote(word) for word in command]
-    quoted[0] = '"$job/render-chunk"'
-    quoted[3] = '"%s$first-$last"' % common.work_stem(prefix)
-    quoted[7] = '"${SLURM_CPUS_PER_TASK:-1}"'
-    quoted[-2:] = ['"$first"', '"$last"']
+    # render-chunk runs beside its own copy of the package: the node needs python3,
+    # POV-Ray (and ImageMagick for sub-frames), nothing of this checkout.
+    shutil.copy(os.path.join(tools, "render-chunk"), os.path.join(job, "render-chunk"))
+    shutil.copytree(os.path.dirname(os.path.realpath(__file__)), os.path.join(job, "keyframe_render"),
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    povray.write_driver(directory, prefix, m)
+    task_command = chunk.command(os.path.join(job, "render-chunk"), directory, prefix, width, height, state,
+                                 tasks=os.path.join(job, "chunks"))
     script = os.path.join(job, "task")
     with open(script, "w", encoding="utf-8", errors="surrogateescape") as stream:
         stream.write("#!/usr/bin/env bash\n# One task of the array: the chunk on line SLURM_ARRAY_TASK_ID + 1 of chunks.\n")
@@ -91,7 +89,7 @@ def main(argv):
             if os.environ.get(name):
                 stream.write("export %s=%s\n" % (name, shlex.quote(os.environ[name])))
         stream.write(TASK)
-        stream.write("exec " + " ".join(quoted) + "\n")
+        stream.write("exec " + shlex.join(task_command) + "\n")
     os.chmod(script, 0o755)
 
     print("render-slurm: rendering %d of %d frames in %s (%sx%s%s) as a Slurm job array of %d tasks"
