@@ -11,12 +11,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <vector>
 
 #include "keyframe/base/file_io.hpp"
 #include "keyframe/camera/frame_state.hpp"
 #include "keyframe/output/scene_writer.hpp"
 #include "keyframe/output/trail_writer.hpp"
+#include "povray_quality.hpp"
 
 extern char** environ;
 
@@ -95,12 +97,14 @@ bool PovraySnapshot::start(ViewedAnimation& animation, double t, bool trail, int
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDERR_FILENO);
-  // make render's quality (docs/rendering.md), the window's size, no display of its
-  // own, and a PNG with alpha the viewer reads back.
-  const std::string input = "+I" + folder_ + "/f.pov", output = "+O" + folder_ + "/f.png",
-                    library = "+L" + folder_, w = "+W" + std::to_string(width),
-                    h = "+H" + std::to_string(height);
-  std::vector<std::string> words{"povray", input, output, library, w, h, "+A0.3", "-D", "+FN"};
+  // make render's quality (generated from tools/keyframe_render/quality.py), the
+  // window's size, no display of its own, and a PNG with alpha the viewer reads back.
+  std::vector<std::string> words{
+      "povray",       "+I" + folder_ + "/f.pov",    "+O" + folder_ + "/f.png",
+      "+L" + folder_, "+W" + std::to_string(width), "+H" + std::to_string(height)};
+  std::istringstream quality(kRenderQuality);
+  for (std::string word; quality >> word;) words.push_back(word);
+  words.insert(words.end(), {"-D", "+FN"});
   std::vector<char*> argv;
   for (std::string& word : words) argv.push_back(word.data());
   argv.push_back(nullptr);

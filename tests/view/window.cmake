@@ -4,12 +4,12 @@
 # with KF_WATCH=poll), a bad save and a deleted file survived, the --template copy's
 # saves reloaded and one without KF_Object survived, Q's exit status 0: all but P, so
 # that it runs without POV-Ray. view.window-povray-frame is P alone (POV-Ray's frame
-# shown, its folder gone).
+# shown at make render's quality, its folder gone).
 kf_add_test(view.window-session 0 "(^|\n)window-session: the title, [^\n]*polled: 2 reloads; [0-9]+ ms\n"
             SKIPPABLE LABELS view
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
                     ${PROJECT_SOURCE_DIR}/templates/default.inc session)
-kf_add_test(view.window-povray-frame 0 "(^|\n)window-session: P: POV-Ray's frame shown [^\n]*; Q; [0-9]+ ms\n"
+kf_add_test(view.window-povray-frame 0 "(^|\n)window-session: P: POV-Ray's frame shown [^\n]* at make render's quality [^\n]*; Q; [0-9]+ ms\n"
             SKIPPABLE LABELS view povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
                     ${PROJECT_SOURCE_DIR}/templates/default.inc p)
