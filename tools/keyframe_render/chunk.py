@@ -229,9 +229,10 @@ class Chunk:
                 stream.write("%d\n" % self.finished)
         except OSError:
             pass
+        # One unbuffered write, as the shell's echo was: a closed pipe (a driver killed
+        # outright) loses the line and nothing else, now or when this process exits.
         try:
-            sys.stdout.write("rendered %s\n" % name)
-            sys.stdout.flush()
+            os.write(sys.stdout.fileno(), ("rendered %s\n" % name).encode("utf-8", "surrogateescape"))
         except OSError:
             pass
 

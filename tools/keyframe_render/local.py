@@ -2,11 +2,11 @@
 
 Renders every frame of DIR/PREFIX that needs it (plan.py) with JOBS POV-Ray
 processes at a time, one render thread each, each walking a contiguous chunk with
-POV-Ray's own animation loop (tools/render-chunk): a process a chunk pays POV-Ray's
+POV-Ray's own animation loop (tools/render-chunk, chunk.py): a process a chunk pays POV-Ray's
 start-up once a chunk, and several keep the cores busy while POV-Ray waits on small
 frames (docs/rendering.md has the figures). A failed or interrupted frame leaves no
 partial PNG; finished frames are kept; on the first failure the run stops, naming the
-frame and quoting POV-Ray. KF_QUALITY goes to the chunks (tools/render-chunk).
+frame and quoting POV-Ray. KF_QUALITY goes to the chunks (chunk.py, quality.py).
 
 The chunks are this process's own children, each in a process group of its own: an
 interrupt (SIGINT, SIGTERM, SIGHUP) stops starting new ones, tells each running one

@@ -1,17 +1,17 @@
 """render-slurm DIR PREFIX WIDTH HEIGHT CHUNKS [SBATCH_OPTIONS...]: make render SCHEDULER=slurm.
 
 Renders the frames that need it (plan.py) as a Slurm job array, one task a chunk (at
-most CHUNKS), each task one POV-Ray process over its chunk (tools/render-chunk) with
-the threads Slurm gave it. SBATCH_OPTIONS (make's SLURM_ARGS) go to sbatch; KF_QUALITY and
+most CHUNKS), each task one POV-Ray process over its chunk (tools/render-chunk, which
+runs chunk.py) with the threads Slurm gave it. SBATCH_OPTIONS (make's SLURM_ARGS) go to sbatch; KF_QUALITY and
 KF_SUBFRAME_QUALITY, when set, are written into the task script (sbatch's --export may drop them).
 
 DIR must be on a file system the nodes share: the tasks read the frames from it and
 write the PNGs into it, and each task first says it has seen it. sbatch --wait keeps
 this process until the job ends, with the progress meanwhile; a failed task names its
 frame and POV-Ray's message; finished frames are kept, also when the job is cancelled
-or a task killed (SIGTERM before SIGKILL: render-chunk moves what is finished into
-place). Ctrl-C here cancels the job. What runs on a node is the task script and
-render-chunk (with render-quality, its defaults), copied beside the frames.
+or a task killed (SIGTERM before SIGKILL: the chunk moves what is finished into
+place). Ctrl-C here cancels the job. What runs on a node is the task script,
+render-chunk and a copy of this package, all beside the frames.
 """
 import os
 import shlex
