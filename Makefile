@@ -39,9 +39,9 @@ SLURM_ARGS ?=
 # make render's frames, SUBFRAME_QUALITY for each sub-frame of a blurred one,
 # PREVIEW_QUALITY for make preview's drafts. Their defaults are in
 # tools/keyframe_render/quality.py, chosen by quality per CPU second (tools/bench-quality,
-# docs/benchmarks.md). Debian's python3, which deps-render and deps-preview install, not
-# the first on PATH (a pyenv shim there costs 0.4 s a start).
-quality_default = $(shell PYTHONPATH=tools /usr/bin/python3 -m keyframe_render.quality $(1))
+# docs/benchmarks.md): its NAME = "..." line read as it is, as the viewer's build reads
+# it (a Python start would cost make render with nothing to do 40 ms a setting).
+quality_default = $(shell sed -n 's/^$(1) = "\(.*\)"$$/\1/p' tools/keyframe_render/quality.py)
 QUALITY ?= $(or $(KF_QUALITY),$(call quality_default,QUALITY))
 SUBFRAME_QUALITY ?= $(or $(KF_SUBFRAME_QUALITY),$(call quality_default,SUBFRAME_QUALITY))
 PREVIEW_QUALITY ?= $(call quality_default,PREVIEW_QUALITY)

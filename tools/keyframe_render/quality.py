@@ -2,10 +2,11 @@
 preview's drafts, and what tools/bench-quality measures them against.
 
 The one file that says them. The chunks take their defaults from here (chunk.py), the
-Makefile its QUALITY, SUBFRAME_QUALITY and PREVIEW_QUALITY (python3 -m
-keyframe_render.quality NAME), the viewer's P its frame's (its build reads the QUALITY
-line below into a header: keep it one line of one quoted string), and bench-quality
-its candidates (docs/benchmarks.md has the measurements).
+Makefile its QUALITY, SUBFRAME_QUALITY and PREVIEW_QUALITY and the viewer's P its
+frame's (both read the NAME = "..." lines below as they are, the viewer's build into a
+header: keep each one line of one quoted string), the shell tests them through
+python3 -m keyframe_render.quality NAME, and bench-quality its candidates
+(docs/benchmarks.md has the measurements).
 """
 import re
 import sys
