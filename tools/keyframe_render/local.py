@@ -2,11 +2,11 @@
 
 Renders every frame of DIR/PREFIX that needs it (plan.py) with JOBS POV-Ray
 processes at a time, one render thread each, each walking a contiguous chunk with
-POV-Ray's own animation loop (tools/render-chunk): a process a chunk pays POV-Ray's
+POV-Ray's own animation loop (tools/render-chunk, chunk.py): a process a chunk pays POV-Ray's
 start-up once a chunk, and several keep the cores busy while POV-Ray waits on small
 frames (docs/rendering.md has the figures). A failed or interrupted frame leaves no
 partial PNG; finished frames are kept; on the first failure the run stops, naming the
-frame and quoting POV-Ray. KF_QUALITY goes to the chunks (tools/render-chunk).
+frame and quoting POV-Ray. KF_QUALITY goes to the chunks (chunk.py, quality.py).
 
 The chunks are this process's own children, each in a process group of its own: an
 interrupt (SIGINT, SIGTERM, SIGHUP) stops starting new ones, tells each running one
@@ -23,7 +23,9 @@ import sys
 import tempfile
 import time
 
+from . import chunk
 from . import common
+from . import povray
 
 TOOL = "render-frames"
 # How long what is left of a chunk's process group, once the chunk has ended, has to
@@ -164,10 +166,9 @@ def main(argv):
     adopt_orphans()
     state = tempfile.mkdtemp()
     try:
-        driver = common.write_driver(directory, prefix, m)
-        commands = [common.chunk_command(tools, directory, driver, common.work_folder(prefix, first, last),
-                                         state, width, height, 1, m, first, last)
-                    for first, last in plan.chunks]
+        povray.write_driver(directory, prefix, m)
+        commands = [chunk.command(os.path.join(tools, "render-chunk"), directory, prefix, width, height, state,
+                                  first, last) for first, last in plan.chunks]
         print("render-frames: rendering %d of %d frames in %s (%sx%s%s, %d chunks, %d processes)"
               % (len(plan.todo), plan.total, directory, width, height, common.blur_words(m),
                  len(plan.chunks), jobs), flush=True)
