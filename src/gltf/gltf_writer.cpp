@@ -14,6 +14,7 @@
 
 #include "gltf_mesh_input.hpp"
 #include "gltf_model.hpp"
+#include "keyframe/base/file_paths.hpp"
 
 namespace keyframe {
 

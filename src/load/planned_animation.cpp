@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/input_file.hpp"
 #include "keyframe/base/number_format.hpp"
 #include "keyframe/base/report.hpp"
 #include "keyframe/input/camera_keys.hpp"

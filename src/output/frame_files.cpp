@@ -13,7 +13,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/atomic_write.hpp"
+#include "keyframe/base/file_paths.hpp"
 
 namespace keyframe {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/atomic_write.hpp"
 #include "keyframe/base/number_format.hpp"
 
 namespace keyframe {

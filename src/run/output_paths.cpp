@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/file_paths.hpp"
 #include "keyframe/gltf/gltf_writer.hpp"
 #include "keyframe/load/planned_animation.hpp"
 #include "keyframe/output/frame_files.hpp"

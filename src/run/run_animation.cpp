@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "keyframe/base/file_paths.hpp"
 #include "keyframe/base/number_format.hpp"
 #include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/gltf/gltf_writer.hpp"

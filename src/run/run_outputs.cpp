@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "keyframe/base/file_paths.hpp"
 #include "keyframe/base/number_format.hpp"
 #include "keyframe/output/frame_manifest.hpp"
 #include "keyframe/output/pose_table.hpp"

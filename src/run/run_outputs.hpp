@@ -7,7 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/atomic_write.hpp"
+#include "keyframe/base/created_paths.hpp"
 #include "keyframe/camera/frame_state.hpp"
 #include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/gltf/gltf_writer.hpp"

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/atomic_write.hpp"
 
 namespace keyframe::view {
 

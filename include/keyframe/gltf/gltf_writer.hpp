@@ -12,7 +12,7 @@
 #include <optional>
 #include <string>
 
-#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/atomic_write.hpp"
 #include "keyframe/gltf/gltf_animation.hpp"
 
 namespace keyframe {
@@ -35,7 +35,7 @@ void check_gltf_mesh(const std::string& mesh_path);
 // One asset file, opened before the run makes any frame so that every error it can
 // have (a path that cannot be written, a --gltf-mesh that is no glTF or has no mesh)
 // stops the run first; like every output, it replaces the old file only when whole
-// (base/file_io.hpp's StagedFile), and keeps it, with its time, when unchanged.
+// (base/atomic_write.hpp's StagedFile), and keeps it, with its time, when unchanged.
 class GltfFile {
  public:
   // `mesh_path`: --gltf-mesh, or "" for the glider at `object_radius`. Throws

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/atomic_write.hpp"
 
 namespace keyframe {
 

@@ -1,4 +1,4 @@
-// The write-if-changed, atomic file writers, the staged file, and reading input.
+// The write-if-changed, atomic file writers and the staged file (base/atomic_write.hpp).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,20 +8,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/atomic_write.hpp"
 #include "temp_folder.hpp"
 
 namespace keyframe {
 namespace {
 
 namespace fs = std::filesystem;
-
-TEST(FilePaths, DirectoryOfThePrefix) {
-  EXPECT_EQ(prefix_directory("out/anim_"), "out");
-  EXPECT_EQ(prefix_directory("anim_"), ".");
-  EXPECT_EQ(prefix_directory("a/b/"), "a/b");
-  EXPECT_EQ(prefix_directory("/frame"), "/");
-}
 
 using WriteFile = test::TempFolderTest;
 
@@ -45,7 +38,9 @@ TEST_F(WriteFile, KeepsAnUnchangedFileAndItsTime) {
 }
 
 // A table written in blocks larger than StagedFile's buffer: in place only on commit,
+
 // only when different, and a StagedFile dropped before commit leaves the old file.
+
 TEST_F(WriteFile, StagedFileReplacesOnlyWholeAndChanged) {
   std::string big;
   for (int i = 0; i < 20000; ++i) big += "row " + std::to_string(i) + "\n";  // > 64 KiB
@@ -91,7 +86,9 @@ TEST_F(WriteFile, StagedFileMakesItsFolderAndReportsOneItCannotMake) {
 }
 
 // A run killed before its commit leaves its temporary; the next StagedFile of that
+
 // name removes it (and nothing else).
+
 TEST_F(WriteFile, StagedFileRemovesAKilledRunsTemporary) {
   write_file_if_changed(path("t.csv.tmp.Ab3xYz"), "rows of a killed run");
   write_file_if_changed(path("t.csv.tmp.notmine"), "kept");
@@ -124,33 +121,6 @@ TEST_F(WriteFile, LongerAndShorterFilesAreNotUnchanged) {
   EXPECT_EQ(write_file_if_changed(path("a.pov"), "same"), WriteResult::written);
   EXPECT_EQ(write_file_if_changed(path("a.pov"), ""), WriteResult::written);
   EXPECT_EQ(write_file_if_changed(path("a.pov"), ""), WriteResult::unchanged);
-}
-
-TEST_F(WriteFile, CreatedPathsRemovesWhatTheRunMadeAndNothingElse) {
-  write_file_if_changed(path("old.txt"), "old");
-  CreatedPaths created;
-  created.create_directories(path("new/deeper"));
-  created.create_directories(path("new/other"));
-  created.note_if_new(path("old.txt"));
-  created.note_if_new(path("new/deeper/made.txt"));
-  write_file_if_changed(path("new/deeper/made.txt"), "made");
-  write_file_if_changed(path("old.txt"), "replaced");
-  fs::create_directories(dir_ / "new" / "other" /
-                         "theirs");  // not this run's: kept, and its parents
-  created.remove();
-  EXPECT_EQ(contents(path("old.txt")), "replaced");
-  EXPECT_FALSE(fs::exists(path("new/deeper")));
-  EXPECT_TRUE(fs::exists(path("new/other/theirs")));
-}
-
-TEST_F(WriteFile, ReadInputRefusesADirectory) {
-  try {
-    read_input(dir_.string());
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos);
-  }
-  EXPECT_THROW(read_input(path("does-not-exist")), std::runtime_error);
 }
 
 }  // namespace

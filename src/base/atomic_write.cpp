@@ -1,5 +1,5 @@
-// Reading the input and writing files without ever leaving a half-written one.
-#include "keyframe/base/file_io.hpp"
+// Writing files without ever leaving a half-written one.
+#include "keyframe/base/atomic_write.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -13,27 +13,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "keyframe/base/file_paths.hpp"
+
 namespace keyframe {
 
-std::runtime_error system_error(const std::string& what, const std::string& path) {
-  return std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
-}
-
 namespace {
-
-// Reads everything from an open descriptor; false on a read error (errno set).
-bool read_all(int fd, std::string& out) {
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n == 0) return true;
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    out.append(buffer, static_cast<std::size_t>(n));
-  }
-}
 
 bool write_all(int fd, std::string_view data) {
   while (!data.empty()) {
@@ -234,81 +218,6 @@ bool is_temporary_suffix(std::string_view s) {
     if (!std::isalnum(static_cast<unsigned char>(c))) return false;
   }
   return true;
-}
-
-std::string name_part(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-std::string prefix_directory(std::string_view prefix) {
-  const std::size_t slash = prefix.rfind('/');
-  if (slash == std::string_view::npos) return ".";
-  if (slash == 0) return "/";
-  return std::string(prefix.substr(0, slash));
-}
-bool same_file(const std::string& a, const std::string& b) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  if (fs::equivalent(a, b, error)) return true;
-  const fs::path ca = fs::weakly_canonical(fs::absolute(a, error), error);
-  if (error) return false;
-  const fs::path cb = fs::weakly_canonical(fs::absolute(b, error), error);
-  return !error && ca == cb;
-}
-
-void create_directories(const std::string& directory) {
-  std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error) {
-    throw std::runtime_error("cannot create directory '" + directory + "': " + error.message());
-  }
-}
-
-void CreatedPaths::create_directories(const std::string& directory) {
-  // The missing ancestors, outermost first.
-  std::vector<std::string> missing;
-  std::error_code error;
-  for (std::filesystem::path p = directory; !p.empty() && !std::filesystem::exists(p, error);
-       p = p.parent_path()) {
-    missing.push_back(p.string());
-    if (p == p.parent_path()) break;
-  }
-  keyframe::create_directories(directory);
-  directories_.insert(directories_.end(), missing.rbegin(), missing.rend());
-}
-
-void CreatedPaths::note_if_new(const std::string& path) {
-  struct stat info;
-  if (::lstat(path.c_str(), &info) != 0 && errno == ENOENT) files_.push_back(path);
-}
-
-void CreatedPaths::remove() noexcept {
-  for (const std::string& file : files_) ::unlink(file.c_str());
-  for (auto it = directories_.rbegin(); it != directories_.rend(); ++it) ::rmdir(it->c_str());
-  files_.clear();
-  directories_.clear();
-}
-
-std::string read_input(const std::string& path) {
-  std::string text;
-  if (path == "-") {
-    if (!read_all(STDIN_FILENO, text)) throw system_error("cannot read", "standard input");
-    return text;
-  }
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw system_error("cannot open", path);
-  struct stat info;
-  if (::fstat(fd, &info) == 0 && S_ISDIR(info.st_mode)) {
-    ::close(fd);
-    throw std::runtime_error("'" + path + "' is a directory, not a keyframe file");
-  }
-  const bool ok = read_all(fd, text);
-  const int saved = errno;
-  ::close(fd);
-  errno = saved;
-  if (!ok) throw system_error("cannot read", path);
-  return text;
 }
 
 WriteResult write_file_if_changed(const std::string& path, std::string_view content) {
