@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <optional>
 #include <ostream>
-#include <stdexcept>
 #include <string>
 
 #include "keyframe/base/file_paths.hpp"
@@ -13,6 +12,7 @@
 #include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/gltf/gltf_writer.hpp"
 #include "keyframe/load/planned_animation.hpp"
+#include "keyframe/load/run_error.hpp"
 #include "keyframe/output/frame_files.hpp"
 #include "keyframe/output/trail_writer.hpp"
 #include "keyframe/run/output_paths.hpp"
@@ -113,17 +113,8 @@ int run(const AnimationOptions& options, std::ostream& messages) {
 int run_animation(const AnimationOptions& options, std::ostream& messages) {
   try {
     return run(options, messages);
-  } catch (const UsageError& e) {
-    messages << "keyframe: error: " << e.what() << '\n';
-    return kExitUsageError;
-  } catch (const std::runtime_error& e) {
-    messages << "keyframe: error: " << e.what() << '\n';
-    return kExitInputError;
-  } catch (const std::logic_error& e) {
-    // A broken invariant (a non-finite number reaching a scene, say): say so plainly
-    // rather than abort. The frames already renamed into place are whole.
-    messages << "keyframe: " << e.what() << "; this is a bug in keyframe, please report it\n";
-    return kExitInternalError;
+  } catch (...) {
+    return report_error(messages);
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "gl_renderer.hpp"
 #include "gl_window.hpp"
+#include "keyframe/load/run_error.hpp"
 #include "png_image.hpp"
 #include "view_requests.hpp"
 #include "viewer_session.hpp"
@@ -44,9 +45,8 @@ int take_screenshot(const AnimationOptions& options, ViewedAnimation& animation,
     messages << "keyframe: error: cannot make the folder of " << options.screenshot_path << ": "
              << e.code().message() << '\n';
     return kExitInputError;
-  } catch (const std::runtime_error& e) {
-    messages << "keyframe: error: " << e.what() << '\n';
-    return kExitInputError;
+  } catch (...) {
+    return report_error(messages);
   }
   return kExitSuccess;
 }

@@ -5,12 +5,11 @@
 #include <cmath>
 #include <ostream>
 #include <sstream>
-#include <stdexcept>
 
 #include "keyframe/base/number_format.hpp"
-#include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/gltf/gltf_mesh_parts.hpp"
 #include "keyframe/load/planned_animation.hpp"
+#include "keyframe/load/run_error.hpp"
 
 namespace keyframe::view {
 
@@ -26,16 +25,9 @@ Loaded load_viewed(const AnimationOptions& options, std::ostream& messages) {
                                      ? glider_mesh(plan->scene.object_radius)
                                      : gltf_mesh_parts(options.gltf_mesh_path);
     loaded.animation = std::make_unique<ViewedAnimation>(std::move(plan), std::move(mesh));
-  } catch (const UsageError& e) {
-    messages << "keyframe: error: " << e.what() << '\n';
-    loaded.status = kExitUsageError;
-  } catch (const std::runtime_error& e) {  // RunError, GltfError, CameraError
-    messages << "keyframe: error: " << e.what() << '\n';
-    loaded.status = kExitInputError;
-  } catch (const std::logic_error& e) {
+  } catch (...) {
     // As the batch run reports it; a reload that meets one keeps the last animation.
-    messages << "keyframe: " << e.what() << "; this is a bug in keyframe, please report it\n";
-    loaded.status = kExitInternalError;
+    loaded.status = report_error(messages);
   }
   return loaded;
 }

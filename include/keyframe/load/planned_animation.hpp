@@ -8,7 +8,6 @@
 #include <iosfwd>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include "keyframe/camera/camera.hpp"
@@ -16,21 +15,12 @@
 #include "keyframe/input/scenery.hpp"
 #include "keyframe/input/track.hpp"
 #include "keyframe/load/animation_options.hpp"
+#include "keyframe/load/run_error.hpp"
 #include "keyframe/motion/interpolate.hpp"
 #include "keyframe/motion/motion_blur.hpp"
 #include "keyframe/motion/sampler.hpp"
 
 namespace keyframe {
-
-// A failure reported as "keyframe: error: ..." (not tied to a line of a file): exit
-// status 1.
-struct RunError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-// The same for a bad option value: exit status 2.
-struct UsageError : RunError {
-  using RunError::RunError;
-};
 
 // What stays the same in every frame of an animation.
 struct SceneSettings {
