@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <cstring>
 
-#include "gltf_mesh_input.hpp"
 #include "keyframe/gltf/gltf_animation.hpp"
 
 namespace keyframe {
@@ -247,10 +246,10 @@ void add_node(const tinygltf::Model& model, int index, const Matrix& parent,
 
 }  // namespace
 
-std::vector<MeshPart> gltf_mesh_parts(const std::string& path) {
-  const tinygltf::Model model = internal::load_checked_mesh(path);
+std::vector<MeshPart> gltf_mesh_parts(const GltfMesh& mesh) {
+  const std::string& path = mesh.path;
   std::vector<MeshPart> parts;
-  for (int root : internal::root_nodes(model)) add_node(model, root, kIdentity, path, parts);
+  for (int root : mesh.roots) add_node(mesh.model, root, kIdentity, path, parts);
   if (parts.empty()) throw GltfError("--gltf-mesh: '" + path + "' has no triangles in its scene");
   return parts;
 }

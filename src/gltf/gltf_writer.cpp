@@ -12,17 +12,13 @@
 #include <regex>
 #include <sstream>
 
-#include "gltf_mesh_input.hpp"
 #include "gltf_model.hpp"
 #include "keyframe/base/file_paths.hpp"
+#include "keyframe/input/gltf_mesh.hpp"
 
 namespace keyframe {
 
 namespace {
-
-using internal::load_checked_mesh;
-using internal::resource_files;
-using internal::root_nodes;
 
 std::string lower(std::string text) {
   for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -135,15 +131,15 @@ std::string gltf_buffer_path(const std::string& gltf_path) {
   return gltf_path.substr(0, gltf_path.size() - std::strlen(".gltf")) + ".bin";
 }
 
-GltfFile::GltfFile(const std::string& path, GltfFormat format, const std::string& mesh_path,
+GltfFile::GltfFile(const std::string& path, GltfFormat format, const GltfMesh* mesh,
                    double object_radius)
     : path_(path), format_(format), model_(std::make_unique<Model>()) {
   model_->object_radius = object_radius;
-  if (!mesh_path.empty()) {
-    model_->base = load_checked_mesh(mesh_path);
-    model_->roots = root_nodes(model_->base);
+  if (mesh) {
+    model_->base = mesh->model;  // a copy: the asset is built by taking it apart
+    model_->roots = mesh->roots;
     // The model's own buffers and images are inputs too.
-    for (const std::string& file : resource_files(model_->base, mesh_path)) {
+    for (const std::string& file : mesh->resource_files) {
       for (const std::string& output :
            {path, format == GltfFormat::text ? gltf_buffer_path(path) : std::string()}) {
         if (!output.empty() && same_file(output, file)) {

@@ -67,4 +67,10 @@ std::optional<EaseSpec> parse_ease_spec(std::string_view spec, std::string& erro
   return std::nullopt;
 }
 
+std::optional<std::string> ease_table_path(std::string_view spec) {
+  constexpr std::string_view prefix = "table:";
+  if (spec.substr(0, prefix.size()) != prefix) return std::nullopt;
+  return std::string(spec.substr(prefix.size()));
+}
+
 }  // namespace keyframe

@@ -1,6 +1,6 @@
 // Load: text to a planned animation. The order of the checks is the order of the
 // messages a user sees: the --ease spec, the keyframes, the template, the frame count,
-// the camera path, the camera plan.
+// the camera path, the --gltf-mesh model, the camera plan.
 #include "keyframe/load/planned_animation.hpp"
 
 #include <filesystem>
@@ -15,6 +15,7 @@
 #include "keyframe/input/camera_keys.hpp"
 #include "keyframe/input/ease_spec.hpp"
 #include "keyframe/input/ease_table.hpp"
+#include "keyframe/input/gltf_mesh.hpp"
 #include "keyframe/input/raw_keyframes.hpp"
 #include "keyframe/motion/easing.hpp"
 #include "keyframe/motion/timing_warnings.hpp"
@@ -23,18 +24,27 @@ namespace keyframe {
 
 namespace {
 
+// An input file read by `read` (read_input, read_gltf_mesh), noted first in the plan's
+// list of inputs as `what`; RunError, `option` before the reader's message, when it
+// cannot be read.
+template <class Read>
+auto read_listed(const std::string& path, const char* what, const std::string& option,
+                 PlannedAnimation& plan, Read read) {
+  plan.inputs.push_back({path, what});
+  try {
+    return read(path);
+  } catch (const std::runtime_error& e) {
+    throw RunError(option + e.what());
+  }
+}
+
 // --ease SPEC: a CSS timing, or table:FILE, read and checked like the keyframes.
-std::optional<Ease> resolve_ease(const std::string& spec, std::ostream& messages) {
-  const std::string table_prefix = "table:";
-  if (spec.compare(0, table_prefix.size(), table_prefix) == 0) {
-    const std::string path = spec.substr(table_prefix.size());
-    std::string text;
-    try {
-      text = read_input(path);
-    } catch (const std::runtime_error& e) {
-      throw RunError(std::string("--ease table: ") + e.what());
-    }
-    Diagnostics diagnostics(path);
+std::optional<Ease> resolve_ease(const std::string& spec, PlannedAnimation& plan,
+                                 std::ostream& messages) {
+  if (const std::optional<std::string> path = ease_table_path(spec)) {
+    const std::string text =
+        read_listed(*path, "the --ease table", "--ease table: ", plan, read_input);
+    Diagnostics diagnostics(*path);
     std::optional<EaseTable> table = parse_ease_table(text, diagnostics);
     for (const Diagnostic& d : diagnostics.items()) messages << diagnostics.format(d) << '\n';
     if (!table) return std::nullopt;
@@ -46,13 +56,8 @@ std::optional<Ease> resolve_ease(const std::string& spec, std::ostream& messages
   return make_ease(*ease);
 }
 
-std::string read_template(const std::string& path) {
-  std::string text;
-  try {
-    text = read_input(path);
-  } catch (const std::runtime_error& e) {
-    throw RunError(std::string("template: ") + e.what());
-  }
+std::string read_template(const std::string& path, PlannedAnimation& plan) {
+  std::string text = read_listed(path, "the template", "template: ", plan, read_input);
   // Without it every frame would fail in POV-Ray, one by one, long after this run.
   static const std::regex declares_object(R"(#[ \t]*declare[ \t]+KF_Object\b)");
   if (!std::regex_search(text, declares_object)) {
@@ -76,12 +81,8 @@ bool load_scenery(const AnimationOptions& options, PlannedAnimation& plan, std::
 // object's path (no key inside the object). False after reporting its errors.
 bool load_camera_path(const AnimationOptions& options, PlannedAnimation& plan,
                       std::ostream& messages) {
-  std::string text;
-  try {
-    text = read_input(options.camera_path);
-  } catch (const std::runtime_error& e) {
-    throw RunError(std::string("--camera path: ") + e.what());
-  }
+  const std::string text =
+      read_listed(options.camera_path, "the camera path file", "--camera path: ", plan, read_input);
   Diagnostics diagnostics(options.camera_path);
   const RawKeyframes raw = parse_camera_keys(text, diagnostics);
   // Validating what failed to parse would only add confusing follow-on errors.
@@ -103,12 +104,8 @@ bool load_track(const AnimationOptions& options, PlannedAnimation& plan, std::os
   const bool from_stdin = options.input_path == "-";
   Diagnostics diagnostics(from_stdin ? "<stdin>" : options.input_path);
   plan.source_name = diagnostics.source_name();
-  std::string text;
-  try {
-    text = read_input(options.input_path);
-  } catch (const std::runtime_error& e) {
-    throw RunError(e.what());
-  }
+  const std::string text =
+      read_listed(options.input_path, "the keyframe file", "", plan, read_input);
   const RawKeyframes raw = parse_keyframes(text, diagnostics);
   // Validating what failed to parse would only add confusing follow-on errors.
   if (!diagnostics.has_errors()) plan.track = build_track(raw, options.track, diagnostics);
@@ -135,6 +132,9 @@ FrameTiming checked_timing(const AnimationOptions& options, const Track& track) 
 
 }  // namespace
 
+PlannedAnimation::PlannedAnimation() = default;
+PlannedAnimation::~PlannedAnimation() = default;
+
 std::string include_file_name(const std::string& path, const char* what) {
   const std::string name = std::filesystem::path(path).filename().string();
   // It is written inside a POV-Ray string literal, which has no escape for these.
@@ -148,18 +148,22 @@ std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& o
                                                        std::ostream& messages) {
   auto plan = std::make_unique<PlannedAnimation>();
   InterpolationOptions interpolation = options.interpolation;
-  const std::optional<Ease> ease = resolve_ease(options.ease_spec, messages);
+  const std::optional<Ease> ease = resolve_ease(options.ease_spec, *plan, messages);
   if (!ease) return nullptr;
   interpolation.ease = *ease;
   if (!load_track(options, *plan, messages)) return nullptr;
 
-  plan->template_text = read_template(options.template_path);
+  plan->template_text = read_template(options.template_path, *plan);
   if (!load_scenery(options, *plan, messages)) return nullptr;
   plan->scene.template_include = include_file_name(options.template_path, "template");
   plan->timing = checked_timing(options, *plan->track);
   plan->interpolator.emplace(*plan->track, interpolation);
   if (options.camera.mode == CameraMode::path && !load_camera_path(options, *plan, messages)) {
     return nullptr;
+  }
+  if (!options.gltf_mesh_path.empty()) {
+    plan->mesh = std::make_unique<const GltfMesh>(read_listed(
+        options.gltf_mesh_path, "the --gltf-mesh model", "--gltf-mesh: ", *plan, read_gltf_mesh));
   }
 
   SceneSettings& scene = plan->scene;

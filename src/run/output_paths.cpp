@@ -5,7 +5,6 @@
 
 #include "keyframe/base/file_paths.hpp"
 #include "keyframe/gltf/gltf_writer.hpp"
-#include "keyframe/load/planned_animation.hpp"
 #include "keyframe/output/frame_files.hpp"
 #include "keyframe/output/frame_manifest.hpp"
 #include "keyframe/output/trail_writer.hpp"
@@ -31,9 +30,8 @@ std::string table_path_clash(const std::string& path, const std::string& prefix,
 }
 
 // An output written over a file the run reads or writes would destroy it silently.
-void check_output_paths(const AnimationOptions& options, const std::string& template_copy_path) {
-  const std::string ease_table =
-      options.ease_spec.compare(0, 6, "table:") == 0 ? options.ease_spec.substr(6) : "";
+void check_output_paths(const AnimationOptions& options, const PlannedAnimation& plan,
+                        const std::string& template_copy_path) {
   const std::string gltf_buffer =
       gltf_format(options.gltf_path) == GltfFormat::text ? gltf_buffer_path(options.gltf_path) : "";
   const std::vector<RunFile> outputs{{options.poses_path, "the --poses table"},
@@ -44,14 +42,8 @@ void check_output_paths(const AnimationOptions& options, const std::string& temp
   const bool frames = !options.output_prefix.empty();
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     if (outputs[i].path.empty()) continue;
-    std::vector<RunFile> others{
-        {options.input_path, "the keyframe file"},
-        {options.camera_path, "the camera path file"},
-        {ease_table, "the --ease table"},
-        {options.gltf_mesh_path, "the --gltf-mesh model"},
-    };
+    std::vector<RunFile> others = plan.inputs;
     if (frames) {
-      others.push_back({options.template_path, "the template"});
       others.push_back({template_copy_path, "the template's copy beside the frames"});
       others.push_back({trail_path(options.output_prefix), "the trail include (--trail)"});
       others.push_back({frame_manifest_path(options.output_prefix), "the frame manifest"});

@@ -23,14 +23,13 @@ namespace keyframe {
 
 namespace {
 
-// --check: what --gltf could refuse before writing (frames too close for its floats,
-// --gltf-mesh), then one line about the animation.
+// --check: what --gltf could refuse before writing (frames too close for its floats;
+// load checked --gltf-mesh), then one line about the animation.
 int check_only(const AnimationOptions& options, const PlannedAnimation& plan,
                std::ostream& messages) {
   if (!options.gltf_path.empty()) {
     GltfRecorder(*plan.interpolator, plan.timing, options.camera.aspect(),
                  options.camera.object_radius);
-    if (!options.gltf_mesh_path.empty()) check_gltf_mesh(options.gltf_mesh_path);
   }
   const std::size_t keys = plan.track->size();
   const std::uint64_t frames = plan.timing.count;
@@ -89,7 +88,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   const std::string template_copy_path =
       (std::filesystem::path(prefix_directory(options.output_prefix)) / scene.template_include)
           .string();
-  check_output_paths(options, template_copy_path);
+  check_output_paths(options, *plan, template_copy_path);
   if (options.check) return check_only(options, *plan, messages);
 
   // Everything is known to be good: only now is anything written. The summary is

@@ -41,7 +41,7 @@ void RunOutputs::open_gltf() {
   gltf_channels_.emplace(*plan_.interpolator, plan_.timing, options_.camera.aspect(),
                          options_.camera.object_radius, options_.gltf_bake);
   created_.create_directories(prefix_directory(options_.gltf_path));
-  gltf_.emplace(options_.gltf_path, *gltf_format(options_.gltf_path), options_.gltf_mesh_path,
+  gltf_.emplace(options_.gltf_path, *gltf_format(options_.gltf_path), plan_.mesh.get(),
                 options_.camera.object_radius);
 }
 

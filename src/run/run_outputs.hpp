@@ -29,8 +29,8 @@ class RunOutputs {
       : options_(options), plan_(plan), scene_(scene) {}
 
   // Opens every output asked for: the tables and the glTF asset first, so that a path
-  // that cannot be written (or a --gltf-mesh that cannot be read) stops the run before
-  // anything else is; then the frames' folder, the template's copy and the trail. What
+  // that cannot be written (or an asset over a file of the --gltf-mesh model) stops the
+  // run before anything else is; then the frames' folder, the template's copy and the trail. What
   // it made before a failure is removed by remove_created(), as for any later one.
   void open();
 

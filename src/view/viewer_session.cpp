@@ -21,9 +21,8 @@ Loaded load_viewed(const AnimationOptions& options, std::ostream& messages) {
       loaded.status = kExitInputError;
       return loaded;
     }
-    std::vector<MeshPart> mesh = options.gltf_mesh_path.empty()
-                                     ? glider_mesh(plan->scene.object_radius)
-                                     : gltf_mesh_parts(options.gltf_mesh_path);
+    std::vector<MeshPart> mesh =
+        plan->mesh ? gltf_mesh_parts(*plan->mesh) : glider_mesh(plan->scene.object_radius);
     loaded.animation = std::make_unique<ViewedAnimation>(std::move(plan), std::move(mesh));
   } catch (...) {
     // As the batch run reports it; a reload that meets one keeps the last animation.
@@ -32,15 +31,13 @@ Loaded load_viewed(const AnimationOptions& options, std::ostream& messages) {
   return loaded;
 }
 
-std::vector<std::string> watched_files(const AnimationOptions& options) {
+std::vector<std::string> watched_files(const PlannedAnimation& plan) {
   std::vector<std::string> files;
-  // Keys from standard input cannot be read again: nothing reloads.
-  if (options.input_path == "-") return files;
-  files.push_back(options.input_path);
-  if (options.ease_spec.compare(0, 6, "table:") == 0) files.push_back(options.ease_spec.substr(6));
-  if (!options.camera_path.empty()) files.push_back(options.camera_path);
-  if (!options.gltf_mesh_path.empty()) files.push_back(options.gltf_mesh_path);
-  if (!options.template_path.empty()) files.push_back(options.template_path);
+  for (const RunFile& input : plan.inputs) {
+    // Keys from standard input cannot be read again: nothing reloads.
+    if (input.path == "-") return {};
+    files.push_back(input.path);
+  }
   return files;
 }
 

@@ -1,6 +1,6 @@
 // Loading for the viewer: the animation from the options, as the batch run loads it
-// (the same messages), plus the object's triangles; used at the start and on every
-// reload.
+// (the same messages, the same exit statuses), plus the object's triangles; used at the
+// start and on every reload.
 #pragma once
 
 #include <iosfwd>
@@ -22,9 +22,9 @@ struct Loaded {
 // Messages (errors, warnings) go to `messages` as the batch run writes them.
 Loaded load_viewed(const AnimationOptions& options, std::ostream& messages);
 
-// The files a reload watches: the keyframes, an --ease table, a --camera path, the
-// --gltf-mesh and the template; none when the keys come from standard input.
-std::vector<std::string> watched_files(const AnimationOptions& options);
+// The files a reload watches: those the plan was read from (PlannedAnimation::inputs);
+// none when the keys came from standard input, which cannot be read again.
+std::vector<std::string> watched_files(const PlannedAnimation& plan);
 
 // The time --at or --at-frame asks for (the start without them); a message and
 // nothing when it is outside the animation.

@@ -153,3 +153,19 @@ foreach(example ${KF_EXAMPLES})
   get_filename_component(name ${example} NAME_WE)
   kf_cli_test(example.${name} 0 "keyframe: [0-9]+ frames?, " ${example} @OUT@/${name}_)
 endforeach()
+
+# No output over an input: each file the run reads (the list load_animation keeps) is
+# refused as an output, before anything is written (tests/cli/output-over-input); the
+# keyframe file's own case is tests/poses' poses-over-input.
+foreach(case "ease-table|--poses|the --ease table" "camera-path|--keys|the camera path file"
+             "mesh|--gltf|the --gltf-mesh model" "template|--poses|the template")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 input)
+  list(GET case 1 option)
+  list(GET case 2 what)
+  kf_add_test(cli.output-over-${input} 0
+              "keyframe: error: ${option}: '[^']*' would overwrite ${what}\nexit status 2, ${input} unchanged, nothing written\n$"
+              LABELS cli
+              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/output-over-input $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
+                      ${PROJECT_SOURCE_DIR}/templates/default.inc ${KF_WORK}/output-over-${input} ${input})
+endforeach()

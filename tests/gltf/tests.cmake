@@ -25,8 +25,7 @@ kf_bad_test(gltf-bake-without-gltf 2 "keyframe: error: --gltf-bake shapes the --
             --gltf-bake ${KF_EXAMPLE} @OUT@/a_)
 kf_cli_test(gltf-bake 0 "^keyframe: 121 frames[^\n]*\nkeyframe: glTF [^ ]*/a.glb: object translation baked \\(121 frames\\), rotation baked \\(121 frames\\). camera baked \\(121 frames\\), yfov baked \\(KHR_animation_pointer\\) \\(written\\)\n$"
             --gltf @OUT@/a.glb --gltf-bake ${KF_EXAMPLE} @OUT@/a_)
-kf_bad_test(gltf-over-mesh 2 "keyframe: error: --gltf: '[^']*no-mesh.gltf' would overwrite the --gltf-mesh model"
-            --gltf ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf --gltf-mesh ${CMAKE_CURRENT_SOURCE_DIR}/bad/gltf/no-mesh.gltf ${KF_EXAMPLE} @OUT@/a_)
+# --gltf over --gltf-mesh (a model keyframe can read): tests/cli's cli.output-over-mesh.
 kf_bad_test(gltf-over-poses 2 "keyframe: error: --poses: '[^']*/a.glb' would overwrite the --gltf asset"
             --poses @OUT@/a.glb --gltf @OUT@/a.glb ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(gltf-buffer-over-keys 2 "keyframe: error: --keys: '[^']*/a.bin' would overwrite the --gltf asset's buffer"

@@ -17,6 +17,8 @@
 
 namespace keyframe {
 
+struct GltfMesh;  // input/gltf_mesh.hpp, which speaks tinygltf
+
 enum class GltfFormat {
   binary,  // .glb: one file
   text,    // .gltf: JSON, with its buffer in a .bin beside it
@@ -29,19 +31,15 @@ std::optional<GltfFormat> gltf_format(const std::string& path);
 // The buffer file of a .gltf: the same name with .bin for its extension.
 std::string gltf_buffer_path(const std::string& gltf_path);
 
-// Reads --gltf-mesh as GltfFile would, for --check: throws GltfError as it does.
-void check_gltf_mesh(const std::string& mesh_path);
-
 // One asset file, opened before the run makes any frame so that every error it can
-// have (a path that cannot be written, a --gltf-mesh that is no glTF or has no mesh)
-// stops the run first; like every output, it replaces the old file only when whole
+// have (a path that cannot be written, one over a file of the --gltf-mesh model) stops
+// the run first; like every output, it replaces the old file only when whole
 // (base/atomic_write.hpp's StagedFile), and keeps it, with its time, when unchanged.
 class GltfFile {
  public:
-  // `mesh_path`: --gltf-mesh, or "" for the glider at `object_radius`. Throws
-  // GltfError, naming the file, on any failure.
-  GltfFile(const std::string& path, GltfFormat format, const std::string& mesh_path,
-           double object_radius);
+  // `mesh`: --gltf-mesh's model (input/gltf_mesh.hpp), or none for the glider at
+  // `object_radius`. Throws GltfError, naming the file, on any failure.
+  GltfFile(const std::string& path, GltfFormat format, const GltfMesh* mesh, double object_radius);
   ~GltfFile();
   GltfFile(const GltfFile&) = delete;
   GltfFile& operator=(const GltfFile&) = delete;

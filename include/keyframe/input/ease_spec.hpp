@@ -17,7 +17,11 @@ struct EaseSpec {
 
 // "linear", "ease", "ease-in", "ease-out", "ease-in-out" (as CSS defines them) and
 // "cubic-bezier(x1, y1, x2, y2)". On a bad spec returns nothing and sets `error` to a
-// message naming what was expected. (table:FILE is the loader's: input/ease_table.hpp.)
+// message naming what was expected. (table:FILE is ease_table_path's.)
 std::optional<EaseSpec> parse_ease_spec(std::string_view spec, std::string& error);
+
+// The FILE of "table:FILE" ("table:" exactly, in lower case; FILE as given, even
+// empty), whose table input/ease_table.hpp parses; nothing for any other spec.
+std::optional<std::string> ease_table_path(std::string_view spec);
 
 }  // namespace keyframe

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "keyframe/camera/camera.hpp"
 #include "keyframe/camera/camera_path.hpp"
@@ -21,6 +22,15 @@
 #include "keyframe/motion/sampler.hpp"
 
 namespace keyframe {
+
+struct GltfMesh;  // input/gltf_mesh.hpp, which speaks tinygltf
+
+// A file of the run as the options name it, and what it is, for messages ("the
+// keyframe file", "the template", ...).
+struct RunFile {
+  std::string path;  // "-": standard input or output
+  std::string what;
+};
 
 // What stays the same in every frame of an animation.
 struct SceneSettings {
@@ -42,10 +52,16 @@ struct SceneSettings {
 // Everything a run knows before it writes. It refers to itself (the interpolator to
 // the track, the camera to both), so it stays where load_animation() made it.
 struct PlannedAnimation {
-  PlannedAnimation() = default;
+  PlannedAnimation();
+  ~PlannedAnimation();  // where GltfMesh is whole
   PlannedAnimation(const PlannedAnimation&) = delete;
   PlannedAnimation& operator=(const PlannedAnimation&) = delete;
 
+  // Every file read, in the order it was read, its path as the options give it: the
+  // --ease table, the keyframes, the template, the --camera path, the --gltf-mesh model.
+  // An output must not overwrite one (run/output_paths.hpp); the viewer reloads when
+  // one changes.
+  std::vector<RunFile> inputs;
   std::string source_name;  // the keyframe file as messages name it ("<stdin>")
   std::optional<Track> track;
   std::optional<Interpolator> interpolator;  // over *track
@@ -55,14 +71,16 @@ struct PlannedAnimation {
   SceneSettings scene;                     // its trail_include is the writers' to set
   std::string template_text;               // --template, which declares KF_Object
   Scenery scenery;                         // its block (input/scenery.hpp), or the defaults
+  std::unique_ptr<const GltfMesh> mesh;    // --gltf-mesh, checked; none for the glider
 };
 
-// Reads every input the options name (the keyframes, an --ease table, a --camera path,
-// the template), checks them and plans the animation. Diagnostics go to `messages`,
+// Reads every input the options name (an --ease table, the keyframes, the template, a
+// --camera path, a --gltf-mesh model), checks them and plans the animation. Diagnostics go to `messages`,
 // as --quiet and --werror ask; nothing is returned when an input has errors (each
 // reported at its line). Throws RunError (UsageError) for what is not tied to a line:
-// a file that cannot be read, a template without KF_Object, too many frames, a camera
-// that cannot keep clear of the object.
+// a file that cannot be read, a template without KF_Object, too many frames, a
+// --gltf-mesh that is not a glTF model with a mesh, a camera that cannot keep clear of
+// the object.
 std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& options,
                                                        std::ostream& messages);
 

@@ -6,14 +6,9 @@
 #include <vector>
 
 #include "keyframe/load/animation_options.hpp"
+#include "keyframe/load/planned_animation.hpp"
 
 namespace keyframe {
-
-// A file of the run that a table must not replace.
-struct RunFile {
-  std::string path;
-  std::string what;  // "the keyframe file", "the template", ...
-};
 
 // Why a table (or another output of the run, the glTF asset) cannot be written to
 // `path` ("-" always can), or "" when it can: `path` is a folder, names one of
@@ -23,8 +18,10 @@ std::string table_path_clash(const std::string& path, const std::string& prefix,
                              const std::vector<RunFile>& others);
 
 // --poses, --keys and --gltf checked against each other and against every other file
-// of the run (its inputs, the template's copy at `template_copy_path`, the trail):
-// UsageError (load/planned_animation.hpp) naming the option on the first clash.
-void check_output_paths(const AnimationOptions& options, const std::string& template_copy_path);
+// of the run (the inputs `plan` read, the template's copy at `template_copy_path`, the
+// trail, the manifest): UsageError (load/run_error.hpp) naming the option on the first
+// clash.
+void check_output_paths(const AnimationOptions& options, const PlannedAnimation& plan,
+                        const std::string& template_copy_path);
 
 }  // namespace keyframe

@@ -5,11 +5,13 @@
 #include <tiny_gltf.h>
 
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/gltf/gltf_mesh_parts.hpp"
+#include "keyframe/input/gltf_mesh.hpp"
 #include "temp_folder.hpp"
 
 namespace keyframe {
@@ -73,7 +75,8 @@ class MeshParts : public test::TempFolderTest {
 
 TEST_F(MeshParts, AreMirroredIntoPovRaysAxesAndWoundOutwards) {
   for (bool with_normals : {true, false}) {
-    const std::vector<MeshPart> parts = gltf_mesh_parts(write_triangle(with_normals));
+    const std::vector<MeshPart> parts =
+        gltf_mesh_parts(read_gltf_mesh(write_triangle(with_normals)));
     ASSERT_EQ(parts.size(), 1u);
     const MeshPart& part = parts[0];
     EXPECT_DOUBLE_EQ(part.colour.x, 0.2);
@@ -93,8 +96,18 @@ TEST_F(MeshParts, AreMirroredIntoPovRaysAxesAndWoundOutwards) {
   }
 }
 
-TEST_F(MeshParts, AMissingModelIsAnError) {
-  EXPECT_THROW(gltf_mesh_parts(path("missing.glb")), GltfError);
+// A model with a mesh whose only primitive is lines: nothing to draw.
+TEST_F(MeshParts, AModelWithNoTrianglesIsAnError) {
+  std::ofstream(path("lines.gltf")) << R"({"asset": {"version": "2.0"},
+ "meshes": [{"primitives": [{"attributes": {}, "mode": 1}]}],
+ "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})";
+  try {
+    gltf_mesh_parts(read_gltf_mesh(path("lines.gltf")));
+    ADD_FAILURE() << "no error";
+  } catch (const GltfError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--gltf-mesh: '" + path("lines.gltf") + "' has no triangles in its scene");
+  }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "keyframe/gltf/gltf_writer.hpp"
+#include "keyframe/input/gltf_mesh.hpp"
 #include "temp_folder.hpp"
 #include "test_support.hpp"
 
@@ -102,7 +103,7 @@ TEST(GltfFormat, ComesFromTheExtension) {
 TEST_F(GltfWriter, ReadsBackAsWritten) {
   for (const char* name : {"a.glb", "a.gltf"}) {
     const std::string file = path(name);
-    GltfFile(file, *gltf_format(file), "", 1.0).write(animation(false));
+    GltfFile(file, *gltf_format(file), nullptr, 1.0).write(animation(false));
     const tinygltf::Model model = load(file);
     ASSERT_EQ(model.scenes.size(), 1u);
     const int object = node_named(model, "object"), camera = node_named(model, "camera");
@@ -152,7 +153,7 @@ TEST_F(GltfWriter, ReadsBackAsWritten) {
 // the winding agrees with its vertices' normals; and the green wing is now on -z.
 TEST_F(GltfWriter, TheMirroredGliderIsWoundForGltf) {
   const std::string file = path("g.glb");
-  GltfFile(file, GltfFormat::binary, "", 2.0).write(animation(false));
+  GltfFile(file, GltfFormat::binary, nullptr, 2.0).write(animation(false));
   const tinygltf::Model model = load(file);
   std::size_t triangles = 0;
   for (const tinygltf::Primitive& primitive : model.meshes.at(0).primitives) {
@@ -185,7 +186,7 @@ TEST_F(GltfWriter, TheMirroredGliderIsWoundForGltf) {
 TEST_F(GltfWriter, TheZoomPointsAtTheLensWithNoTargetNode) {
   for (const char* name : {"z.gltf", "z.glb"}) {
     const std::string file = path(name);
-    GltfFile(file, *gltf_format(file), "", 1.0).write(animation(true));
+    GltfFile(file, *gltf_format(file), nullptr, 1.0).write(animation(true));
     const nlohmann::json json = json_of(file);
     EXPECT_EQ(json["extensionsUsed"], nlohmann::json::array({"KHR_animation_pointer"}));
     EXPECT_FALSE(json.contains("extensionsRequired"));
@@ -204,23 +205,25 @@ TEST_F(GltfWriter, TheZoomPointsAtTheLensWithNoTargetNode) {
 
 TEST_F(GltfWriter, AnUnchangedAssetKeepsItsFileAndTime) {
   const std::string file = path("u.gltf");
-  EXPECT_EQ(GltfFile(file, GltfFormat::text, "", 1.0).write(animation(false)),
+  EXPECT_EQ(GltfFile(file, GltfFormat::text, nullptr, 1.0).write(animation(false)),
             WriteResult::written);
   const auto gltf_time = fs::last_write_time(file), bin_time = fs::last_write_time(path("u.bin"));
-  EXPECT_EQ(GltfFile(file, GltfFormat::text, "", 1.0).write(animation(false)),
+  EXPECT_EQ(GltfFile(file, GltfFormat::text, nullptr, 1.0).write(animation(false)),
             WriteResult::unchanged);
   EXPECT_EQ(fs::last_write_time(file), gltf_time);
   EXPECT_EQ(fs::last_write_time(path("u.bin")), bin_time);
-  EXPECT_EQ(GltfFile(file, GltfFormat::text, "", 1.0).write(animation(true)), WriteResult::written);
+  EXPECT_EQ(GltfFile(file, GltfFormat::text, nullptr, 1.0).write(animation(true)),
+            WriteResult::written);
 }
 
 // A --gltf-mesh's scene becomes the object's children, with its meshes and materials;
 // its own scenes give way to the asset's one.
 TEST_F(GltfWriter, AUsersModelBecomesTheObject) {
   const std::string model_file = path("model.glb");
-  GltfFile(model_file, GltfFormat::binary, "", 3.0).write(animation(false));
+  GltfFile(model_file, GltfFormat::binary, nullptr, 3.0).write(animation(false));
   const std::string file = path("with-model.gltf");
-  GltfFile(file, GltfFormat::text, model_file, 1.0).write(animation(false));
+  const GltfMesh mesh = read_gltf_mesh(model_file);
+  GltfFile(file, GltfFormat::text, &mesh, 1.0).write(animation(false));
   const tinygltf::Model model = load(file);
   // The model has nodes named object and camera too: ours are the scene's roots.
   const int object_node = model.scenes.at(0).nodes.at(0);
@@ -247,26 +250,14 @@ TEST_F(GltfWriter, ErrorsNameTheFileAndLeaveNothing) {
     return std::string("no error");
   };
   std::ofstream(path("plain")) << "a file, not a folder\n";
-  EXPECT_NE(
-      message([&] { GltfFile(path("plain/a.glb"), GltfFormat::binary, "", 1); }).find("--gltf: "),
-      std::string::npos);
-  std::ofstream(path("junk.glb")) << "glTF but not really";
   EXPECT_NE(message([&] {
-              GltfFile(path("a.glb"), GltfFormat::binary, path("junk.glb"), 1);
-            }).find("--gltf-mesh: '" + path("junk.glb") + "' is not a valid glTF asset"),
-            std::string::npos);
-  std::ofstream(path("empty.gltf"))
-      << R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": []}]})";
-  EXPECT_EQ(message([&] { GltfFile(path("a.glb"), GltfFormat::binary, path("empty.gltf"), 1); }),
-            "--gltf-mesh: '" + path("empty.gltf") + "' has no mesh in its scene");
-  EXPECT_NE(message([&] {
-              GltfFile(path("a.glb"), GltfFormat::binary, path("missing.glb"), 1);
-            }).find("cannot read"),
+              GltfFile(path("plain/a.glb"), GltfFormat::binary, nullptr, 1);
+            }).find("--gltf: "),
             std::string::npos);
   // Nothing of any failed asset, temporaries included.
   for (const auto& entry : fs::directory_iterator(dir_)) {
     const std::string name = entry.path().filename().string();
-    EXPECT_TRUE(name == "plain" || name == "junk.glb" || name == "empty.gltf") << name;
+    EXPECT_TRUE(name == "plain") << name;
   }
 }
 
@@ -290,7 +281,8 @@ TEST_F(GltfWriter, AModelsBuffersAndCameraKeepTheirPlaces) {
  "nodes": [{"name": "triangle", "mesh": 0}, {"name": "own camera", "camera": 0}],
  "scenes": [{"nodes": [0, 1]}], "scene": 0})";
   const std::string file = path("with-buffers.glb");
-  GltfFile(file, GltfFormat::binary, model_file, 1.0).write(animation(false));
+  const GltfMesh mesh = read_gltf_mesh(model_file);
+  GltfFile(file, GltfFormat::binary, &mesh, 1.0).write(animation(false));
   const tinygltf::Model model = load(file);
   ASSERT_EQ(model.buffers.size(), 1u);
   // Each of the model's buffers starts on a multiple of 4, as glTF's floats need.
@@ -302,7 +294,7 @@ TEST_F(GltfWriter, AModelsBuffersAndCameraKeepTheirPlaces) {
             (std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}));
 
   const std::string zoomed = path("with-buffers.gltf");
-  GltfFile(zoomed, GltfFormat::text, model_file, 1.0).write(animation(true));
+  GltfFile(zoomed, GltfFormat::text, &mesh, 1.0).write(animation(true));
   const nlohmann::json json = nlohmann::json::parse(contents(zoomed));
   ASSERT_EQ(json["cameras"].size(), 2u);
   EXPECT_EQ(json["cameras"][1]["name"], "camera");
@@ -314,11 +306,11 @@ TEST_F(GltfWriter, AModelsBuffersAndCameraKeepTheirPlaces) {
 // A .gltf whose JSON is the same but whose buffer changed: written, not unchanged.
 TEST_F(GltfWriter, AChangeInTheBufferAloneIsWritten) {
   const std::string file = path("b.gltf");
-  GltfFile(file, GltfFormat::text, "", 1.0).write(animation(false));
+  GltfFile(file, GltfFormat::text, nullptr, 1.0).write(animation(false));
   const std::string json = contents(file), buffer = contents(path("b.bin"));
   GltfAnimation moved = animation(false);
   moved.object_translation.values[4] = 7;  // the second key's y: in the .bin alone
-  EXPECT_EQ(GltfFile(file, GltfFormat::text, "", 1.0).write(std::move(moved)),
+  EXPECT_EQ(GltfFile(file, GltfFormat::text, nullptr, 1.0).write(std::move(moved)),
             WriteResult::written);
   EXPECT_EQ(contents(file), json);
   EXPECT_NE(contents(path("b.bin")), buffer);
@@ -336,7 +328,7 @@ class BrokenModel : public GltfWriter {
  protected:
   std::string model_with(const char* name, const std::function<void(nlohmann::json&)>& edit) {
     const std::string base = path("base.gltf");
-    if (!fs::exists(base)) GltfFile(base, GltfFormat::text, "", 1.0).write(animation(false));
+    if (!fs::exists(base)) GltfFile(base, GltfFormat::text, nullptr, 1.0).write(animation(false));
     nlohmann::json json = nlohmann::json::parse(contents(base));
     edit(json);
     const std::string file = path(name);
@@ -345,8 +337,9 @@ class BrokenModel : public GltfWriter {
   }
   std::string error_for(const std::string& model) {
     try {
-      GltfFile(path("out.glb"), GltfFormat::binary, model, 1.0).write(animation(false));
-    } catch (const GltfError& e) {
+      const GltfMesh mesh = read_gltf_mesh(model);
+      GltfFile(path("out.glb"), GltfFormat::binary, &mesh, 1.0).write(animation(false));
+    } catch (const GltfMeshError& e) {
       return e.what();
     }
     return "no error";
@@ -395,8 +388,9 @@ TEST_F(BrokenModel, NodesOutOfRangeOrInACycleAreNamedNotFollowed) {
 TEST_F(BrokenModel, TheAssetMayNotOverwriteTheModelsOwnFiles) {
   const std::string model = model_with("model.gltf", [](nlohmann::json&) {});
   const std::string bin_before = contents(path("base.bin"));
+  const GltfMesh mesh = read_gltf_mesh(model);
   try {
-    GltfFile(path("base.gltf"), GltfFormat::text, model, 1.0);
+    GltfFile(path("base.gltf"), GltfFormat::text, &mesh, 1.0);
     ADD_FAILURE() << "no error";
   } catch (const GltfError& e) {
     EXPECT_NE(std::string(e.what()).find("base.bin', a file of the --gltf-mesh model"),
@@ -413,7 +407,8 @@ TEST_F(BrokenModel, AnInfiniteCameraStaysInfinite) {
       "infinite.gltf", [](nlohmann::json& j) { j["cameras"][0]["perspective"].erase("zfar"); });
   for (const char* name : {"with-infinite.gltf", "with-infinite.glb"}) {
     const std::string file = path(name);
-    GltfFile(file, *gltf_format(file), model, 1.0).write(animation(false));
+    const GltfMesh mesh = read_gltf_mesh(model);
+    GltfFile(file, *gltf_format(file), &mesh, 1.0).write(animation(false));
     const nlohmann::json json = json_of(file);
     ASSERT_EQ(json["cameras"].size(), 2u);
     EXPECT_FALSE(json["cameras"][0]["perspective"].contains("zfar")) << name;

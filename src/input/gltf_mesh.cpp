@@ -1,5 +1,5 @@
-// glTF export: reading --gltf-mesh, the user's model, and checking it.
-#include "gltf_mesh_input.hpp"
+// --gltf-mesh: reading the user's model, and checking it.
+#include "keyframe/input/gltf_mesh.hpp"
 
 #include <cctype>
 #include <cerrno>
@@ -7,11 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "keyframe/gltf/gltf_writer.hpp"
-
 namespace keyframe {
-
-namespace internal {
 
 namespace {
 
@@ -19,7 +15,7 @@ namespace {
 // refers to.
 tinygltf::Model load_mesh(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw GltfError("--gltf-mesh: cannot read '" + path + "': " + std::strerror(errno));
+  if (!in) throw GltfMeshError("cannot read '" + path + "': " + std::strerror(errno));
   char magic[4] = {};
   in.read(magic, 4);
   const bool binary = in.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
@@ -31,14 +27,14 @@ tinygltf::Model load_mesh(const std::string& path) {
                          : loader.LoadASCIIFromFile(&model, &error, &warning, path);
   if (!ok) {
     while (!error.empty() && error.back() == '\n') error.pop_back();
-    throw GltfError("--gltf-mesh: '" + path + "' is not a valid glTF asset: " +
-                    (error.empty() ? "tinygltf could not read it" : error));
+    throw GltfMeshError("'" + path + "' is not a valid glTF asset: " +
+                        (error.empty() ? "tinygltf could not read it" : error));
   }
   return model;
 }
 
-}  // namespace
-
+// The root nodes of the model's default scene (of its first, when it names none; its
+// nodes without a parent, when it has no scene).
 std::vector<int> root_nodes(const tinygltf::Model& model) {
   if (!model.scenes.empty()) {
     const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
@@ -54,8 +50,6 @@ std::vector<int> root_nodes(const tinygltf::Model& model) {
   }
   return roots;
 }
-
-namespace {
 
 bool shows_a_mesh(const tinygltf::Model& model, const std::vector<int>& nodes) {
   for (int n : nodes) {
@@ -87,7 +81,7 @@ std::string resource_path(const std::string& model_path, const std::string& uri)
 // range, and the nodes a forest (no node the child of two, or of itself, no cycle).
 void check_structure(const tinygltf::Model& model, const std::string& path) {
   const auto invalid = [&](const std::string& why) {
-    return GltfError("--gltf-mesh: '" + path + "' is not a valid glTF asset: " + why);
+    return GltfMeshError("'" + path + "' is not a valid glTF asset: " + why);
   };
   if (model.asset.version.compare(0, 2, "2.") != 0) {
     throw invalid("it is glTF " + model.asset.version + ", not 2.0");
@@ -134,17 +128,7 @@ void check_structure(const tinygltf::Model& model, const std::string& path) {
   }
 }
 
-}  // namespace
-
-tinygltf::Model load_checked_mesh(const std::string& path) {
-  tinygltf::Model model = load_mesh(path);
-  check_structure(model, path);
-  if (!shows_a_mesh(model, root_nodes(model))) {
-    throw GltfError("--gltf-mesh: '" + path + "' has no mesh in its scene");
-  }
-  return model;
-}
-
+// The files the model's buffers and images name (not data: URIs), as paths.
 std::vector<std::string> resource_files(const tinygltf::Model& model,
                                         const std::string& model_path) {
   std::vector<std::string> uris;
@@ -158,8 +142,19 @@ std::vector<std::string> resource_files(const tinygltf::Model& model,
   return files;
 }
 
-}  // namespace internal
+}  // namespace
 
-void check_gltf_mesh(const std::string& mesh_path) { internal::load_checked_mesh(mesh_path); }
+GltfMesh read_gltf_mesh(const std::string& path) {
+  GltfMesh mesh;
+  mesh.path = path;
+  mesh.model = load_mesh(path);
+  check_structure(mesh.model, path);
+  mesh.roots = root_nodes(mesh.model);
+  if (!shows_a_mesh(mesh.model, mesh.roots)) {
+    throw GltfMeshError("'" + path + "' has no mesh in its scene");
+  }
+  mesh.resource_files = resource_files(mesh.model, path);
+  return mesh;
+}
 
 }  // namespace keyframe
