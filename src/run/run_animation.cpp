@@ -5,13 +5,14 @@
 #include <filesystem>
 #include <optional>
 #include <ostream>
-#include <stdexcept>
 #include <string>
 
+#include "keyframe/base/file_paths.hpp"
 #include "keyframe/base/number_format.hpp"
 #include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/gltf/gltf_writer.hpp"
 #include "keyframe/load/planned_animation.hpp"
+#include "keyframe/load/run_error.hpp"
 #include "keyframe/output/frame_files.hpp"
 #include "keyframe/output/trail_writer.hpp"
 #include "keyframe/run/output_paths.hpp"
@@ -22,14 +23,13 @@ namespace keyframe {
 
 namespace {
 
-// --check: what --gltf could refuse before writing (frames too close for its floats,
-// --gltf-mesh), then one line about the animation.
+// --check: what --gltf could refuse before writing (frames too close for its floats;
+// load checked --gltf-mesh), then one line about the animation.
 int check_only(const AnimationOptions& options, const PlannedAnimation& plan,
                std::ostream& messages) {
   if (!options.gltf_path.empty()) {
     GltfRecorder(*plan.interpolator, plan.timing, options.camera.aspect(),
                  options.camera.object_radius);
-    if (!options.gltf_mesh_path.empty()) check_gltf_mesh(options.gltf_mesh_path);
   }
   const std::size_t keys = plan.track->size();
   const std::uint64_t frames = plan.timing.count;
@@ -88,7 +88,7 @@ int run(const AnimationOptions& options, std::ostream& messages) {
   const std::string template_copy_path =
       (std::filesystem::path(prefix_directory(options.output_prefix)) / scene.template_include)
           .string();
-  check_output_paths(options, template_copy_path);
+  check_output_paths(options, *plan, template_copy_path);
   if (options.check) return check_only(options, *plan, messages);
 
   // Everything is known to be good: only now is anything written. The summary is
@@ -112,17 +112,8 @@ int run(const AnimationOptions& options, std::ostream& messages) {
 int run_animation(const AnimationOptions& options, std::ostream& messages) {
   try {
     return run(options, messages);
-  } catch (const UsageError& e) {
-    messages << "keyframe: error: " << e.what() << '\n';
-    return kExitUsageError;
-  } catch (const std::runtime_error& e) {
-    messages << "keyframe: error: " << e.what() << '\n';
-    return kExitInputError;
-  } catch (const std::logic_error& e) {
-    // A broken invariant (a non-finite number reaching a scene, say): say so plainly
-    // rather than abort. The frames already renamed into place are whole.
-    messages << "keyframe: " << e.what() << "; this is a bug in keyframe, please report it\n";
-    return kExitInternalError;
+  } catch (...) {
+    return report_error(messages);
   }
 }
 

@@ -5,12 +5,11 @@
 #include <cmath>
 #include <ostream>
 #include <sstream>
-#include <stdexcept>
 
 #include "keyframe/base/number_format.hpp"
-#include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/gltf/gltf_mesh_parts.hpp"
 #include "keyframe/load/planned_animation.hpp"
+#include "keyframe/load/run_error.hpp"
 
 namespace keyframe::view {
 
@@ -22,33 +21,23 @@ Loaded load_viewed(const AnimationOptions& options, std::ostream& messages) {
       loaded.status = kExitInputError;
       return loaded;
     }
-    std::vector<MeshPart> mesh = options.gltf_mesh_path.empty()
-                                     ? glider_mesh(plan->scene.object_radius)
-                                     : gltf_mesh_parts(options.gltf_mesh_path);
+    std::vector<MeshPart> mesh =
+        plan->mesh ? gltf_mesh_parts(*plan->mesh) : glider_mesh(plan->scene.object_radius);
     loaded.animation = std::make_unique<ViewedAnimation>(std::move(plan), std::move(mesh));
-  } catch (const UsageError& e) {
-    messages << "keyframe: error: " << e.what() << '\n';
-    loaded.status = kExitUsageError;
-  } catch (const std::runtime_error& e) {  // RunError, GltfError, CameraError
-    messages << "keyframe: error: " << e.what() << '\n';
-    loaded.status = kExitInputError;
-  } catch (const std::logic_error& e) {
+  } catch (...) {
     // As the batch run reports it; a reload that meets one keeps the last animation.
-    messages << "keyframe: " << e.what() << "; this is a bug in keyframe, please report it\n";
-    loaded.status = kExitInternalError;
+    loaded.status = report_error(messages);
   }
   return loaded;
 }
 
-std::vector<std::string> watched_files(const AnimationOptions& options) {
+std::vector<std::string> watched_files(const PlannedAnimation& plan) {
   std::vector<std::string> files;
-  // Keys from standard input cannot be read again: nothing reloads.
-  if (options.input_path == "-") return files;
-  files.push_back(options.input_path);
-  if (options.ease_spec.compare(0, 6, "table:") == 0) files.push_back(options.ease_spec.substr(6));
-  if (!options.camera_path.empty()) files.push_back(options.camera_path);
-  if (!options.gltf_mesh_path.empty()) files.push_back(options.gltf_mesh_path);
-  if (!options.template_path.empty()) files.push_back(options.template_path);
+  for (const RunFile& input : plan.inputs) {
+    // Keys from standard input cannot be read again: nothing reloads.
+    if (input.path == "-") return {};
+    files.push_back(input.path);
+  }
   return files;
 }
 
