@@ -14,7 +14,7 @@
 #include <sstream>
 #include <vector>
 
-#include "keyframe/base/file_io.hpp"
+#include "keyframe/base/atomic_write.hpp"
 #include "keyframe/camera/frame_state.hpp"
 #include "keyframe/output/scene_writer.hpp"
 #include "keyframe/output/trail_writer.hpp"
