@@ -146,15 +146,13 @@ bool read_declaration(LineReader& reader, Declared& out) {
   out.column = static_cast<std::uint32_t>(reader.column());
   out.is_vector = reader.take("<");
   if (out.is_vector) {
-    if (!reader.number(out.value.x)) return false;
-    reader.skip_blanks();
-    if (!reader.take(",")) return reader.expected("','");
-    if (!reader.number(out.value.y)) return false;
-    reader.skip_blanks();
-    if (!reader.take(",")) return reader.expected("','");
-    if (!reader.number(out.value.z)) return false;
-    reader.skip_blanks();
-    if (!reader.take(">")) return reader.expected("'>'");
+    double* const parts[] = {&out.value.x, &out.value.y, &out.value.z};
+    for (int i = 0; i < 3; ++i) {
+      if (!reader.number(*parts[i])) return false;
+      reader.skip_blanks();
+      const char* after = i < 2 ? "," : ">";
+      if (!reader.take(after)) return reader.expected(std::string("'") + after + "'");
+    }
   } else {
     if (!reader.number(out.value.x)) return false;
     out.value.y = out.value.z = out.value.x;
