@@ -31,7 +31,8 @@ GivenOptions OptionTable::given() const {
 
 namespace {
 
-// --camera: a mode's word (any case, a near miss suggested), or path:FILE.
+// --camera: a mode's word (any case, a near miss suggested), path:FILE, or chase:NAME
+// and track:NAME (one object of a scene file, which load checks).
 CLI::Validator camera_word_check(AnimationOptions& options) {
   return CLI::Validator(
       [&options](std::string& typed) -> std::string {
@@ -55,11 +56,22 @@ CLI::Validator camera_word_check(AnimationOptions& options) {
           options.camera_path = typed.substr(5);
           return {};
         }
+        for (const auto& [name, mode] : {modes[1], modes[2]}) {
+          const std::string prefix = std::string(name) + ":";
+          if (word.compare(0, prefix.size(), prefix) != 0) continue;
+          if (typed.size() == prefix.size()) {
+            return prefix + " needs an object's name from the scene file, e.g. " + prefix + "ball";
+          }
+          options.camera.mode = mode;
+          options.camera_object = typed.substr(prefix.size());
+          return {};
+        }
         std::string closest;
         for (const auto& [name, mode] : modes) {
           if (edit_distance(word, name) <= 2) closest = name;
         }
-        return "'" + typed + "' is not one of frame, chase, track, fixed, path:FILE" +
+        return "'" + typed +
+               "' is not one of frame, chase, track, fixed, path:FILE, chase:NAME, track:NAME" +
                (closest.empty() ? "" : "; did you mean '" + closest + "'?");
       },
       "");
@@ -129,8 +141,9 @@ void add_camera_options(CLI::App& app, AnimationOptions& options, OptionTable& t
                  "over the clip; chase: behind and above its direction of travel; track: "
                  "from one place, turning and zooming; fixed: the whole path from one "
                  "place; path:FILE: along your camera keys (t, x, y, z), looking at the "
-                 "object")
-      ->type_name("frame|chase|track|fixed|path:FILE")
+                 "object. A scene's objects are framed together; chase:NAME and track:NAME "
+                 "follow one of them alone")
+      ->type_name("frame|chase|track|fixed|path:FILE|chase:NAME|track:NAME")
       ->capture_default_str()
       ->check(camera_word_check(options));
   table.framing =

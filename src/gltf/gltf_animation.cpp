@@ -181,10 +181,10 @@ GltfRecorder::GltfRecorder(const Interpolator& interpolator, const FrameTiming& 
 void GltfRecorder::add_frame(const FrameState& frame) {
   const bool first = frame.index == 0;
   if (!animation_.object_translation.exact) {
-    append(animation_.object_translation.values, to_gltf(frame.pose.position));
+    append(animation_.object_translation.values, to_gltf(frame.poses.front().position));
   }
   if (!animation_.object_rotation.exact) {
-    const Quat q = to_gltf(frame.pose.orientation);
+    const Quat q = to_gltf(frame.poses.front().orientation);
     last_object_ = first ? q : same_hemisphere(q, last_object_);
     append(animation_.object_rotation.values, last_object_);
   }
@@ -198,7 +198,7 @@ void GltfRecorder::add_frame(const FrameState& frame) {
   if (first) animation_.yfov = yfov;
   yfovs_.push_back(to_float(yfov));
 
-  const double distance = length(frame.camera.location - frame.pose.position);
+  const double distance = length(frame.camera.location - frame.poses.front().position);
   nearest_ = first ? distance : std::fmin(nearest_, distance);
   farthest_ = first ? distance : std::fmax(farthest_, distance);
 }

@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <ostream>
-#include <regex>
 #include <string>
 #include <utility>
 
@@ -17,8 +16,9 @@
 #include "keyframe/input/ease_table.hpp"
 #include "keyframe/input/gltf_mesh.hpp"
 #include "keyframe/input/raw_keyframes.hpp"
+#include "keyframe/input/scene_file.hpp"
 #include "keyframe/motion/easing.hpp"
-#include "keyframe/motion/timing_warnings.hpp"
+#include "planned_objects.hpp"
 
 namespace keyframe {
 
@@ -58,9 +58,7 @@ std::optional<Ease> resolve_ease(const std::string& spec, PlannedAnimation& plan
 
 std::string read_template(const std::string& path, PlannedAnimation& plan) {
   std::string text = read_listed(path, "the template", "template: ", plan, read_input);
-  // Without it every frame would fail in POV-Ray, one by one, long after this run.
-  static const std::regex declares_object(R"(#[ \t]*declare[ \t]+KF_Object\b)");
-  if (!std::regex_search(text, declares_object)) {
+  if (!internal::declares_object(text)) {
     throw RunError("template '" + path +
                    "' declares no KF_Object (expected '#declare KF_Object = ...')");
   }
@@ -92,42 +90,96 @@ bool load_camera_path(const AnimationOptions& options, PlannedAnimation& plan,
     if (path) plan.keyed_camera.emplace(std::move(*path));
   }
   if (plan.keyed_camera) {
-    check_camera_keys_clear(raw, *plan.keyed_camera, *plan.interpolator,
-                            options.camera.object_radius, diagnostics);
+    check_camera_keys_clear(raw, *plan.keyed_camera, *plan.target, diagnostics);
   }
   return !report(diagnostics, {options.quiet, options.werror}, messages) && plan.keyed_camera;
 }
 
-// The keyframe file, parsed and validated, with its timing warnings. False after
-// reporting its errors.
-bool load_track(const AnimationOptions& options, PlannedAnimation& plan, std::ostream& messages) {
-  const bool from_stdin = options.input_path == "-";
-  Diagnostics diagnostics(from_stdin ? "<stdin>" : options.input_path);
-  plan.source_name = diagnostics.source_name();
-  const std::string text =
-      read_listed(options.input_path, "the keyframe file", "", plan, read_input);
-  const RawKeyframes raw = parse_keyframes(text, diagnostics);
-  // Validating what failed to parse would only add confusing follow-on errors.
-  if (!diagnostics.has_errors()) plan.track = build_track(raw, options.track, diagnostics);
-  if (plan.track) {
-    warn_about_close_keys(raw, *plan.track, options.fps, diagnostics);
-    warn_about_last_key(raw, *plan.track, options.fps, diagnostics);
+// From the earliest first key of any object to the latest last key.
+FrameTiming checked_timing(const AnimationOptions& options, const PlannedAnimation& plan) {
+  double start = plan.objects.front().track->start_time();
+  double end = plan.objects.front().track->end_time();
+  for (const PlannedObject& object : plan.objects) {
+    start = std::min(start, object.track->start_time());
+    end = std::max(end, object.track->end_time());
   }
-  return !report(diagnostics, {options.quiet, options.werror}, messages) && plan.track;
-}
-
-FrameTiming checked_timing(const AnimationOptions& options, const Track& track) {
-  const auto timing =
-      frame_timing(track.start_time(), track.end_time(), options.fps, options.max_frames);
+  const auto timing = frame_timing(start, end, options.fps, options.max_frames);
   if (!timing) {
     throw RunError(
         "the animation would have " +
-        format_number(unlimited_frame_count(track.start_time(), track.end_time(), options.fps)) +
-        " frames (" + format_number(track.end_time() - track.start_time()) + " s at " +
+        format_number(unlimited_frame_count(start, end, options.fps)) + " frames (" +
+        format_number(end - start) + " s at " +
         format_number(options.fps) + " fps), more than the limit of " +
         std::to_string(options.max_frames) + "; raise it with --max-frames if that is meant");
   }
   return *timing;
+}
+
+}  // namespace
+
+// The camera's target: every object, each with its weight, or with --camera chase:NAME
+// or track:NAME the one named alone (the others weigh nothing).
+CameraTarget camera_target(const AnimationOptions& options, const PlannedAnimation& plan) {
+  const std::string& alone = options.camera_object;
+  std::vector<TargetMember> members;
+  std::string names;
+  for (const PlannedObject& object : plan.objects) {
+    const bool framed = alone.empty() ? object.weight > 0 : object.name == alone;
+    members.push_back({object.name, &*object.interpolator, object.radius,
+                       framed ? (alone.empty() ? object.weight : 1.0) : 0.0});
+    names += (names.empty() ? "" : ", ") + object.name;
+  }
+  if (!alone.empty() && !plan.scene.named_objects) {
+    throw UsageError("--camera " + std::string(options.camera.mode == CameraMode::chase ? "chase" : "track") +
+                     ":" + alone + " names an object of a scene file, and " + plan.source_name +
+                     " is a key file: its one object is filmed with --camera " +
+                     (options.camera.mode == CameraMode::chase ? "chase" : "track"));
+  }
+  if (!alone.empty() && std::none_of(members.begin(), members.end(),
+                                     [](const TargetMember& m) { return m.weight > 0; })) {
+    throw UsageError("--camera: " + plan.source_name + " has no object named '" + alone +
+                     "' (its objects: " + names + ")");
+  }
+  if (members.size() == 1) return CameraTarget::single(*plan.objects.front().interpolator,
+                                                       plan.objects.front().radius);
+  return CameraTarget(std::move(members));
+}
+
+// The box of every object's path, weighed or not, for the scenery.
+PathBounds scene_bounds(const PlannedAnimation& plan) {
+  if (plan.objects.size() == 1) return sample_path_bounds(*plan.target, plan.timing);
+  std::vector<TargetMember> all;
+  for (const PlannedObject& object : plan.objects) {
+    all.push_back({object.name, &*object.interpolator, object.radius, 1.0});
+  }
+  return sample_path_bounds(CameraTarget(std::move(all)), plan.timing);
+}
+
+}  // namespace
+
+PlannedObject::PlannedObject() = default;
+PlannedObject::~PlannedObject() = default;
+
+namespace {
+
+void plan_camera(const AnimationOptions& options, PlannedAnimation& plan) {
+  SceneSettings& scene = plan.scene;
+  scene.path = scene_bounds(plan);
+  scene.object_radius = plan.objects.front().radius;
+  for (const PlannedObject& object : plan.objects) {
+    scene.object_radius = std::max(scene.object_radius, object.radius);
+  }
+  const PathBounds framed = plan.objects.size() == 1 ? scene.path
+                                                     : sample_path_bounds(*plan.target, plan.timing);
+  try {
+    plan.camera.emplace(*plan.target, plan.timing, options.camera, framed,
+                        plan.keyed_camera ? &*plan.keyed_camera : nullptr, options.blur);
+  } catch (const CameraError& e) {
+    if (options.camera.mode != CameraMode::path) throw RunError(e.what());
+    throw RunError("--camera path:" + options.camera_path + ": " + e.what());
+  }
+  scene.camera_min = plan.camera->location_min();
+  scene.camera_max = plan.camera->location_max();
 }
 
 }  // namespace
@@ -151,36 +203,30 @@ std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& o
   const std::optional<Ease> ease = resolve_ease(options.ease_spec, *plan, messages);
   if (!ease) return nullptr;
   interpolation.ease = *ease;
-  if (!load_track(options, *plan, messages)) return nullptr;
+  if (!internal::load_objects(options, *plan, messages)) return nullptr;
 
   plan->template_text = read_template(options.template_path, *plan);
   if (!load_scenery(options, *plan, messages)) return nullptr;
   plan->scene.template_include = include_file_name(options.template_path, "template");
-  plan->timing = checked_timing(options, *plan->track);
-  plan->interpolator.emplace(*plan->track, interpolation);
+  plan->timing = checked_timing(options, *plan);
+  for (PlannedObject& object : plan->objects) object.interpolator.emplace(*object.track, interpolation);
+  plan->target.emplace(camera_target(options, *plan));
   if (options.camera.mode == CameraMode::path && !load_camera_path(options, *plan, messages)) {
     return nullptr;
   }
   if (!options.gltf_mesh_path.empty()) {
-    plan->mesh = std::make_unique<const GltfMesh>(read_listed(
+    std::shared_ptr<const GltfMesh> mesh = std::make_shared<const GltfMesh>(read_listed(
         options.gltf_mesh_path, "the --gltf-mesh model", "--gltf-mesh: ", *plan, read_gltf_mesh));
+    for (PlannedObject& object : plan->objects) {
+      if (!object.mesh) object.mesh = mesh;
+    }
   }
 
   SceneSettings& scene = plan->scene;
   scene.aspect = options.camera.aspect();
-  scene.object_radius = options.camera.object_radius;
   scene.frame_count = plan->timing.count;
   scene.blur = options.blur;
-  scene.path = sample_path_bounds(*plan->interpolator, plan->timing);
-  try {
-    plan->camera.emplace(*plan->interpolator, plan->timing, options.camera, scene.path,
-                         plan->keyed_camera ? &*plan->keyed_camera : nullptr, options.blur);
-  } catch (const CameraError& e) {
-    if (options.camera.mode != CameraMode::path) throw RunError(e.what());
-    throw RunError("--camera path:" + options.camera_path + ": " + e.what());
-  }
-  scene.camera_min = plan->camera->location_min();
-  scene.camera_max = plan->camera->location_max();
+  plan_camera(options, *plan);
   return plan;
 }
 

@@ -62,12 +62,60 @@ void append_subframe_camera(std::string& out, double aspect) {
       "}\n\n";
 }
 
+// An object's pose as `prefix` Position, Orientation (w, x, y, z) and Transform.
+void append_pose(std::string& out, const std::string& prefix, const Pose& pose) {
+  append_declare(out, (prefix + "Position").c_str(), pose.position);
+  const Quat& q = pose.orientation;
+  out += "#declare " + prefix + "Orientation = <";
+  append_number(out, q.w);
+  for (double c : {q.x, q.y, q.z}) {
+    out += ", ";
+    append_number(out, c);
+  }
+  out += ">;\n";
+  out += "#declare " + prefix + "Transform = transform { matrix <";
+  const PovMatrix m = pov_matrix(pose);
+  for (int i = 0; i < 12; ++i) {
+    if (i > 0) out += i % 3 == 0 ? ",  " : ", ";
+    append_number(out, m.v[i]);
+  }
+  out += "> }\n";
+}
+
+// A scene file's objects, each placed by its own transform: first those the template's
+// KF_Object shows (made for KF_Object_Radius, the largest object's, so scaled to each
+// one's own), kept as KF_Template_Object; then each `pov` include's, included with
+// KF_Object_Radius its object's radius and KF_Object undefined, so that an include that
+// forgets to declare it stops the render with its name instead of showing another's.
+void append_named_objects(std::string& out, const SceneSettings& settings,
+                          const std::deque<PlannedObject>& objects) {
+  out += "#declare KF_Template_Object = KF_Object;\n";
+  for (const PlannedObject& object : objects) {
+    out += "\n// " + object.name + (object.pov_include.empty() ? ": the template's KF_Object\n"
+                                                              : ": " + object.pov_include + "\n");
+    if (object.pov_include.empty()) {
+      out += "object { KF_Template_Object";
+      if (object.radius != settings.object_radius) {
+        out += " scale ";
+        append_number(out, object.radius / settings.object_radius);
+      }
+    } else {
+      append_declare(out, "KF_Object_Radius", object.radius);
+      out += "#undef KF_Object\n#include \"" + object.pov_include + "\"\n";
+      out += "#ifndef (KF_Object)\n  #error \"" + object.pov_include +
+             " declares no KF_Object\"\n#end\n";
+      out += "object { KF_Object";
+    }
+    out += " transform { KF_" + object.name + "_Transform } }\n";
+  }
+}
+
 }  // namespace
 
-void write_scene(std::string& out, const SceneSettings& settings, const FrameState& frame) {
+void write_scene(std::string& out, const SceneSettings& settings,
+                 const std::deque<PlannedObject>& objects, const FrameState& frame) {
   out.clear();
   const CameraView& camera = frame.camera;
-  const Quat& q = frame.pose.orientation;
 
   const bool subframe = frame.subframe >= 0;
   out += "// Frame ";
@@ -100,21 +148,15 @@ void write_scene(std::string& out, const SceneSettings& settings, const FrameSta
                    subframe_offset(settings.blur.subframes, frame.subframe));
   }
   append_declare(out, "KF_Time", frame.time);
-  append_declare(out, "KF_Position", frame.pose.position);
-  out += "#declare KF_Orientation = <";
-  append_number(out, q.w);
-  for (double c : {q.x, q.y, q.z}) {
-    out += ", ";
-    append_number(out, c);
+  if (!settings.named_objects) {
+    append_pose(out, "KF_", frame.poses.front());
+  } else {
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const std::string prefix = "KF_" + objects[i].name + "_";
+      append_pose(out, prefix, frame.poses[i]);
+      append_declare(out, (prefix + "Radius").c_str(), objects[i].radius);
+    }
   }
-  out += ">;\n";
-  out += "#declare KF_Transform = transform { matrix <";
-  const PovMatrix m = pov_matrix(frame.pose);
-  for (int i = 0; i < 12; ++i) {
-    if (i > 0) out += i % 3 == 0 ? ",  " : ", ";
-    append_number(out, m.v[i]);
-  }
-  out += "> }\n";
   append_declare(out, "KF_Camera_Location", camera.location);
   append_declare(out, "KF_Camera_Look_At", camera.look_at);
   append_declare(out, "KF_Camera_Sky", camera.sky);
@@ -149,7 +191,11 @@ void write_scene(std::string& out, const SceneSettings& settings, const FrameSta
     append_number(out, settings.aspect);
     out += "\n  angle KF_Camera_Angle\n  look_at KF_Camera_Look_At\n}\n\n";
   }
-  out += "object { KF_Object transform { KF_Transform } }\n";
+  if (settings.named_objects) {
+    append_named_objects(out, settings, objects);
+  } else {
+    out += "object { KF_Object transform { KF_Transform } }\n";
+  }
 }
 
 }  // namespace keyframe

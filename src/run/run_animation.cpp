@@ -28,13 +28,16 @@ namespace {
 int check_only(const AnimationOptions& options, const PlannedAnimation& plan,
                std::ostream& messages) {
   if (!options.gltf_path.empty()) {
-    GltfRecorder(*plan.interpolator, plan.timing, options.camera.aspect(),
+    GltfRecorder(*plan.objects.front().interpolator, plan.timing, options.camera.aspect(),
                  options.camera.object_radius);
   }
-  const std::size_t keys = plan.track->size();
+  std::size_t keys = 0;
+  for (const PlannedObject& object : plan.objects) keys += object.track->size();
   const std::uint64_t frames = plan.timing.count;
-  messages << "keyframe: " << plan.source_name << ": " << keys << (keys == 1 ? " key, " : " keys, ")
-           << frames << (frames == 1 ? " frame" : " frames") << " at " << format_number(options.fps)
+  const std::size_t objects = plan.objects.size();
+  messages << "keyframe: " << plan.source_name << ": ";
+  if (plan.scene.named_objects) messages << objects << (objects == 1 ? " object, " : " objects, ");
+  messages << keys << (keys == 1 ? " key, " : " keys, ") << frames << (frames == 1 ? " frame" : " frames") << " at " << format_number(options.fps)
            << " fps";
   if (options.blur.enabled()) {
     messages << ", " << options.blur.subframes << " sub-frames each (--motion-blur)";
@@ -43,30 +46,53 @@ int check_only(const AnimationOptions& options, const PlannedAnimation& plan,
   return kExitSuccess;
 }
 
+// Every object's pose at `t`, and the camera's view of them, into `state`.
+class StateSampler {
+ public:
+  StateSampler(const PlannedAnimation& plan, const CameraPlanner& camera) : camera_(camera) {
+    for (const PlannedObject& object : plan.objects) samplers_.emplace_back(*object.interpolator);
+  }
+  void sample(double t, FrameState& state) {
+    state.time = t;
+    state.poses.resize(samplers_.size());
+    positions_.resize(samplers_.size());
+    for (std::size_t i = 0; i < samplers_.size(); ++i) {
+      state.poses[i] = samplers_[i].pose(t);
+      positions_[i] = state.poses[i].position;
+    }
+    state.camera = camera_.view(t, positions_);
+  }
+  // An object's speeds at t, for --poses.
+  MotionRates rates(std::size_t object, double t) { return samplers_[object].rates(t); }
+
+ private:
+  CameraPlanner camera_;
+  std::vector<Sampler> samplers_;
+  std::vector<Vec3> positions_;
+};
+
 // Every frame, and every sub-frame, to every output. The sub-frames walk the clip with
-// a sampler and a camera of their own, each in increasing time as both expect (the sky
+// samplers and a camera of their own, each in increasing time as both expect (the sky
 // carries over from view to view), so the frames' own views are those of a run without
 // blur, byte for byte.
 void write_frames(const AnimationOptions& options, const PlannedAnimation& plan,
                   RunOutputs& outputs, std::ostream& messages) {
-  CameraPlanner camera = *plan.camera, subframe_camera = *plan.camera;
-  Sampler sampler(*plan.interpolator), subframe_sampler(*plan.interpolator);
+  StateSampler frames(plan, *plan.camera), subframes(plan, *plan.camera);
   std::optional<Progress> progress;
   progress.emplace(options.progress, plan.timing.count, messages);
+  FrameState frame, sub;
+  std::vector<MotionRates> rates(plan.objects.size());
   for (std::uint64_t i = 0; i < plan.timing.count; ++i) {
-    FrameState frame;
     frame.index = i;
-    frame.time = plan.timing.time(i);
-    frame.pose = sampler.pose(frame.time);
-    frame.camera = camera.view(frame.time, frame.pose.position);
-    outputs.write_frame(frame, outputs.wants_rates() ? sampler.rates(frame.time) : MotionRates{});
+    frames.sample(plan.timing.time(i), frame);
+    for (std::size_t o = 0; outputs.wants_rates() && o < rates.size(); ++o) {
+      rates[o] = frames.rates(o, frame.time);
+    }
+    outputs.write_frame(frame, rates);
     for (int k = 0; outputs.blurs() && k < options.blur.subframes; ++k) {
-      FrameState sub;
       sub.index = i;
       sub.subframe = k;
-      sub.time = subframe_time(plan.timing, i, options.blur, k);
-      sub.pose = subframe_sampler.pose(sub.time);
-      sub.camera = subframe_camera.view(sub.time, sub.pose.position);
+      subframes.sample(subframe_time(plan.timing, i, options.blur, k), sub);
       outputs.write_subframe(sub);
     }
     progress->frame_done(i + 1);

@@ -1,6 +1,7 @@
 // The run's writers: POV-Ray scenes, the trail, CSV tables and the glTF asset.
 #include "run_outputs.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <utility>
@@ -28,20 +29,20 @@ void RunOutputs::open_tables() {
   };
   if (!options_.poses_path.empty()) {
     staged(poses_, options_.poses_path);
-    poses_->append(pose_table_header());
+    poses_->append(pose_table_header(plan_.scene.named_objects));
   }
   if (!options_.keys_path.empty()) {
     staged(keys_, options_.keys_path);
-    keys_->append(key_table(*plan_.track, plan_.timing));
+    keys_->append(key_table(plan_.objects, plan_.timing, plan_.scene.named_objects));
   }
 }
 
 void RunOutputs::open_gltf() {
   if (options_.gltf_path.empty()) return;
-  gltf_channels_.emplace(*plan_.interpolator, plan_.timing, options_.camera.aspect(),
+  gltf_channels_.emplace(*plan_.objects.front().interpolator, plan_.timing, options_.camera.aspect(),
                          options_.camera.object_radius, options_.gltf_bake);
   created_.create_directories(prefix_directory(options_.gltf_path));
-  gltf_.emplace(options_.gltf_path, *gltf_format(options_.gltf_path), plan_.mesh.get(),
+  gltf_.emplace(options_.gltf_path, *gltf_format(options_.gltf_path), plan_.objects.front().mesh.get(),
                 options_.camera.object_radius);
 }
 
@@ -50,35 +51,45 @@ void RunOutputs::open_frames() {
   const std::string& prefix = options_.output_prefix;
   if (prefix.empty()) return;
   created_.create_directories(prefix_directory(prefix));
-  const std::string template_copy =
-      (std::filesystem::path(prefix_directory(prefix)) / scene_.template_include).string();
-  std::error_code same_error;
-  if (!std::filesystem::equivalent(options_.template_path, template_copy, same_error)) {
-    created_.note_if_new(template_copy);
-    write_file_if_changed(template_copy, plan_.template_text);
+  copy_include(options_.template_path, scene_.template_include, plan_.template_text);
+  for (const PlannedObject& object : plan_.objects) {
+    if (!object.pov_include.empty()) copy_include(object.pov_path, object.pov_include, object.pov_text);
   }
   if (options_.trail) {
     created_.note_if_new(trail_path(prefix));
-    write_trail(prefix, *plan_.interpolator, plan_.timing);
+    write_trail(prefix, *plan_.objects.front().interpolator, plan_.timing);
   }
   frames_.emplace(prefix, plan_.timing.count, digits_, options_.blur.subframes);
 }
 
-void RunOutputs::write_frame(const FrameState& frame, const MotionRates& rates) {
+// An include the frames name by its file name (the template, a `pov` include), written
+// beside them unless it is that file already.
+void RunOutputs::copy_include(const std::string& path, const std::string& name,
+                              const std::string& text) {
+  const std::string copy =
+      (std::filesystem::path(prefix_directory(options_.output_prefix)) / name).string();
+  std::error_code same_error;
+  if (!std::filesystem::equivalent(path, copy, same_error)) {
+    created_.note_if_new(copy);
+    write_file_if_changed(copy, text);
+  }
+}
+
+void RunOutputs::write_frame(const FrameState& frame, const std::vector<MotionRates>& rates) {
   if (frames_) {
-    write_scene(buffer_, scene_, frame);
+    write_scene(buffer_, scene_, plan_.objects, frame);
     if (frames_->write(frame.index, buffer_) == WriteResult::written) ++written_;
   }
   if (poses_) {
     row_.clear();
-    append_pose_row(row_, frame, rates);
+    append_pose_rows(row_, frame, rates, plan_.scene.named_objects ? &plan_.objects : nullptr);
     poses_->append(row_);
   }
   if (gltf_channels_) gltf_channels_->add_frame(frame);
 }
 
 void RunOutputs::write_subframe(const FrameState& sub) {
-  write_scene(buffer_, scene_, sub);
+  write_scene(buffer_, scene_, plan_.objects, sub);
   if (frames_->write_subframe(sub.index, sub.subframe, buffer_) == WriteResult::written) {
     ++subframes_written_;
   }
@@ -119,6 +130,13 @@ std::size_t RunOutputs::tidy_frames() {
 void RunOutputs::write_manifest() {
   const std::string& prefix = options_.output_prefix;
   std::vector<std::string> includes{scene_.template_include};
+  for (const PlannedObject& object : plan_.objects) {
+    const auto& listed = includes;
+    if (!object.pov_include.empty() &&
+        std::find(listed.begin(), listed.end(), object.pov_include) == listed.end()) {
+      includes.push_back(object.pov_include);
+    }
+  }
   if (options_.trail) includes.push_back(scene_.trail_include);
   const std::string manifest = frame_manifest_path(prefix);
   created_.note_if_new(manifest);
@@ -131,10 +149,9 @@ void RunOutputs::write_manifest() {
 std::string RunOutputs::frames_summary(std::size_t removed) const {
   const std::string& prefix = options_.output_prefix;
   const std::uint64_t count = plan_.timing.count;
-  const Track& track = *plan_.track;
   std::ostringstream summary;
   summary << "keyframe: " << count << (count == 1 ? " frame, " : " frames, ")
-          << format_number(track.end_time() - track.start_time()) << " s at "
+          << format_number(plan_.target->end_time() - plan_.target->start_time()) << " s at "
           << format_number(options_.fps) << " fps: " << frame_path(prefix, 0, digits_);
   if (count > 1) summary << " .. " << frame_path(prefix, count - 1, digits_);
   summary << " (" << written_ << " written, " << count - written_ << " unchanged";

@@ -35,8 +35,8 @@ class RunOutputs {
   void open();
 
   // One frame, to every output: its scene and sub-frame scenes, its table row, its
-  // glTF keys. `rates`: the object's speeds at the frame, for the pose table.
-  void write_frame(const FrameState& frame, const MotionRates& rates);
+  // glTF keys. `rates`: each object's speeds at the frame, for the pose table.
+  void write_frame(const FrameState& frame, const std::vector<MotionRates>& rates);
   // Sub-frame `sub.subframe` of frame `sub.index`, with the blur.
   void write_subframe(const FrameState& sub);
   bool blurs() const { return frames_ && options_.blur.enabled(); }
@@ -55,6 +55,7 @@ class RunOutputs {
   void open_tables();
   void open_gltf();
   void open_frames();
+  void copy_include(const std::string& path, const std::string& name, const std::string& text);
   std::string put_gltf_in_place();
   void commit_tables();
   std::size_t tidy_frames();  // the stale frame files removed

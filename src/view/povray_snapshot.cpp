@@ -66,17 +66,17 @@ bool PovraySnapshot::start(ViewedAnimation& animation, double t, bool trail, int
     SceneSettings scene = plan.scene;
     write_file_if_changed(folder_ + "/" + scene.template_include, plan.template_text);
     if (trail) {
-      write_trail(folder_ + "/f_", *plan.interpolator, plan.timing);
+      write_trail(folder_ + "/f_", *plan.objects.front().interpolator, plan.timing);
       scene.trail_include = "f_trail.inc";
     }
     FrameState frame;
     const double position = (t - plan.timing.start) * plan.timing.fps;
     frame.index = static_cast<std::uint64_t>(std::max(0.0, position + 1e-9));
     frame.time = t;
-    frame.pose = animation.pose(t);
+    frame.poses = {animation.pose(t)};
     frame.camera = animation.camera(t);
     std::string text;
-    write_scene(text, scene, frame);
+    write_scene(text, scene, plan.objects, frame);
     write_file_if_changed(folder_ + "/f.pov", text);
   } catch (const std::exception& e) {
     error_ = e.what();

@@ -19,13 +19,15 @@ ViewedAnimation::ViewedAnimation(std::unique_ptr<const PlannedAnimation> plan,
                                  std::vector<MeshPart> mesh)
     : plan_(std::move(plan)),
       mesh_(std::move(mesh)),
-      sampler_(*plan_->interpolator),
-      replay_sampler_(*plan_->interpolator),
+      sampler_(*plan_->objects.front().interpolator),
+      positions_(*plan_->target),
+      replay_positions_(*plan_->target),
       planner_(*plan_->camera) {
-  const Track& track = *plan_->track;
+  const Track& track = this->track();
   for (std::size_t i = 0; i < track.size(); ++i) key_positions_.push_back(track.position(i));
 
-  trail_times_ = keyframe::trail_times(key_passing_times(*plan_->interpolator), plan_->timing);
+  trail_times_ = keyframe::trail_times(key_passing_times(*plan_->objects.front().interpolator),
+                                       plan_->timing);
   for (double t : trail_times_) trail_points_.push_back(sampler_.position(t));
 
   // Every frame's view in order, as the batch run asks for them: the checkpoints, and
@@ -36,7 +38,7 @@ ViewedAnimation::ViewedAnimation(std::unique_ptr<const PlannedAnimation> plan,
       std::max<std::uint64_t>(1, (count + kCameraPathPoints - 2) / (kCameraPathPoints - 1));
   for (std::uint64_t i = 0; i < count; ++i) {
     const double t = timing.time(i);
-    const CameraView view = planner_.view(t, sampler_.position(t));
+    const CameraView view = planner_.view(t, positions_.positions(t));
     if (i % kCheckpointStride == 0) {
       checkpoints_.push_back(planner_.sky_state());
       checkpoint_views_.push_back(view);
@@ -59,14 +61,14 @@ CameraView ViewedAnimation::camera(double t) {
   planner_.restore_sky_state(checkpoints_[checkpoint]);
   for (std::uint64_t i = checkpoint * kCheckpointStride + 1; i <= frame; ++i) {
     const double ti = timing.time(i);
-    const CameraView view = planner_.view(ti, replay_sampler_.position(ti));
+    const CameraView view = planner_.view(ti, replay_positions_.positions(ti));
     if (on_frame && i == frame) return view;
   }
-  return planner_.view(clamped, replay_sampler_.position(clamped));
+  return planner_.view(clamped, replay_positions_.positions(clamped));
 }
 
 std::size_t ViewedAnimation::segment(double t) const {
-  const std::vector<double>& times = plan_->track->times();
+  const std::vector<double>& times = track().times();
   if (times.size() < 2) return 0;
   const auto after = std::upper_bound(times.begin(), times.end(), t);
   const std::size_t i =

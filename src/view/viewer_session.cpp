@@ -21,8 +21,9 @@ Loaded load_viewed(const AnimationOptions& options, std::ostream& messages) {
       loaded.status = kExitInputError;
       return loaded;
     }
+    const PlannedObject& object = plan->objects.front();
     std::vector<MeshPart> mesh =
-        plan->mesh ? gltf_mesh_parts(*plan->mesh) : glider_mesh(plan->scene.object_radius);
+        object.mesh ? gltf_mesh_parts(*object.mesh) : glider_mesh(object.radius);
     loaded.animation = std::make_unique<ViewedAnimation>(std::move(plan), std::move(mesh));
   } catch (...) {
     // As the batch run reports it; a reload that meets one keeps the last animation.

@@ -162,24 +162,24 @@ void fuzz_track(const Track& track, std::uint32_t h) {
     FrameState frame;
     frame.index = i;
     frame.time = timing->time(i);
-    frame.pose = sampler.pose(frame.time);
-    require(std::fabs(length(frame.pose.orientation) - 1) < 1e-9);
-    frame.camera = planner.view(frame.time, frame.pose.position);
+    frame.poses = {sampler.pose(frame.time)};
+    require(std::fabs(length(frame.poses[0].orientation) - 1) < 1e-9);
+    frame.camera = planner.view(frame.time, frame.poses[0].position);
     // The camera stays outside the object, with a lens POV-Ray takes.
     require(camera.mode == CameraMode::fixed ||
-            length(frame.camera.location - frame.pose.position) > camera.object_radius);
+            length(frame.camera.location - frame.poses[0].position) > camera.object_radius);
     require(frame.camera.angle_degrees > 0 && frame.camera.angle_degrees < 180);
-    write_scene(text, scene, frame);  // throws on anything not finite
+    write_scene(text, scene, {}, frame);  // throws on anything not finite
     gltf.add_frame(frame);            // so does this
     for (int k = 0; scene.blur.enabled() && k < scene.blur.subframes; ++k) {
       FrameState sub = frame;
       sub.subframe = k;
       sub.time = subframe_time(*timing, i, scene.blur, k);
-      sub.pose = subframe_sampler.pose(sub.time);
-      sub.camera = subframe_planner.view(sub.time, sub.pose.position);
+      sub.poses = {subframe_sampler.pose(sub.time)};
+      sub.camera = subframe_planner.view(sub.time, sub.poses[0].position);
       require(camera.mode == CameraMode::fixed ||
-              length(sub.camera.location - sub.pose.position) > camera.object_radius);
-      write_scene(text, scene, sub);
+              length(sub.camera.location - sub.poses[0].position) > camera.object_radius);
+      write_scene(text, scene, {}, sub);
     }
   }
   check_gltf(gltf.finish(), timing->count);

@@ -35,6 +35,7 @@ struct AnimationOptions {
   CameraSettings camera;
   MotionBlur blur;             // --motion-blur, --shutter: sub-frame scenes beside the frames
   std::string camera_path;     // --camera path:FILE: the FILE
+  std::string camera_object;   // --camera chase:NAME, track:NAME: the object filmed alone
   std::string poses_path;      // --poses: a CSV row a frame ("-": standard output)
   std::string keys_path;       // --keys: a CSV row a key ("-": standard output)
   std::string gltf_path;       // --gltf: the whole animation as one glTF asset (.glb, .gltf)

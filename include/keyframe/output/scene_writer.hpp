@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 
 #include "keyframe/base/number_format.hpp"
@@ -16,8 +17,12 @@ namespace keyframe {
 // The whole scene file of one frame, or of one of its sub-frames (which also declares
 // KF_Subframe, KF_Subframes and KF_Subframe_Offset, and writes its camera out with that
 // offset in its direction rather than as a look_at camera), replacing the contents of
-// `out`.
-void write_scene(std::string& out, const SceneSettings& settings, const FrameState& frame);
+// `out`. A scene file's frame (settings.named_objects) declares every object's pose as
+// KF_<NAME>_Position, _Orientation, _Transform and its KF_<NAME>_Radius, and places each
+// object (its `pov` include's KF_Object, or the template's); a key file's declares
+// KF_Position, KF_Orientation and KF_Transform and places the template's KF_Object.
+void write_scene(std::string& out, const SceneSettings& settings,
+                 const std::deque<PlannedObject>& objects, const FrameState& frame);
 
 // POV-Ray `matrix` triples for a pose: images of x, y, z, then the translation.
 struct PovMatrix {

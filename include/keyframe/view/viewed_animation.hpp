@@ -38,10 +38,12 @@ class ViewedAnimation {
   const FrameTiming& timing() const { return plan_->timing; }
   double start() const { return plan_->timing.start; }
   double end() const { return plan_->timing.time(plan_->timing.count - 1); }
-  std::size_t key_count() const { return plan_->track->size(); }
+  std::size_t key_count() const { return track().size(); }
 
   Pose pose(double t) { return sampler_.pose(t); }
   MotionRates rates(double t) { return sampler_.rates(t); }
+  // Every object's position at t, as the camera planner takes them.
+  const std::vector<Vec3>& positions(double t) { return positions_.positions(t); }
 
   // The camera at t exactly as keyframe writes it: frame i's view at frame i's time;
   // between frames i and i + 1, the view the planner gives after frame i (as it does
@@ -50,7 +52,7 @@ class ViewedAnimation {
 
   // The key segment holding t: i with t_i <= t < t_{i+1} (the last segment at the end).
   std::size_t segment(double t) const;
-  double key_time(std::size_t i) const { return plan_->track->time(i); }
+  double key_time(std::size_t i) const { return track().time(i); }
   // The keys' places, in order.
   const std::vector<Vec3>& key_positions() const { return key_positions_; }
 
@@ -64,6 +66,8 @@ class ViewedAnimation {
   GroundRule ground() const;
 
  private:
+  const Track& track() const { return *plan_->objects.front().track; }
+
   // The planner's sky state after every kCheckpointStride-th frame: a view between
   // frames is found by replaying at most that many frames from the checkpoint before.
   static constexpr std::uint64_t kCheckpointStride = 16;
@@ -71,7 +75,7 @@ class ViewedAnimation {
   std::unique_ptr<const PlannedAnimation> plan_;
   std::vector<MeshPart> mesh_;
   Sampler sampler_;
-  Sampler replay_sampler_;
+  TargetSampler positions_, replay_positions_;
   CameraPlanner planner_;               // a copy of the plan's, asked out of order
   std::vector<SkyKeeper> checkpoints_;  // state after frame k * stride
   std::vector<CameraView> checkpoint_views_;

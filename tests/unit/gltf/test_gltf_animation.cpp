@@ -105,9 +105,9 @@ GltfAnimation record(const Interpolator& interpolator, const FrameTiming& timing
     FrameState frame;
     frame.index = i;
     frame.time = timing.time(i);
-    frame.pose = sampler.pose(frame.time);
+    frame.poses = {sampler.pose(frame.time)};
     frame.camera.location = {0, 3, -20};
-    frame.camera.look_at = frame.pose.position;
+    frame.camera.look_at = frame.poses[0].position;
     frame.camera.sky = {0, 1, 0};
     frame.camera.angle_degrees = lens(i, frame.time);
     recorder.add_frame(frame);

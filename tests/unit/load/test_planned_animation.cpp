@@ -45,7 +45,7 @@ TEST_F(Load, PlansEveryFrameAndWritesNothing) {
   const auto plan = load_animation(options_, messages_);
   ASSERT_TRUE(plan) << messages_.str();
   EXPECT_EQ(plan->source_name, options_.input_path);
-  EXPECT_EQ(plan->track->size(), 2u);
+  EXPECT_EQ(plan->objects.front().track->size(), 2u);
   EXPECT_EQ(plan->timing.count, 76u);  // 2.5 s at 30 fps, both ends
   EXPECT_EQ(plan->timing.time(75), 2.5);
   EXPECT_EQ(plan->scene.template_include, "default.inc");
@@ -54,7 +54,7 @@ TEST_F(Load, PlansEveryFrameAndWritesNothing) {
   EXPECT_NE(plan->template_text.find("KF_Object"), std::string::npos);
   // The plan's own camera gives the views the frames will have.
   CameraPlanner camera = *plan->camera;
-  const Vec3 end = Sampler(*plan->interpolator).pose(2.5).position;
+  const Vec3 end = Sampler(*plan->objects.front().interpolator).pose(2.5).position;
   const CameraView view = camera.view(2.5, end);
   EXPECT_GT(length(view.location - end), options_.camera.object_radius);
   EXPECT_EQ(messages_.str(), "");
@@ -77,7 +77,7 @@ TEST_F(Load, ReadsTheEaseTableAndTheCameraPath) {
   ASSERT_TRUE(plan->keyed_camera);
   EXPECT_EQ(plan->keyed_camera->keys().size(), 2u);
   // The table's 0.5 -> 0.8 at the middle of the one segment: x = 8 * 0.8.
-  EXPECT_NEAR(Sampler(*plan->interpolator).pose(2).position.x, 6.4, 1e-12);
+  EXPECT_NEAR(Sampler(*plan->objects.front().interpolator).pose(2).position.x, 6.4, 1e-12);
 }
 
 // The plan lists every file it read, in the order read, as the options name them: the
@@ -88,7 +88,7 @@ TEST_F(Load, ListsEveryFileItRead) {
   ASSERT_TRUE(keys_and_template) << messages_.str();
   EXPECT_EQ(inputs_of(*keys_and_template), "the keyframe file " + options_.input_path +
                                                "\nthe template " + options_.template_path + "\n");
-  EXPECT_FALSE(keys_and_template->mesh);
+  EXPECT_FALSE(keys_and_template->objects.front().mesh);
 
   const std::string ease_table = file("ease.txt", "0 0\n0.5 0.8\n1 1\n");
   options_.ease_spec = "table:" + ease_table;
@@ -106,8 +106,8 @@ TEST_F(Load, ListsEveryFileItRead) {
                                          "the template " + options_.template_path + "\n" +
                                          "the camera path file " + options_.camera_path + "\n" +
                                          "the --gltf-mesh model " + options_.gltf_mesh_path + "\n");
-  ASSERT_TRUE(every_input->mesh);
-  EXPECT_EQ(every_input->mesh->model.meshes.size(), 1u);
+  ASSERT_TRUE(every_input->objects.front().mesh);
+  EXPECT_EQ(every_input->objects.front().mesh->model.meshes.size(), 1u);
 }
 
 // Standard input is listed as "-", as the options name it.

@@ -49,9 +49,9 @@ TEST(WriteScene, DeclaresEveryNameOnceAndPlacesTheObject) {
   frame.camera.angle_degrees = 50.25;
   frame.index = 3;
   frame.time = 0.1;
-  frame.pose.position = {1, -0.0, 2};
+  frame.poses = {Pose{{1, -0.0, 2}, {}}};
   std::string scene;
-  write_scene(scene, settings, frame);
+  write_scene(scene, settings, {}, frame);
   for (const char* name :
        {"KF_Frame", "KF_Frame_Count", "KF_Time", "KF_Position", "KF_Orientation", "KF_Transform",
         "KF_Camera_Location", "KF_Camera_Look_At", "KF_Camera_Sky", "KF_Camera_Angle",
@@ -86,12 +86,13 @@ TEST(WriteScene, SubframesSayWhichAndFramesSayTheyAreBlurred) {
   SceneSettings settings;
   settings.template_include = "t.inc";
   FrameState frame;
+  frame.poses.resize(1);
   frame.index = 7;
   frame.time = 0.25;
   std::string unblurred, blurred, subframe;
-  write_scene(unblurred, settings, frame);
+  write_scene(unblurred, settings, {}, frame);
   settings.blur = {8, 0.5};
-  write_scene(blurred, settings, frame);
+  write_scene(blurred, settings, {}, frame);
   // The frame's own scene: one line more, the rest as without blur.
   const std::string line =
       "// Motion blur: its image is the mean of sub-frames _s00 .. _s07 (shutter 0.5 of the "
@@ -102,7 +103,7 @@ TEST(WriteScene, SubframesSayWhichAndFramesSayTheyAreBlurred) {
 
   frame.subframe = 3;
   frame.time = 0.2421875;
-  write_scene(subframe, settings, frame);
+  write_scene(subframe, settings, {}, frame);
   EXPECT_EQ(subframe.rfind("// Frame 7, sub-frame 3 of 8 (motion blur), of an animation", 0), 0u);
   EXPECT_NE(subframe.find("#declare KF_Frame = 7;\n"), std::string::npos);
   // Sub-frame 3 of 8's offset (subframe_offset.hpp), right after the count.
@@ -122,15 +123,16 @@ TEST(WriteScene, SubframesShiftTheirCameraByTheirOffset) {
   settings.aspect = 16.0 / 9.0;
   settings.blur = {4, 0.5};
   FrameState frame;
+  frame.poses.resize(1);
   std::string blurred, subframe;
-  write_scene(blurred, settings, frame);
+  write_scene(blurred, settings, {}, frame);
   EXPECT_NE(blurred.find("  right x * 1.7777777778\n  angle KF_Camera_Angle\n"
                          "  look_at KF_Camera_Look_At\n}\n"),
             std::string::npos);
   EXPECT_EQ(blurred.find("KF_Camera_Forward"), std::string::npos);
 
   frame.subframe = 1;
-  write_scene(subframe, settings, frame);
+  write_scene(subframe, settings, {}, frame);
   const std::string camera =
       "#declare KF_Camera_Forward = vnormalize(KF_Camera_Look_At - KF_Camera_Location);\n"
       "#declare KF_Camera_Right = vnormalize(vcross(KF_Camera_Sky, KF_Camera_Forward)) * "
@@ -156,7 +158,9 @@ TEST(WriteScene, ReplacesTheBuffer) {
   SceneSettings settings;
   settings.template_include = "t.inc";
   std::string scene = "old contents";
-  write_scene(scene, settings, FrameState{});
+  FrameState frame;
+  frame.poses.resize(1);
+  write_scene(scene, settings, {}, frame);
   EXPECT_EQ(scene.find("old contents"), std::string::npos);
 }
 

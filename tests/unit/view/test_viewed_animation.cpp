@@ -40,10 +40,10 @@ class Viewed : public test::TempFolderTest {
     if (!plan) return nullptr;
     // The batch run's views, in its order, from a planner of its own.
     CameraPlanner planner = *plan->camera;
-    Sampler sampler(*plan->interpolator);
+    Sampler sampler(*plan->objects.front().interpolator);
     for (std::uint64_t i = 0; i < plan->timing.count; ++i) {
       const double t = plan->timing.time(i);
-      batch_.push_back(planner.view(t, sampler.position(t)));
+      batch_.push_back(planner.view(t, {sampler.position(t)}));
       batch_states_.push_back(planner.sky_state());
     }
     batch_planner_ = std::make_unique<CameraPlanner>(*plan->camera);
@@ -97,7 +97,7 @@ TEST_F(Viewed, BetweenFramesTheViewIsTheOneAfterTheFrameBefore) {
     const std::uint64_t i = random() % (timing.count - 1);
     const double t = timing.time(i) + 0.37 / timing.fps;
     batch_planner_->restore_sky_state(batch_states_[i]);
-    Sampler sampler(*animation->plan().interpolator);
+    Sampler sampler(*animation->plan().objects.front().interpolator);
     expect_same(animation->camera(t), batch_planner_->view(t, sampler.position(t)),
                 "after frame " + std::to_string(i));
   }
@@ -142,7 +142,7 @@ TEST_F(Viewed, TheTrailIsThePathAtTheTrailIncludesTimes) {
   const std::vector<double>& times = animation->trail_times();
   const std::vector<Vec3>& points = animation->trail_points();
   EXPECT_EQ(times,
-            trail_times(key_passing_times(*animation->plan().interpolator), animation->timing()));
+            trail_times(key_passing_times(*animation->plan().objects.front().interpolator), animation->timing()));
   ASSERT_EQ(points.size(), times.size());
   for (std::size_t i = 0; i < times.size(); ++i) {
     const Vec3 p = animation->pose(times[i]).position;
