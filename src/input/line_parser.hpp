@@ -45,6 +45,17 @@ constexpr std::size_t kMaxLineBytes = 64 * 1024;
 // reporting an error.
 bool check_encoding(std::string_view text, Diagnostics& diagnostics);
 
+// A line longer than kMaxLineBytes is reported at its start ("this does not look like
+// `file_kind`") before anything else: false after reporting it.
+bool check_line_length(std::string_view line, std::uint32_t line_number, const char* file_kind,
+                       Diagnostics& diagnostics);
+
+// Bytes no text file holds, from `from` to the end of the line (a NUL, bytes that are
+// not UTF-8): nothing can be trusted in a line that is not text. False after reporting
+// the first.
+bool check_text_bytes(std::string_view line, std::size_t from, std::uint32_t line_number,
+                      Diagnostics& diagnostics);
+
 // Calls visit(line, line_number) for every line of `text`, after a UTF-8 byte-order
 // mark, without its line end (LF, CRLF, or a lone CR as old Mac editors write);
 // stops early when visit returns false.

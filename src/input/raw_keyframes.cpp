@@ -82,20 +82,21 @@ std::string hex_byte(unsigned char c) {
   return std::string("0x") + kDigits[c >> 4] + kDigits[c & 15];
 }
 
-// A line longer than any keyframe line could be: reported before anything else.
-bool check_line_length(std::string_view line, std::uint32_t line_number, Diagnostics& diagnostics) {
+}  // namespace
+
+bool check_line_length(std::string_view line, std::uint32_t line_number, const char* file_kind,
+                       Diagnostics& diagnostics) {
   if (line.size() <= kMaxLineBytes) return true;
   diagnostics.error({line_number, 1},
                     "line " + std::to_string(line_number) + " is " + std::to_string(line.size()) +
                         " bytes long, more than the limit of " + std::to_string(kMaxLineBytes) +
-                        ": this does not look like a text file of numbers");
+                        ": this does not look like " + file_kind);
   return false;
 }
 
-// Bytes no text file holds, from `from` to the end of the line: a number cannot be
-// trusted in a line that is not text. LineParser calls it on the whole line before it
-// reports any error of its own, and on the comment of a line it read, so every byte of
-// every line is checked (the numbers and separators it read are ASCII by then).
+// LineParser calls it on the whole line before it reports any error of its own, and on
+// the comment of a line it read, so every byte of every line is checked (the numbers
+// and separators it read are ASCII by then).
 bool check_text_bytes(std::string_view line, std::size_t from, std::uint32_t line_number,
                       Diagnostics& diagnostics) {
   const auto column = [](std::size_t offset) { return 1 + static_cast<std::uint32_t>(offset); };
@@ -122,6 +123,8 @@ bool check_text_bytes(std::string_view line, std::size_t from, std::uint32_t lin
   }
   return true;
 }
+
+namespace {
 
 std::string ordinal(int n) {
   const char* suffix = n % 10 == 1 && n % 100 != 11   ? "st"
@@ -254,7 +257,9 @@ bool check_encoding(std::string_view text, Diagnostics& diagnostics) {
 
 bool parse_record(std::string_view line, std::uint32_t line_number, const LineFormat& format,
                   double* values, std::uint32_t* columns, Diagnostics& diagnostics) {
-  if (!check_line_length(line, line_number, diagnostics)) return false;
+  if (!check_line_length(line, line_number, "a text file of numbers", diagnostics)) {
+    return false;
+  }
   return LineParser(line, line_number, format, diagnostics).parse(values, columns);
 }
 
