@@ -1,7 +1,7 @@
 # Debian's libtinygltf-dev (a shared library with its implementation) reads --gltf-mesh.
 kf_stage(input BELOW base
   SOURCES raw_keyframes.cpp track_builder.cpp ease_table.cpp ease_spec.cpp camera_keys.cpp
-          scenery.cpp gltf_mesh.cpp
+          scenery.cpp gltf_mesh.cpp scene_file.cpp
   LINK TinyGLTF::TinyGLTF)
 
 # The default scenery is templates/default.inc's own block, built in as the template's
