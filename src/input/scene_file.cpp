@@ -336,8 +336,9 @@ void read_line(std::string_view line, std::uint32_t number, Reading& reading,
 }
 
 // What the whole file must hold once every line is read.
-void check_whole_file(const Reading& reading, Diagnostics& diagnostics) {
-  if (diagnostics.has_errors()) return;  // a line left out might have held what is missing
+void check_whole_file(const Reading& reading, std::size_t errors_before, Diagnostics& diagnostics) {
+  // A line left out for its errors might have held what is missing.
+  if (diagnostics.error_count() > errors_before) return;
   if (!reading.saw_object_line) {
     diagnostics.error(
         {1, 1}, std::string("the scene file holds no object: expected lines '") + kForm + "'");
@@ -380,7 +381,7 @@ SceneFile parse_scene_file(std::string_view text, Diagnostics& diagnostics) {
     }
     return true;
   });
-  check_whole_file(reading, diagnostics);
+  check_whole_file(reading, errors_before, diagnostics);
   return std::move(reading.scene);
 }
 

@@ -266,6 +266,15 @@ TEST(SceneFile, NoObjectOfWeightAbove0IsAnErrorAtTheFirstWeight) {
   EXPECT_EQ(p.diagnostics.error_count(), 1u);
 }
 
+TEST(SceneFile, TheWholeFileIsCheckedWhateverTheDiagnosticsHeldBefore) {
+  Diagnostics diagnostics("scene.txt");
+  diagnostics.error({9, 9}, "an error of the caller's");
+  parse_scene_file("object a a.key weight 0\n", diagnostics);
+  ASSERT_EQ(diagnostics.items().size(), 2u);
+  EXPECT_EQ(diagnostics.format(diagnostics.items()[1]),
+            "scene.txt:1:23: error: no object is framed: at least one needs a weight above 0");
+}
+
 TEST(SceneFile, EveryBadLineIsReportedAndLeftOut) {
   const Parsed p = parse(
       "object a a.key radius -1 weight -1\n"
