@@ -44,16 +44,15 @@ std::vector<double> rate_limited(const std::vector<double>& target, double limit
 
 }  // namespace
 
-ChasePlan::ChasePlan(const Interpolator& interpolator, double distance, double sigma,
-                     double frame_interval, bool moves)
+ChasePlan::ChasePlan(const TimedPath& path, double distance, double sigma, double frame_interval,
+                     bool moves)
     : distance_(distance) {
-  const Track& track = interpolator.track();
-  start_ = track.start_time();
-  if (track.size() < 2 || !moves) {
-    headings_ = {kPi / 2};  // no motion: look along +z
+  start_ = path.start;
+  if (!(path.end > path.start) || !moves) {
+    headings_ = {kPi / 2};  // no motion (one key): look along +z
     return;
   }
-  const SmoothedPath smoothed(interpolator, std::max(sigma, frame_interval));
+  const SmoothedPath smoothed(path, std::max(sigma, frame_interval));
   step_ = smoothed.grid_step();
   const std::size_t count = smoothed.grid_points();
 
@@ -106,11 +105,11 @@ double ChasePlan::heading(double t) const {
   return headings_[j] * (1 - u) + headings_[j + 1] * u;
 }
 
-Vec3 ChasePlan::location(double t, Vec3 object_position) const {
+Vec3 ChasePlan::location(double t, Vec3 object_position, double distance) const {
   const double psi = heading(t);
   const Vec3 behind{-std::cos(kChaseElevation) * std::cos(psi), std::sin(kChaseElevation),
                     -std::cos(kChaseElevation) * std::sin(psi)};
-  return object_position + behind * distance_;
+  return object_position + behind * distance;
 }
 
 }  // namespace keyframe

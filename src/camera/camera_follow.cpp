@@ -5,12 +5,11 @@
 
 namespace keyframe {
 
-FollowPlan::FollowPlan(const Interpolator& interpolator, double distance, Vec3 direction,
-                       double sigma)
-    : offset_(direction * distance), distance_(distance) {
+FollowPlan::FollowPlan(const TimedPath& path, double distance, Vec3 direction, double sigma)
+    : direction_(direction), distance_(distance) {
   // A still (one key) or no smoothing asked for: the rigid camera.
-  if (!(sigma > 0) || interpolator.track().size() < 2) return;
-  smoothed_.emplace(interpolator, sigma);
+  if (!(sigma > 0) || !(path.end > path.start)) return;
+  smoothed_.emplace(path, sigma);
   strength_ = 1;
   // The two bounds of camera_follow.hpp; a path that never leaves its straight line
   // (offset 0) needs neither.
@@ -33,9 +32,10 @@ void FollowPlan::hold_views_within_reach(double largest_view_offset) {
   }
 }
 
-Vec3 FollowPlan::location(double t, Vec3 object_position) const {
-  if (!smoothed_ || strength_ == 0) return object_position + offset_;
-  return object_position + offset_ + (smoothed_->position(t) - object_position) * strength_;
+Vec3 FollowPlan::location(double t, Vec3 object_position, double distance) const {
+  const Vec3 offset = direction_ * distance;  // D d
+  if (!smoothed_ || strength_ == 0) return object_position + offset;
+  return object_position + offset + (smoothed_->position(t) - object_position) * strength_;
 }
 
 }  // namespace keyframe

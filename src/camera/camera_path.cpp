@@ -2,6 +2,8 @@
 #include "keyframe/camera/camera_path.hpp"
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include "keyframe/motion/sampler.hpp"
 
@@ -40,20 +42,30 @@ std::optional<CameraPath> build_camera_path(const RawKeyframes& raw, Translation
 }
 
 void check_camera_keys_clear(const RawKeyframes& raw, const CameraPath& path,
-                             const Interpolator& object, double radius, Diagnostics& diagnostics) {
-  Sampler sampler(object);
+                             const CameraTarget& target, Diagnostics& diagnostics) {
+  TargetSampler sampler(target);
+  const bool several = target.members().size() > 1;
   const Track& keys = path.keys();
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    const Vec3 object_position = sampler.position(keys.time(i));
-    const double distance = length(keys.position(i) - object_position);
-    if (distance > radius) continue;
-    diagnostics.error(raw.keys[i].position_of(kX),
-                      "the camera key at t = " + message_number(keys.time(i)) + " s is " +
-                          message_number(distance) +
-                          " from the object's origin, inside its bounding sphere of radius " +
-                          message_number(radius) +
-                          " (--object-radius): the camera would be inside the object");
+    const std::vector<Vec3>& positions = sampler.positions(keys.time(i));
+    for (std::size_t m = 0; m < positions.size(); ++m) {
+      const TargetMember& member = target.members()[m];
+      const double distance = length(keys.position(i) - positions[m]);
+      if (distance > member.radius) continue;
+      const std::string whose = several ? "object " + member.name + "'s" : "object's";
+      diagnostics.error(raw.keys[i].position_of(kX),
+                        "the camera key at t = " + message_number(keys.time(i)) + " s is " +
+                            message_number(distance) + " from the " + whose +
+                            " origin, inside its bounding sphere of radius " +
+                            message_number(member.radius) + (several ? "" : " (--object-radius)") +
+                            ": the camera would be inside the object");
+    }
   }
+}
+
+void check_camera_keys_clear(const RawKeyframes& raw, const CameraPath& path,
+                             const Interpolator& object, double radius, Diagnostics& diagnostics) {
+  check_camera_keys_clear(raw, path, CameraTarget::single(object, radius), diagnostics);
 }
 
 }  // namespace keyframe

@@ -16,14 +16,13 @@ constexpr double kKernelReach = 4;  // sigma
 // of the smoothed path (a Gaussian-smoothed path has no detail finer than sigma).
 constexpr double kGridPerSigma = 8;
 
-// The object's path continued past [a, b] by point reflection at both ends (see the
+// The path continued past [a, b] by point reflection at both ends (see the
 // header): p~(t + 2T) = p~(t) + 2 (p(b) - p(a)), and p~(a - s) = 2 p(a) - p(a + s).
 class ContinuedPath {
  public:
-  ContinuedPath(const Interpolator& interpolator, double a, double b)
-      : sampler_(interpolator), a_(a), b_(b) {
-    pa_ = sampler_.position(a);
-    pb_ = sampler_.position(b);
+  ContinuedPath(const TimedPath& path, double a, double b) : path_(path), a_(a), b_(b) {
+    pa_ = path_.position(a);
+    pb_ = path_.position(b);
   }
   Vec3 at(double t) {
     const double period = 2 * (b_ - a_);
@@ -31,21 +30,26 @@ class ContinuedPath {
     const double n = std::floor((t - (a_ - (b_ - a_))) / period);
     const double local = t - n * period;  // in [a - T, b)
     const Vec3 shift = (pb_ - pa_) * (2 * n);
-    if (local < a_) return shift + pa_ * 2 - sampler_.position(std::min(b_, 2 * a_ - local));
-    return shift + sampler_.position(local);
+    if (local < a_) return shift + pa_ * 2 - path_.position(std::min(b_, 2 * a_ - local));
+    return shift + path_.position(local);
   }
 
  private:
-  Sampler sampler_;
+  const TimedPath& path_;
   double a_, b_;
   Vec3 pa_, pb_;
 };
 
 }  // namespace
 
-SmoothedPath::SmoothedPath(const Interpolator& interpolator, double sigma)
-    : start_(interpolator.track().start_time()),
-      end_(interpolator.track().end_time()),
+TimedPath interpolator_path(const Interpolator& interpolator) {
+  return {interpolator.track().start_time(), interpolator.track().end_time(),
+          [sampler = Sampler(interpolator)](double t) mutable { return sampler.position(t); }};
+}
+
+SmoothedPath::SmoothedPath(const TimedPath& path_to_smooth, double sigma)
+    : start_(path_to_smooth.start),
+      end_(path_to_smooth.end),
       step_(sigma / kGridPerSigma),
       sigma_(sigma) {
   const double duration = end_ - start_;
@@ -78,7 +82,7 @@ SmoothedPath::SmoothedPath(const Interpolator& interpolator, double sigma)
 
   // The continued path at grid points j - reach .. j + reach, in a ring: each point is
   // sampled once, in increasing time.
-  ContinuedPath path(interpolator, start_, end_);
+  ContinuedPath path(path_to_smooth, start_, end_);
   const long window = 2 * reach + 1;
   std::vector<Vec3> ring(window);
   auto slot = [window](long j) {

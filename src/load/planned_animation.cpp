@@ -92,8 +92,7 @@ bool load_camera_path(const AnimationOptions& options, PlannedAnimation& plan,
     if (path) plan.keyed_camera.emplace(std::move(*path));
   }
   if (plan.keyed_camera) {
-    check_camera_keys_clear(raw, *plan.keyed_camera, *plan.interpolator,
-                            options.camera.object_radius, diagnostics);
+    check_camera_keys_clear(raw, *plan.keyed_camera, *plan.target, diagnostics);
   }
   return !report(diagnostics, {options.quiet, options.werror}, messages) && plan.keyed_camera;
 }
@@ -158,6 +157,7 @@ std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& o
   plan->scene.template_include = include_file_name(options.template_path, "template");
   plan->timing = checked_timing(options, *plan->track);
   plan->interpolator.emplace(*plan->track, interpolation);
+  plan->target.emplace(CameraTarget::single(*plan->interpolator, options.camera.object_radius));
   if (options.camera.mode == CameraMode::path && !load_camera_path(options, *plan, messages)) {
     return nullptr;
   }
@@ -171,9 +171,9 @@ std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& o
   scene.object_radius = options.camera.object_radius;
   scene.frame_count = plan->timing.count;
   scene.blur = options.blur;
-  scene.path = sample_path_bounds(*plan->interpolator, plan->timing);
+  scene.path = sample_path_bounds(*plan->target, plan->timing);
   try {
-    plan->camera.emplace(*plan->interpolator, plan->timing, options.camera, scene.path,
+    plan->camera.emplace(*plan->target, plan->timing, options.camera, scene.path,
                          plan->keyed_camera ? &*plan->keyed_camera : nullptr, options.blur);
   } catch (const CameraError& e) {
     if (options.camera.mode != CameraMode::path) throw RunError(e.what());

@@ -58,7 +58,7 @@ void write_frames(const AnimationOptions& options, const PlannedAnimation& plan,
     frame.index = i;
     frame.time = plan.timing.time(i);
     frame.pose = sampler.pose(frame.time);
-    frame.camera = camera.view(frame.time, frame.pose.position);
+    frame.camera = camera.view(frame.time, {frame.pose.position});
     outputs.write_frame(frame, outputs.wants_rates() ? sampler.rates(frame.time) : MotionRates{});
     for (int k = 0; outputs.blurs() && k < options.blur.subframes; ++k) {
       FrameState sub;
@@ -66,7 +66,7 @@ void write_frames(const AnimationOptions& options, const PlannedAnimation& plan,
       sub.subframe = k;
       sub.time = subframe_time(plan.timing, i, options.blur, k);
       sub.pose = subframe_sampler.pose(sub.time);
-      sub.camera = subframe_camera.view(sub.time, sub.pose.position);
+      sub.camera = subframe_camera.view(sub.time, {sub.pose.position});
       outputs.write_subframe(sub);
     }
     progress->frame_done(i + 1);

@@ -36,7 +36,7 @@ ViewedAnimation::ViewedAnimation(std::unique_ptr<const PlannedAnimation> plan,
       std::max<std::uint64_t>(1, (count + kCameraPathPoints - 2) / (kCameraPathPoints - 1));
   for (std::uint64_t i = 0; i < count; ++i) {
     const double t = timing.time(i);
-    const CameraView view = planner_.view(t, sampler_.position(t));
+    const CameraView view = planner_.view(t, {sampler_.position(t)});
     if (i % kCheckpointStride == 0) {
       checkpoints_.push_back(planner_.sky_state());
       checkpoint_views_.push_back(view);
@@ -59,10 +59,10 @@ CameraView ViewedAnimation::camera(double t) {
   planner_.restore_sky_state(checkpoints_[checkpoint]);
   for (std::uint64_t i = checkpoint * kCheckpointStride + 1; i <= frame; ++i) {
     const double ti = timing.time(i);
-    const CameraView view = planner_.view(ti, replay_sampler_.position(ti));
+    const CameraView view = planner_.view(ti, {replay_sampler_.position(ti)});
     if (on_frame && i == frame) return view;
   }
-  return planner_.view(clamped, replay_sampler_.position(clamped));
+  return planner_.view(clamped, {replay_sampler_.position(clamped)});
 }
 
 std::size_t ViewedAnimation::segment(double t) const {

@@ -137,7 +137,8 @@ void fuzz_track(const Track& track, std::uint32_t h) {
   SceneSettings scene;
   scene.template_include = "default.inc";
   scene.frame_count = timing->count;
-  scene.path = sample_path_bounds(interpolator, *timing);
+  const CameraTarget target = CameraTarget::single(interpolator, camera.object_radius);
+  scene.path = sample_path_bounds(target, *timing);
   // Half the inputs blurred, with a whole-interval shutter: sub-frames reach half a
   // frame before the first frame and after the last.
   if ((h >> 14) & 1) scene.blur = {3, 1.0};
@@ -146,7 +147,7 @@ void fuzz_track(const Track& track, std::uint32_t h) {
   // says so and writes nothing); the cameras that travel with it never may.
   std::optional<CameraPlanner> plan;
   try {
-    plan.emplace(interpolator, *timing, camera, scene.path, nullptr, scene.blur);
+    plan.emplace(target, *timing, camera, scene.path, nullptr, scene.blur);
   } catch (const CameraError&) {
     require(camera.mode == CameraMode::track || camera.mode == CameraMode::fixed);
     return;
@@ -164,7 +165,7 @@ void fuzz_track(const Track& track, std::uint32_t h) {
     frame.time = timing->time(i);
     frame.pose = sampler.pose(frame.time);
     require(std::fabs(length(frame.pose.orientation) - 1) < 1e-9);
-    frame.camera = planner.view(frame.time, frame.pose.position);
+    frame.camera = planner.view(frame.time, {frame.pose.position});
     // The camera stays outside the object, with a lens POV-Ray takes.
     require(camera.mode == CameraMode::fixed ||
             length(frame.camera.location - frame.pose.position) > camera.object_radius);
@@ -176,7 +177,7 @@ void fuzz_track(const Track& track, std::uint32_t h) {
       sub.subframe = k;
       sub.time = subframe_time(*timing, i, scene.blur, k);
       sub.pose = subframe_sampler.pose(sub.time);
-      sub.camera = subframe_planner.view(sub.time, sub.pose.position);
+      sub.camera = subframe_planner.view(sub.time, {sub.pose.position});
       require(camera.mode == CameraMode::fixed ||
               length(sub.camera.location - sub.pose.position) > camera.object_radius);
       write_scene(text, scene, sub);

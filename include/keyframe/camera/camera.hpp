@@ -2,6 +2,11 @@
 // lens that keeps the object at its size on screen. docs/camera.md has each mode's
 // definition and guarantees.
 //
+// The camera films a target (camera_target.hpp): one object, or a group. What follows
+// speaks of one object; for a group, the object's origin is the group's aim, its sphere
+// the group's (of the reach about the aim, planned over the clip: docs/camera.md,
+// "Several objects"), and the frame and chase distances grow and shrink with it.
+//
 // In every mode but `fixed` the camera looks at the object's origin, so the object
 // is at the centre of every frame, and `angle` is chosen from the actual distance so
 // that the object's bounding sphere (--object-radius) fills --framing of the image
@@ -25,12 +30,15 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "keyframe/base/math.hpp"
 #include "keyframe/camera/camera_chase.hpp"
 #include "keyframe/camera/camera_follow.hpp"
 #include "keyframe/camera/camera_path.hpp"
 #include "keyframe/camera/camera_sky.hpp"
+#include "keyframe/camera/camera_target.hpp"
 #include "keyframe/motion/interpolate.hpp"
 #include "keyframe/motion/motion_blur.hpp"
 #include "keyframe/motion/sampler.hpp"
@@ -41,10 +49,12 @@ enum class CameraMode { frame, chase, track, fixed, path };
 
 struct CameraSettings {
   CameraMode mode = CameraMode::frame;
-  int width = 640;             // pixels: only the aspect ratio matters here
-  int height = 480;            // pixels
-  double object_radius = 1.0;  // bounding radius of the template's object
-  double framing = 0.4;        // share of the image height the object's sphere fills
+  int width = 640;   // pixels: only the aspect ratio matters here
+  int height = 480;  // pixels
+  // --object-radius: the bounding radius of the template's object, and of a member that
+  // gives none; the planner frames its target's radii.
+  double object_radius = 1.0;
+  double framing = 0.4;  // share of the image height the object's sphere fills
   // Where the camera is seen from the object (frame), or from the path's centre
   // (track, fixed): in front (-z), a little to the right and above, so that motion in
   // x, y and z all show. Any length but zero.
@@ -54,17 +64,21 @@ struct CameraSettings {
   double aspect() const { return static_cast<double>(width) / height; }
 };
 
-// The object's path as sampled at the frame times.
+// The framed members' paths as sampled at the frame times.
 struct PathBounds {
-  Vec3 min, max;            // its bounding box
-  Vec3 center;              // the box's centre
-  double radius = 0;        // the farthest sampled position from the centre
-  double largest_step = 0;  // the farthest the object moves from one frame to the next
+  Vec3 min, max;             // their bounding box
+  Vec3 center;               // the box's centre
+  double radius = 0;         // the farthest sampled position from the centre
+  double largest_step = 0;   // the farthest a member moves from one frame to the next
+  double object_radius = 0;  // the largest framed member's radius
 };
 
-// Two passes over the positions at the frame times: the box for the centre, then the
-// radius (tighter than the box's half diagonal) and the largest step.
-PathBounds sample_path_bounds(const Interpolator& interpolator, const FrameTiming& timing);
+// Two passes over the framed members' positions at the frame times: the box for the
+// centre, then the radius (tighter than the box's half diagonal) and the largest step.
+PathBounds sample_path_bounds(const CameraTarget& target, const FrameTiming& timing);
+// One object of `object_radius`.
+PathBounds sample_path_bounds(const Interpolator& interpolator, const FrameTiming& timing,
+                              double object_radius = 1);
 
 // What one frame's camera block says.
 struct CameraView {
@@ -76,16 +90,28 @@ struct CameraView {
 
 // `track` and `fixed` stand here: the path's centre plus the unit direction times
 // D = 1.15 (R_path + r) / sin(c), c the half angle of the cone inscribed in the
-// nominal lens's image. Seen from there with that lens, the object is wholly in view
-// anywhere on its path.
+// nominal lens's image, r the largest framed radius (path.object_radius). Seen from
+// there with that lens, every framed object is wholly in view anywhere on its path.
 Vec3 fixed_camera_location(const PathBounds& path, const CameraSettings& settings);
 
-// The lens for a camera at `location` looking at the object's origin at `object`:
-// the horizontal angle (degrees) at which the object's sphere fills the framing.
-// Nothing when the camera is inside the sphere, or so near it that no lens of less
-// than 179 degrees frames it.
-std::optional<double> framing_angle_degrees(Vec3 location, Vec3 object,
+// The lens for a camera at `location` looking at the sphere of `radius` about `aim`
+// (the object's, or the group's): the horizontal angle (degrees) at which the sphere
+// fills the framing. Nothing when the camera is inside the sphere, or so near it that
+// no lens of less than 179 degrees frames it.
+std::optional<double> framing_angle_degrees(Vec3 location, Vec3 aim, double radius,
                                             const CameraSettings& settings);
+
+// Below this share of the image height a framed member of a group is too small to read
+// (sphere_height_fraction: its own sphere at its own distance, through the view's lens).
+constexpr double kSmallMemberFraction = 0.02;
+
+// A framed member of a group under kSmallMemberFraction in some frames: the first and
+// last such frame's time, and the smallest share it had.
+struct SmallMember {
+  std::string name;
+  double first_time = 0, last_time = 0;  // s
+  double smallest_fraction = 1;
+};
 
 // A camera too close to the object (a keyed path): the run stops with this message.
 struct CameraError : std::runtime_error {
@@ -96,6 +122,8 @@ struct CameraError : std::runtime_error {
 // asked for in increasing time: the sky carries over from one frame to the next.
 class CameraPlanner {
  public:
+  // `target` outlives the planner (and its copies). `path` is
+  // sample_path_bounds(target, timing).
   // `keyed` is the camera path of CameraMode::path (and must then be given). Every
   // view, at each frame and at each sub-frame of `blur` (whose scenes are views too),
   // is checked before any is given: throws CameraError when a keyed camera comes so
@@ -103,11 +131,17 @@ class CameraPlanner {
   // would (an object too fast for `track` between two frames, say: `frame` holds its
   // camera back instead, camera_follow.hpp). `fixed`, whose lens is the nominal one,
   // needs only to stay out of the object's sphere.
-  CameraPlanner(const Interpolator& interpolator, const FrameTiming& timing,
+  CameraPlanner(const CameraTarget& target, const FrameTiming& timing,
                 const CameraSettings& settings, const PathBounds& path, const CameraPath* keyed,
                 const MotionBlur& blur = {});
 
-  CameraView view(double t, Vec3 object_position);
+  // `positions`: the members' at t, in the target's order (TargetSampler::positions).
+  CameraView view(double t, const std::vector<Vec3>& positions);
+
+  // A group's framed members too small to read in some frame (not sub-frames), in the
+  // target's order; none for one object (its size is the framing's, or in `fixed` the
+  // path's, as it always was).
+  const std::vector<SmallMember>& small_members() const { return small_members_; }
 
   // The sky's state between two views. A consumer that asks for views out of order
   // (the viewer scrubbing back) keeps the state after each frame's view and restores
@@ -121,16 +155,32 @@ class CameraPlanner {
   Vec3 location_max() const { return location_max_; }
 
  private:
-  Vec3 location(double t, Vec3 object_position) const;
+  // What a view at t frames: the aim, the reach R, the radius framed, max(R_s, R), and
+  // the distance of `frame` and `chase`, R_s times that for a unit sphere.
+  struct Aimed {
+    Vec3 aim;
+    double reach = 0, radius = 0, distance = 0;
+  };
+  Aimed aimed(double t, const std::vector<Vec3>& positions) const;
+  Vec3 location(double t, const Aimed& aimed) const;
+  void plan_mode(const FrameTiming& timing, bool moves);
+  void hold_follow_views(const FrameTiming& timing);
+  void check_view(double t, std::uint64_t frame, int subframe, const std::vector<Vec3>& positions);
+  void note_small_members(double t, Vec3 location, double angle_degrees,
+                          const std::vector<Vec3>& positions);
 
+  const CameraTarget* target_;
   CameraSettings settings_;
   PathBounds path_;
   const CameraPath* keyed_;
   Vec3 fixed_location_;
   std::optional<FollowPlan> follow_;
   std::optional<ChasePlan> chase_;
+  std::optional<ReachEnvelope> envelope_;  // a moving group's, smoothed
+  double unit_distance_ = 0;               // `frame`'s distance for a sphere of radius 1
   SkyKeeper sky_;
   Vec3 location_min_, location_max_;
+  std::vector<SmallMember> small_members_;
 };
 
 }  // namespace keyframe

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "keyframe/base/math.hpp"
+#include "keyframe/camera/path_smoothing.hpp"
 #include "keyframe/motion/interpolate.hpp"
 
 namespace keyframe {
@@ -34,11 +35,19 @@ class ChasePlan {
  public:
   // `distance` D; `sigma` the smoothing (s); `frame_interval` 1 / fps, the least sigma.
   // Without `moves` (a clip of one frame) the camera looks along +z, as for no motion.
-  ChasePlan(const Interpolator& interpolator, double distance, double sigma, double frame_interval,
+  // `path` the object's, or the aim of a group's.
+  ChasePlan(const TimedPath& path, double distance, double sigma, double frame_interval,
             bool moves = true);
+  ChasePlan(const Interpolator& interpolator, double distance, double sigma, double frame_interval,
+            bool moves = true)
+      : ChasePlan(interpolator_path(interpolator), distance, sigma, frame_interval, moves) {}
 
   double heading(double t) const;  // psi, radians, unwrapped
-  Vec3 location(double t, Vec3 object_position) const;
+  Vec3 location(double t, Vec3 object_position) const {
+    return location(t, object_position, distance_);
+  }
+  // At `distance` instead of D: a group's, which grows with it.
+  Vec3 location(double t, Vec3 object_position, double distance) const;
 
  private:
   double start_ = 0, step_ = 1;

@@ -53,9 +53,17 @@ constexpr double kFollowTurnRate = degrees_to_radians(60);
 class FollowPlan {
  public:
   // `distance` D, `direction` d (unit), `sigma` the smoothing in seconds (0: rigid).
-  FollowPlan(const Interpolator& interpolator, double distance, Vec3 direction, double sigma);
+  // For a group, `path` is the aim's and D the least distance over the clip: the bounds
+  // hold with it, and so with any larger distance.
+  FollowPlan(const TimedPath& path, double distance, Vec3 direction, double sigma);
+  FollowPlan(const Interpolator& interpolator, double distance, Vec3 direction, double sigma)
+      : FollowPlan(interpolator_path(interpolator), distance, direction, sigma) {}
 
-  Vec3 location(double t, Vec3 object_position) const;
+  Vec3 location(double t, Vec3 object_position) const {
+    return location(t, object_position, distance_);
+  }
+  // At the distance `distance` (>= D) at t: a group's, which grows with it (a dolly).
+  Vec3 location(double t, Vec3 object_position, double distance) const;
   double strength() const { return strength_; }  // k
 
   // |s(t) - p(t)| for the object at `object_position` = p(t): 0 for the rigid camera.
@@ -65,7 +73,7 @@ class FollowPlan {
   void hold_views_within_reach(double largest_view_offset);
 
  private:
-  Vec3 offset_;      // D d
+  Vec3 direction_;   // d
   double distance_;  // D
   std::optional<SmoothedPath> smoothed_;
   double strength_ = 0;

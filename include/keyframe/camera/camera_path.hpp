@@ -13,6 +13,7 @@
 
 #include "keyframe/base/diagnostics.hpp"
 #include "keyframe/base/math.hpp"
+#include "keyframe/camera/camera_target.hpp"
 #include "keyframe/input/raw_keyframes.hpp"
 #include "keyframe/input/track.hpp"
 #include "keyframe/motion/interpolate.hpp"
@@ -43,8 +44,12 @@ class CameraPath {
 std::optional<CameraPath> build_camera_path(const RawKeyframes& raw, TranslationMode mode,
                                             Diagnostics& diagnostics);
 
-// A camera key inside the object's bounding sphere (of `radius` about the object's
-// origin at the key's time) is an error at that key's line.
+// A camera key inside a member's bounding sphere (of its radius about its origin at the
+// key's time; every member, framed or not) is an error at that key's line, naming the
+// member when the target has more than one.
+void check_camera_keys_clear(const RawKeyframes& raw, const CameraPath& path,
+                             const CameraTarget& target, Diagnostics& diagnostics);
+// One object of `radius`.
 void check_camera_keys_clear(const RawKeyframes& raw, const CameraPath& path,
                              const Interpolator& object, double radius, Diagnostics& diagnostics);
 

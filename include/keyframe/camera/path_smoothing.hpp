@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "keyframe/base/math.hpp"
@@ -34,10 +35,23 @@ namespace keyframe {
 
 constexpr std::size_t kMaxSmoothingGridPoints = std::size_t{1} << 19;
 
+// A path over the clip [start, end]: where it is at any time, asked mostly in increasing
+// time (so `position` may keep a Sampler). An object's, or the aim of a group's
+// (camera_target.hpp).
+struct TimedPath {
+  double start = 0, end = 0;
+  std::function<Vec3(double)> position;
+};
+
+// The object's path over its keys.
+TimedPath interpolator_path(const Interpolator& interpolator);
+
 class SmoothedPath {
  public:
-  // The track must span a time (more than one key); sigma > 0, in seconds.
-  SmoothedPath(const Interpolator& interpolator, double sigma);
+  // The path must span a time (end > start); sigma > 0, in seconds.
+  SmoothedPath(const TimedPath& path, double sigma);
+  SmoothedPath(const Interpolator& interpolator, double sigma)
+      : SmoothedPath(interpolator_path(interpolator), sigma) {}
 
   Vec3 position(double t) const;  // s(t); t is held to [a, b]
   Vec3 velocity(double t) const;  // ds/dt

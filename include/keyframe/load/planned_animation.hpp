@@ -65,6 +65,7 @@ struct PlannedAnimation {
   std::string source_name;  // the keyframe file as messages name it ("<stdin>")
   std::optional<Track> track;
   std::optional<Interpolator> interpolator;  // over *track
+  std::optional<CameraTarget> target;        // what the camera films: *interpolator
   FrameTiming timing;
   std::optional<CameraPath> keyed_camera;  // --camera path:FILE
   std::optional<CameraPlanner> camera;     // every view of the clip, checked

@@ -38,15 +38,16 @@ CameraRun run_camera(const std::string& keys, const CameraSettings& settings, do
   const Track track = track_from(keys);
   const Interpolator interpolator(track, {});
   const FrameTiming timing = *frame_timing(track.start_time(), track.end_time(), fps, 100000);
-  const PathBounds bounds = sample_path_bounds(interpolator, timing);
-  CameraPlanner planner(interpolator, timing, settings, bounds, keyed);
+  const CameraTarget target = CameraTarget::single(interpolator, settings.object_radius);
+  const PathBounds bounds = sample_path_bounds(target, timing);
+  CameraPlanner planner(target, timing, settings, bounds, keyed);
   Sampler sampler(interpolator);
   CameraRun run;
   for (std::uint64_t i = 0; i < timing.count; ++i) {
     const double t = timing.time(i);
     run.times.push_back(t);
     run.objects.push_back(sampler.position(t));
-    run.views.push_back(planner.view(t, run.objects.back()));
+    run.views.push_back(planner.view(t, {run.objects.back()}));
     // The box of camera locations holds every frame's.
     const Vec3 c = run.views.back().location;
     EXPECT_TRUE(c.x >= planner.location_min().x && c.y >= planner.location_min().y &&
@@ -302,9 +303,10 @@ TEST(Camera, TheFrameCameraStaysClearAtEverySubframe) {
   CameraSettings settings;
   settings.framing = 0.95;
   const MotionBlur blur{3, 0.5};
-  const PathBounds bounds = sample_path_bounds(interpolator, timing);
-  CameraPlanner planner(interpolator, timing, settings, bounds, nullptr, blur);
-  CameraPlanner unblurred(interpolator, timing, settings, bounds, nullptr);
+  const CameraTarget target = CameraTarget::single(interpolator, settings.object_radius);
+  const PathBounds bounds = sample_path_bounds(target, timing);
+  CameraPlanner planner(target, timing, settings, bounds, nullptr, blur);
+  CameraPlanner unblurred(target, timing, settings, bounds, nullptr);
   CameraPlanner frames = planner;
   // D, the rigid camera's distance: the nominal lens frames the sphere at 0.95 of the
   // height (r / sqrt(d^2 - r^2) = 0.95 tan(20 degrees)).
@@ -314,7 +316,7 @@ TEST(Camera, TheFrameCameraStaysClearAtEverySubframe) {
   for (std::uint64_t i = 0; i < timing.count; ++i) {
     const double t = timing.time(i);
     const Vec3 object = sampler.position(t);
-    const CameraView with = frames.view(t, object), without = unblurred.view(t, object);
+    const CameraView with = frames.view(t, {object}), without = unblurred.view(t, {object});
     EXPECT_EQ(with.location.x, without.location.x);
     EXPECT_EQ(with.location.y, without.location.y);
     EXPECT_EQ(with.location.z, without.location.z);
@@ -324,7 +326,7 @@ TEST(Camera, TheFrameCameraStaysClearAtEverySubframe) {
     for (int k = 0; k < blur.subframes; ++k) {
       const double t = subframe_time(timing, i, blur, k);
       const Vec3 object = sampler.position(t);
-      const CameraView view = planner.view(t, object);  // the internal error it was
+      const CameraView view = planner.view(t, {object});  // the internal error it was
       nearest = std::min(nearest, length(view.location - object));
       EXPECT_NEAR(std::tan(std::asin(1 / length(view.location - object))) /
                       (std::tan(degrees_to_radians(view.angle_degrees) / 2) / settings.aspect()),
@@ -346,10 +348,11 @@ TEST(Camera, AStandingCameraTheObjectPassesThroughStopsTheRun) {
   for (CameraMode mode : {CameraMode::track, CameraMode::fixed}) {
     CameraSettings settings;
     settings.mode = mode;
-    const PathBounds bounds = sample_path_bounds(interpolator, timing);
-    EXPECT_NO_THROW(CameraPlanner(interpolator, timing, settings, bounds, nullptr));
+    const CameraTarget target = CameraTarget::single(interpolator, settings.object_radius);
+    const PathBounds bounds = sample_path_bounds(target, timing);
+    EXPECT_NO_THROW(CameraPlanner(target, timing, settings, bounds, nullptr));
     try {
-      CameraPlanner(interpolator, timing, settings, bounds, nullptr, MotionBlur{4, 1});
+      CameraPlanner(target, timing, settings, bounds, nullptr, MotionBlur{4, 1});
       FAIL() << "no error";
     } catch (const CameraError& e) {
       EXPECT_NE(std::string(e.what()).find("(frame 0, sub-frame 3)"), std::string::npos)

@@ -55,7 +55,7 @@ TEST_F(Load, PlansEveryFrameAndWritesNothing) {
   // The plan's own camera gives the views the frames will have.
   CameraPlanner camera = *plan->camera;
   const Vec3 end = Sampler(*plan->interpolator).pose(2.5).position;
-  const CameraView view = camera.view(2.5, end);
+  const CameraView view = camera.view(2.5, {end});
   EXPECT_GT(length(view.location - end), options_.camera.object_radius);
   EXPECT_EQ(messages_.str(), "");
   EXPECT_EQ(files_in_dir(), 1u);  // a.key alone: no out/

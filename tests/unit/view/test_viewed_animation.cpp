@@ -43,7 +43,7 @@ class Viewed : public test::TempFolderTest {
     Sampler sampler(*plan->interpolator);
     for (std::uint64_t i = 0; i < plan->timing.count; ++i) {
       const double t = plan->timing.time(i);
-      batch_.push_back(planner.view(t, sampler.position(t)));
+      batch_.push_back(planner.view(t, {sampler.position(t)}));
       batch_states_.push_back(planner.sky_state());
     }
     batch_planner_ = std::make_unique<CameraPlanner>(*plan->camera);
@@ -98,7 +98,7 @@ TEST_F(Viewed, BetweenFramesTheViewIsTheOneAfterTheFrameBefore) {
     const double t = timing.time(i) + 0.37 / timing.fps;
     batch_planner_->restore_sky_state(batch_states_[i]);
     Sampler sampler(*animation->plan().interpolator);
-    expect_same(animation->camera(t), batch_planner_->view(t, sampler.position(t)),
+    expect_same(animation->camera(t), batch_planner_->view(t, {sampler.position(t)}),
                 "after frame " + std::to_string(i));
   }
 }

@@ -1,0 +1,147 @@
+// What the camera films: the members, their aim and reach, and the reach's envelope.
+#include "keyframe/camera/camera_target.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace keyframe {
+
+namespace {
+
+// The envelope's running maximum reaches this far each side, and its Gaussian this far
+// (sigma): beyond 4 sigma lies 6e-5 of the kernel's weight.
+constexpr double kEnvelopeMaxReach = 3;
+constexpr double kEnvelopeKernelReach = 4;
+// Grid points per sigma at the least, and per frame at the least.
+constexpr double kEnvelopeGridPerSigma = 8;
+constexpr double kEnvelopeGridPerFrame = 2;
+
+}  // namespace
+
+CameraTarget::CameraTarget(std::vector<TargetMember> members) : members_(std::move(members)) {
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const TargetMember& m = members_[i];
+    if (!m.interpolator) throw std::invalid_argument("camera target '" + m.name + "': no keys");
+    if (!(m.radius > 0) || !std::isfinite(m.radius)) {
+      throw std::invalid_argument("camera target '" + m.name + "': the radius must be positive");
+    }
+    if (!(m.weight >= 0) || !std::isfinite(m.weight)) {
+      throw std::invalid_argument("camera target '" + m.name +
+                                  "': the weight must be a number >= 0");
+    }
+    const Track& track = m.interpolator->track();
+    start_ = i == 0 ? track.start_time() : std::min(start_, track.start_time());
+    end_ = i == 0 ? track.end_time() : std::max(end_, track.end_time());
+    if (m.weight > 0) {
+      framed_.push_back(i);
+      total_weight_ += m.weight;
+      largest_radius_ = std::max(largest_radius_, m.radius);
+    }
+  }
+  if (framed_.empty()) {
+    throw std::invalid_argument("the camera frames no object: every weight is 0");
+  }
+}
+
+CameraTarget CameraTarget::single(const Interpolator& interpolator, double radius) {
+  return CameraTarget({TargetMember{"object", &interpolator, radius, 1}});
+}
+
+Vec3 CameraTarget::aim(const std::vector<Vec3>& positions) const {
+  const Vec3 first = positions[framed_[0]];
+  if (framed_.size() == 1) return first;
+  // About the first member, so that a small group far from the origin loses nothing to
+  // rounding the sum of large coordinates.
+  Vec3 sum;
+  for (std::size_t i : framed_) sum = sum + (positions[i] - first) * members_[i].weight;
+  return first + sum * (1 / total_weight_);
+}
+
+double CameraTarget::reach(const std::vector<Vec3>& positions, Vec3 aim) const {
+  if (framed_.size() == 1) return members_[framed_[0]].radius;
+  double reach = 0;
+  for (std::size_t i : framed_) {
+    reach = std::max(reach, length(positions[i] - aim) + members_[i].radius);
+  }
+  return reach;
+}
+
+TargetSampler::TargetSampler(const CameraTarget& target) {
+  samplers_.reserve(target.members().size());
+  for (const TargetMember& m : target.members()) samplers_.emplace_back(*m.interpolator);
+  positions_.resize(samplers_.size());
+}
+
+const std::vector<Vec3>& TargetSampler::positions(double t) {
+  for (std::size_t i = 0; i < samplers_.size(); ++i) positions_[i] = samplers_[i].position(t);
+  return positions_;
+}
+
+TimedPath aim_path(const CameraTarget& target) {
+  return {target.start_time(), target.end_time(),
+          [&target, sampler = TargetSampler(target)](double t) mutable {
+            return target.aim(sampler.positions(t));
+          }};
+}
+
+ReachEnvelope::ReachEnvelope(const CameraTarget& target, double sigma, double fps)
+    : start_(target.start_time()) {
+  const double duration = target.end_time() - start_;
+  sigma = std::max(sigma, 1 / fps);
+  const double step = std::max(1 / (kEnvelopeGridPerFrame * fps), sigma / kEnvelopeGridPerSigma);
+  // Whole steps over the clip; a clip too long for its smoothing gets a coarser grid (as
+  // path_smoothing.hpp's), and one shorter than a step two points a step apart (so that
+  // the windows below stay within 6 sigma / step points, at most 96).
+  double intervals = std::ceil(duration / step);
+  if (!(intervals <= static_cast<double>(kMaxSmoothingGridPoints))) {
+    intervals = static_cast<double>(kMaxSmoothingGridPoints);
+  }
+  intervals = std::max(1.0, intervals);
+  step_ = duration >= step ? duration / intervals : step;
+  const long m = static_cast<long>(intervals);
+
+  std::vector<double> reach(static_cast<std::size_t>(m + 1));
+  TargetSampler sampler(target);
+  for (long j = 0; j <= m; ++j) {
+    const std::vector<Vec3>& p = sampler.positions(start_ + static_cast<double>(j) * step_);
+    reach[j] = target.reach(p, target.aim(p));
+  }
+  auto clamped = [m](long j) { return static_cast<std::size_t>(std::clamp(j, 0L, m)); };
+  // The running maximum over +-3 sigma: every peak of R is felt 3 sigma ahead.
+  const long max_reach = static_cast<long>(std::ceil(kEnvelopeMaxReach * sigma / step_));
+  std::vector<double> peak(reach.size());
+  for (long j = 0; j <= m; ++j) {
+    const auto first = reach.begin() + static_cast<long>(clamped(j - max_reach));
+    const auto last = reach.begin() + static_cast<long>(clamped(j + max_reach)) + 1;
+    peak[j] = *std::max_element(first, last);
+  }
+  // The centred Gaussian, the ends held. Each sum is taken about the point's own value,
+  // so that a constant reach comes out exactly as it went in.
+  const long kernel_reach = static_cast<long>(std::ceil(kEnvelopeKernelReach * sigma / step_));
+  std::vector<double> weights(static_cast<std::size_t>(2 * kernel_reach + 1));
+  double total = 0;
+  for (long k = -kernel_reach; k <= kernel_reach; ++k) {
+    const double z = static_cast<double>(k) * step_ / sigma;
+    total += weights[k + kernel_reach] = std::exp(-0.5 * z * z);
+  }
+  values_.resize(reach.size());
+  for (long j = 0; j <= m; ++j) {
+    double sum = 0;
+    for (long k = -kernel_reach; k <= kernel_reach; ++k) {
+      sum += weights[k + kernel_reach] * (peak[clamped(j + k)] - peak[j]);
+    }
+    values_[j] = peak[j] + sum / total;
+  }
+  smallest_ = *std::min_element(values_.begin(), values_.end());
+}
+
+double ReachEnvelope::at(double t) const {
+  const double x = std::clamp((t - start_) / step_, 0.0, static_cast<double>(values_.size() - 1));
+  const std::size_t j = std::min(values_.size() - 2, static_cast<std::size_t>(x));
+  const double u = std::min(1.0, x - static_cast<double>(j));
+  // a + u (b - a): exactly a where the two are equal.
+  return values_[j] + u * (values_[j + 1] - values_[j]);
+}
+
+}  // namespace keyframe
