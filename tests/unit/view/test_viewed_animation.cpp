@@ -98,7 +98,7 @@ TEST_F(Viewed, BetweenFramesTheViewIsTheOneAfterTheFrameBefore) {
     const double t = timing.time(i) + 0.37 / timing.fps;
     batch_planner_->restore_sky_state(batch_states_[i]);
     Sampler sampler(*animation->plan().objects.front().interpolator);
-    expect_same(animation->camera(t), batch_planner_->view(t, sampler.position(t)),
+    expect_same(animation->camera(t), batch_planner_->view(t, {sampler.position(t)}),
                 "after frame " + std::to_string(i));
   }
 }
