@@ -1,7 +1,7 @@
 // Fuzz entry point for parsing and validation, and for everything a valid track
 // then goes through: interpolation in every mode, sampling, the camera, the scene
-// writer and the glTF channels. The same bytes are also read as a timing table, as an --ease value
-// and as a camera path.
+// writer and the glTF channels. The same bytes are also read as a timing table, as an --ease value,
+// as a camera path and as a scene file.
 //
 // A crash is any of: a sanitizer report, an uncaught exception (write_scene throws
 // on a non-finite number), or a broken invariant checked below (__builtin_trap).
@@ -17,6 +17,7 @@
 #include "keyframe/camera/camera.hpp"
 #include "keyframe/gltf/gltf_animation.hpp"
 #include "keyframe/input/camera_keys.hpp"
+#include "keyframe/input/scene_file.hpp"
 #include "keyframe/motion/easing.hpp"
 #include "keyframe/motion/sampler.hpp"
 #include "keyframe/output/scene_writer.hpp"
@@ -102,6 +103,24 @@ void check_gltf(const GltfAnimation& a, std::uint64_t frames) {
     }
   }
   require(a.znear > 0 && a.zfar > a.znear && a.yfov > 0 && a.yfov < kPi);
+}
+
+// Every object a scene file gives obeys the file's rules; one read without errors holds
+// at least one object, one of them framed, and is_scene_file() says it is a scene file.
+void fuzz_scene_file(std::string_view text) {
+  Diagnostics diagnostics("scene.txt");
+  const SceneFile scene = parse_scene_file(text, diagnostics);
+  check_diagnostics(diagnostics);
+  require(diagnostics.has_errors() || !scene.objects.empty());
+  bool framed = false;
+  for (const SceneObject& object : scene.objects) {
+    require(!object.name.empty() && object.name.size() <= kMaxObjectNameLength);
+    require(!object.keys.path.empty() && object.where.line >= 1);
+    require(!object.radius || (std::isfinite(*object.radius) && *object.radius > 0));
+    require(std::isfinite(object.weight) && object.weight >= 0);
+    framed = framed || object.weight > 0;
+  }
+  require(diagnostics.has_errors() || (framed && is_scene_file(text)));
 }
 
 void fuzz_track(const Track& track, std::uint32_t h) {
@@ -201,6 +220,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint32_t h = fnv1a(text);
   fuzz_ease(text);
   fuzz_camera_path(text);
+  fuzz_scene_file(text);
 
   Diagnostics diagnostics("fuzz.key");
   const RawKeyframes raw = parse_keyframes(text, diagnostics);
