@@ -465,6 +465,32 @@ TEST(CameraPlanner, NamesAGroupMemberTooSmallToRead) {
   std::printf("speck: under 2 %% from %.3f s to %.3f s, at least %.4f\n", first, last, smallest);
 }
 
+TEST(CameraPlanner, AKeyedCameraInsideTheGroupsSphereStopsTheRunNamingIt) {
+  const Group group({{"left", {{0, {-2, 0, 0}}, {2, {-2, 0, 0}}}, 0.5},
+                     {"right", {{0, {2, 0, 0}}, {2, {2, 0, 0}}}, 0.5}},
+                    1);
+  Diagnostics diagnostics("cam.txt");
+  // Between the two members at t = 1: outside both spheres, inside the group's.
+  const auto path =
+      build_camera_path(parse_camera_keys("0, 0,0,-9\n1, 0,0.1,0\n2, 0,0,9\n", diagnostics),
+                        TranslationMode::linear, diagnostics);
+  ASSERT_TRUE(path.has_value());
+  CameraSettings settings;
+  settings.mode = CameraMode::path;
+  const FrameTiming timing = *frame_timing(0, 2, kFps, 1000);
+  try {
+    CameraPlanner(group.target(), timing, settings, sample_path_bounds(group.target(), timing),
+                  &*path);
+    FAIL() << "no error";
+  } catch (const CameraError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("the camera comes too close to the group at t = "), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("inside the group's sphere of radius 2.5"), std::string::npos)
+        << message;
+  }
+}
+
 TEST(CameraPath, AKeyInsideAGroupMemberNamesIt) {
   const Group group({{"glider", {{0, {0, 0, 0}}, {2, {4, 0, 0}}}, 1},
                      {"ball", {{0, {0, 5, 0}}, {2, {0, 5, 0}}}, 0.5, 0}},
