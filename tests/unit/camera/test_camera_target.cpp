@@ -430,6 +430,24 @@ TEST(ReachEnvelope, HoldsTheReachSmoothlyAndIsExactForAConstantReach) {
   }
 }
 
+// A clip of days with a smoothing of frames, and one of 1e-300 s: the grid stays within
+// kMaxSmoothingGridPoints points, and the envelope holds R at the ends.
+TEST(ReachEnvelope, GridIsBoundedForAnyClip) {
+  for (double duration : {1e6, 1e-300}) {
+    const Group group({{"a", {{0, {0, 0, 0}}, {duration, {1, 0, 0}}}, 0.5},
+                       {"b", {{0, {0, 1, 0}}, {duration, {-1, 1, 0}}}, 0.5}},
+                      1);
+    const ReachEnvelope envelope(group.target(), 0.01, kFps);
+    EXPECT_GE(envelope.grid_step() * static_cast<double>(kMaxSmoothingGridPoints),
+              duration * (1 - 1e-12));
+    TargetSampler sampler(group.target());
+    for (double t : {0.0, duration}) {
+      const std::vector<Vec3>& p = sampler.positions(t);
+      EXPECT_GE(envelope.at(t), group.target().reach(p, group.target().aim(p)) * (1 - 1e-12));
+    }
+  }
+}
+
 TEST(CameraPlanner, NamesAGroupMemberTooSmallToRead) {
   // A large member stays; a small one flies far away: the group grows, and the small one
   // falls under 2 % of the height.
