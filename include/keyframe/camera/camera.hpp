@@ -139,8 +139,8 @@ class CameraPlanner {
   CameraView view(double t, const std::vector<Vec3>& positions);
 
   // A group's framed members too small to read in some frame (not sub-frames), in the
-  // target's order; none for one object (its size is the framing's, or in `fixed` the
-  // path's, as it always was).
+  // order each first was; none for one framed object (its size is the framing's, or in
+  // `fixed` the path's, as it always was).
   const std::vector<SmallMember>& small_members() const { return small_members_; }
 
   // The sky's state between two views. A consumer that asks for views out of order
