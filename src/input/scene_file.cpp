@@ -223,6 +223,19 @@ class ObjectLine {
     }
     name = std::string(token.text);
     const std::string key = folded(name);
+    // The frame declares KF_<NAME>_Radius and the like beside the names every frame has:
+    // these NAMEs would redeclare one of those (KF_Object_Radius, KF_Path_Radius) or
+    // read as one of their families (KF_Camera_*, KF_Trail_*, ...).
+    static const char* const kReserved[] = {"object", "path",     "camera",  "trail",
+                                            "frame",  "subframe", "template"};
+    for (const char* reserved : kReserved) {
+      if (key != reserved) continue;
+      error(token, "the name " + quoted(token.text) +
+                       " is reserved: the frames already declare KF_" + std::string(token.text) +
+                       "_... names of their own (reserved: Object, Path, Camera, Trail, Frame, "
+                       "Subframe, Template, in any case)");
+      return false;
+    }
     const auto first = std::find_if(taken.begin(), taken.end(),
                                     [&](const TakenName& t) { return t.folded == key; });
     if (first == taken.end()) {

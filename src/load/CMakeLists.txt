@@ -1,1 +1,1 @@
-kf_stage(load BELOW camera SOURCES planned_animation.cpp run_error.cpp)
+kf_stage(load BELOW camera SOURCES planned_animation.cpp planned_objects.cpp run_error.cpp)

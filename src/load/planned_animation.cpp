@@ -105,17 +105,14 @@ FrameTiming checked_timing(const AnimationOptions& options, const PlannedAnimati
   }
   const auto timing = frame_timing(start, end, options.fps, options.max_frames);
   if (!timing) {
-    throw RunError(
-        "the animation would have " +
-        format_number(unlimited_frame_count(start, end, options.fps)) + " frames (" +
-        format_number(end - start) + " s at " +
-        format_number(options.fps) + " fps), more than the limit of " +
-        std::to_string(options.max_frames) + "; raise it with --max-frames if that is meant");
+    throw RunError("the animation would have " +
+                   format_number(unlimited_frame_count(start, end, options.fps)) + " frames (" +
+                   format_number(end - start) + " s at " + format_number(options.fps) +
+                   " fps), more than the limit of " + std::to_string(options.max_frames) +
+                   "; raise it with --max-frames if that is meant");
   }
   return *timing;
 }
-
-}  // namespace
 
 // The camera's target: every object, each with its weight, or with --camera chase:NAME
 // or track:NAME the one named alone (the others weigh nothing).
@@ -130,7 +127,8 @@ CameraTarget camera_target(const AnimationOptions& options, const PlannedAnimati
     names += (names.empty() ? "" : ", ") + object.name;
   }
   if (!alone.empty() && !plan.scene.named_objects) {
-    throw UsageError("--camera " + std::string(options.camera.mode == CameraMode::chase ? "chase" : "track") +
+    throw UsageError("--camera " +
+                     std::string(options.camera.mode == CameraMode::chase ? "chase" : "track") +
                      ":" + alone + " names an object of a scene file, and " + plan.source_name +
                      " is a key file: its one object is filmed with --camera " +
                      (options.camera.mode == CameraMode::chase ? "chase" : "track"));
@@ -140,8 +138,8 @@ CameraTarget camera_target(const AnimationOptions& options, const PlannedAnimati
     throw UsageError("--camera: " + plan.source_name + " has no object named '" + alone +
                      "' (its objects: " + names + ")");
   }
-  if (members.size() == 1) return CameraTarget::single(*plan.objects.front().interpolator,
-                                                       plan.objects.front().radius);
+  if (members.size() == 1)
+    return CameraTarget::single(*plan.objects.front().interpolator, plan.objects.front().radius);
   return CameraTarget(std::move(members));
 }
 
@@ -155,13 +153,7 @@ PathBounds scene_bounds(const PlannedAnimation& plan) {
   return sample_path_bounds(CameraTarget(std::move(all)), plan.timing);
 }
 
-}  // namespace
-
-PlannedObject::PlannedObject() = default;
-PlannedObject::~PlannedObject() = default;
-
-namespace {
-
+// The scenery's bounds over every object; the camera's over the framed ones.
 void plan_camera(const AnimationOptions& options, PlannedAnimation& plan) {
   SceneSettings& scene = plan.scene;
   scene.path = scene_bounds(plan);
@@ -169,8 +161,8 @@ void plan_camera(const AnimationOptions& options, PlannedAnimation& plan) {
   for (const PlannedObject& object : plan.objects) {
     scene.object_radius = std::max(scene.object_radius, object.radius);
   }
-  const PathBounds framed = plan.objects.size() == 1 ? scene.path
-                                                     : sample_path_bounds(*plan.target, plan.timing);
+  const PathBounds framed =
+      plan.objects.size() == 1 ? scene.path : sample_path_bounds(*plan.target, plan.timing);
   try {
     plan.camera.emplace(*plan.target, plan.timing, options.camera, framed,
                         plan.keyed_camera ? &*plan.keyed_camera : nullptr, options.blur);
@@ -182,8 +174,37 @@ void plan_camera(const AnimationOptions& options, PlannedAnimation& plan) {
   scene.camera_max = plan.camera->location_max();
 }
 
+// Members so far apart that one is under 2 % of the image height are all kept in frame
+// (camera.hpp); one warning, at the line of the first that is, names each and when.
+// False when --werror makes it an error.
+bool warn_about_small_members(const AnimationOptions& options, const PlannedAnimation& plan,
+                              std::ostream& messages) {
+  const std::vector<SmallMember>& small = plan.camera->small_members();
+  if (small.empty()) return true;
+  std::string which;
+  for (const SmallMember& member : small) {
+    which += (which.empty() ? "" : ", ") + member.name + " (" + format_number(member.first_time) +
+             " to " + format_number(member.last_time) + " s, down to " +
+             format_number(100 * member.smallest_fraction) + " %)";
+  }
+  SourcePosition where;
+  for (const PlannedObject& object : plan.objects) {
+    if (object.name == small.front().name) where = object.where;
+  }
+  Diagnostics diagnostics(plan.source_name);
+  diagnostics.warning(where, "the objects are so far apart that " +
+                                 std::string(small.size() == 1 ? "this one is" : "these are") +
+                                 " under " + format_number(100 * kSmallMemberFraction) +
+                                 " % of the image height: " + which +
+                                 "; every object is kept in frame (a lower weight, weight 0, or "
+                                 "--camera chase:NAME frames the others closer)");
+  return !report(diagnostics, {options.quiet, options.werror}, messages);
+}
+
 }  // namespace
 
+PlannedObject::PlannedObject() = default;
+PlannedObject::~PlannedObject() = default;
 PlannedAnimation::PlannedAnimation() = default;
 PlannedAnimation::~PlannedAnimation() = default;
 
@@ -209,7 +230,8 @@ std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& o
   if (!load_scenery(options, *plan, messages)) return nullptr;
   plan->scene.template_include = include_file_name(options.template_path, "template");
   plan->timing = checked_timing(options, *plan);
-  for (PlannedObject& object : plan->objects) object.interpolator.emplace(*object.track, interpolation);
+  for (PlannedObject& object : plan->objects)
+    object.interpolator.emplace(*object.track, interpolation);
   plan->target.emplace(camera_target(options, *plan));
   if (options.camera.mode == CameraMode::path && !load_camera_path(options, *plan, messages)) {
     return nullptr;
@@ -227,6 +249,7 @@ std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& o
   scene.frame_count = plan->timing.count;
   scene.blur = options.blur;
   plan_camera(options, *plan);
+  if (!warn_about_small_members(options, *plan, messages)) return nullptr;
   return plan;
 }
 

@@ -63,6 +63,7 @@ bool read_scene_object(const SceneObject& line, const AnimationOptions& options,
                        PlannedAnimation& plan, Diagnostics& scene, std::ostream& messages) {
   PlannedObject& object = plan.objects.emplace_back();
   object.name = line.name;
+  object.where = line.where;
   object.radius = line.radius.value_or(options.camera.object_radius);
   object.weight = line.weight;
   const std::string what = " of object " + line.name;
@@ -77,8 +78,8 @@ bool read_scene_object(const SceneObject& line, const AnimationOptions& options,
     ok = false;
   }
   if (line.pov) {
-    const auto text =
-        read_named(*line.pov, options.input_path, "the pov include" + what, plan, scene, read_input);
+    const auto text = read_named(*line.pov, options.input_path, "the pov include" + what, plan,
+                                 scene, read_input);
     if (text && !declares_object(*text)) {
       scene.error(line.pov->where, "'" + line.pov->path +
                                        "' declares no KF_Object (expected '#declare KF_Object = "
@@ -93,8 +94,8 @@ bool read_scene_object(const SceneObject& line, const AnimationOptions& options,
     }
   }
   if (line.mesh) {
-    const auto mesh = read_named(*line.mesh, options.input_path, "the mesh" + what, plan, scene,
-                                 read_gltf_mesh);
+    const auto mesh =
+        read_named(*line.mesh, options.input_path, "the mesh" + what, plan, scene, read_gltf_mesh);
     if (mesh) object.mesh = std::make_shared<const GltfMesh>(std::move(*mesh));
     ok = mesh.has_value() && ok;
   }

@@ -91,8 +91,9 @@ void append_named_objects(std::string& out, const SceneSettings& settings,
                           const std::deque<PlannedObject>& objects) {
   out += "#declare KF_Template_Object = KF_Object;\n";
   for (const PlannedObject& object : objects) {
-    out += "\n// " + object.name + (object.pov_include.empty() ? ": the template's KF_Object\n"
-                                                              : ": " + object.pov_include + "\n");
+    out += "\n// " + object.name +
+           (object.pov_include.empty() ? ": the template's KF_Object\n"
+                                       : ": " + object.pov_include + "\n");
     if (object.pov_include.empty()) {
       out += "object { KF_Template_Object";
       if (object.radius != settings.object_radius) {

@@ -37,7 +37,8 @@ int check_only(const AnimationOptions& options, const PlannedAnimation& plan,
   const std::size_t objects = plan.objects.size();
   messages << "keyframe: " << plan.source_name << ": ";
   if (plan.scene.named_objects) messages << objects << (objects == 1 ? " object, " : " objects, ");
-  messages << keys << (keys == 1 ? " key, " : " keys, ") << frames << (frames == 1 ? " frame" : " frames") << " at " << format_number(options.fps)
+  messages << keys << (keys == 1 ? " key, " : " keys, ") << frames
+           << (frames == 1 ? " frame" : " frames") << " at " << format_number(options.fps)
            << " fps";
   if (options.blur.enabled()) {
     messages << ", " << options.blur.subframes << " sub-frames each (--motion-blur)";

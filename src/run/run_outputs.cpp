@@ -39,11 +39,12 @@ void RunOutputs::open_tables() {
 
 void RunOutputs::open_gltf() {
   if (options_.gltf_path.empty()) return;
-  gltf_channels_.emplace(*plan_.objects.front().interpolator, plan_.timing, options_.camera.aspect(),
-                         options_.camera.object_radius, options_.gltf_bake);
+  gltf_channels_.emplace(*plan_.objects.front().interpolator, plan_.timing,
+                         options_.camera.aspect(), options_.camera.object_radius,
+                         options_.gltf_bake);
   created_.create_directories(prefix_directory(options_.gltf_path));
-  gltf_.emplace(options_.gltf_path, *gltf_format(options_.gltf_path), plan_.objects.front().mesh.get(),
-                options_.camera.object_radius);
+  gltf_.emplace(options_.gltf_path, *gltf_format(options_.gltf_path),
+                plan_.objects.front().mesh.get(), options_.camera.object_radius);
 }
 
 void RunOutputs::open_frames() {
@@ -53,7 +54,8 @@ void RunOutputs::open_frames() {
   created_.create_directories(prefix_directory(prefix));
   copy_include(options_.template_path, scene_.template_include, plan_.template_text);
   for (const PlannedObject& object : plan_.objects) {
-    if (!object.pov_include.empty()) copy_include(object.pov_path, object.pov_include, object.pov_text);
+    if (!object.pov_include.empty())
+      copy_include(object.pov_path, object.pov_include, object.pov_text);
   }
   if (options_.trail) {
     created_.note_if_new(trail_path(prefix));

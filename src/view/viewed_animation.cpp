@@ -26,8 +26,8 @@ ViewedAnimation::ViewedAnimation(std::unique_ptr<const PlannedAnimation> plan,
   const Track& track = this->track();
   for (std::size_t i = 0; i < track.size(); ++i) key_positions_.push_back(track.position(i));
 
-  trail_times_ = keyframe::trail_times(key_passing_times(*plan_->objects.front().interpolator),
-                                       plan_->timing);
+  trail_times_ =
+      keyframe::trail_times(key_passing_times(*plan_->objects.front().interpolator), plan_->timing);
   for (double t : trail_times_) trail_points_.push_back(sampler_.position(t));
 
   // Every frame's view in order, as the batch run asks for them: the checkpoints, and

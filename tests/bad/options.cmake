@@ -21,7 +21,7 @@ kf_bad_test(width-fraction 2 "keyframe: error: --width: expected a whole number 
 kf_bad_test(no-arguments 2 "keyframe: error: INFILE is required\nusage: keyframe \\[options\\] INFILE OUTPREFIX")
 kf_bad_test(camera-unknown 2 "keyframe: error: --camera: 'sideways' is not one of frame, chase, track, fixed, path:FILE"
             --camera sideways ${KF_EXAMPLE} @OUT@/a_)
-kf_bad_test(camera-typo 2 "keyframe: error: --camera: 'chace' is not one of frame, chase, track, fixed, path:FILE. did you mean 'chase'\\?"
+kf_bad_test(camera-typo 2 "keyframe: error: --camera: 'chace' is not one of frame, chase, track, fixed, path:FILE, chase:NAME, track:NAME. did you mean 'chase'\\?"
             --camera chace ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(camera-path-no-file 2 "keyframe: error: --camera: path: needs a file, e.g. path:camera.txt"
             --camera path: ${KF_EXAMPLE} @OUT@/a_)

@@ -190,7 +190,7 @@ void fuzz_track(const Track& track, std::uint32_t h) {
             length(frame.camera.location - frame.poses[0].position) > camera.object_radius);
     require(frame.camera.angle_degrees > 0 && frame.camera.angle_degrees < 180);
     write_scene(text, scene, {}, frame);  // throws on anything not finite
-    gltf.add_frame(frame);            // so does this
+    gltf.add_frame(frame);                // so does this
     for (int k = 0; scene.blur.enabled() && k < scene.blur.subframes; ++k) {
       FrameState sub = frame;
       sub.subframe = k;

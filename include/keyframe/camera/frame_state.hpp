@@ -13,7 +13,7 @@ namespace keyframe {
 
 struct FrameState {
   std::uint64_t index = 0;
-  double time = 0;  // s: the frame's time, or its sub-frame's
+  double time = 0;          // s: the frame's time, or its sub-frame's
   std::vector<Pose> poses;  // every object's, in the plan's order (one for a key file alone)
   CameraView camera;
   int subframe = -1;  // which sub-frame of frame `index` this is; -1: the frame itself

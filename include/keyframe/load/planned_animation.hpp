@@ -44,9 +44,9 @@ struct SceneSettings {
   // --trail: the trail include (trail_writer.hpp), included just before the template
   // so the template can draw it; empty without --trail, and the frame is as before.
   std::string trail_include;
-  double aspect = 4.0 / 3.0;  // width / height: POV-Ray's `right`
-  double object_radius = 1;  // the largest object's: what the template sizes its scenery by
-  PathBounds path;           // over every object's path
+  double aspect = 4.0 / 3.0;    // width / height: POV-Ray's `right`
+  double object_radius = 1;     // the largest object's: what the template sizes its scenery by
+  PathBounds path;              // over every object's path
   Vec3 camera_min, camera_max;  // the box of the camera's locations over the clip
   std::uint64_t frame_count = 1;
   // --motion-blur and --shutter (motion_blur.hpp). With sub-frames, each frame's own
@@ -63,6 +63,7 @@ struct PlannedObject {
   PlannedObject& operator=(const PlannedObject&) = delete;
 
   std::string name;         // the scene file's NAME; "object" for a key file alone
+  SourcePosition where;     // its scene file line (for warnings about it); none alone
   std::string source_name;  // its keyframe file as messages name it ("<stdin>")
   std::optional<Track> track;
   std::optional<Interpolator> interpolator;  // over *track
@@ -94,14 +95,14 @@ struct PlannedAnimation {
   // Every object, in the scene file's order; one for a key file alone. A deque, since
   // each object's interpolator refers to its own track: adding one moves no other.
   std::deque<PlannedObject> objects;
-  FrameTiming timing;  // from the earliest first key to the latest last key
+  FrameTiming timing;                      // from the earliest first key to the latest last key
   std::optional<CameraPath> keyed_camera;  // --camera path:FILE
   // Every object, in order, with its weight (chase:NAME, track:NAME: that one's alone).
   std::optional<CameraTarget> target;
-  std::optional<CameraPlanner> camera;     // every view of the clip, checked
-  SceneSettings scene;                     // its trail_include is the writers' to set
-  std::string template_text;               // --template, which declares KF_Object
-  Scenery scenery;                         // its block (input/scenery.hpp), or the defaults
+  std::optional<CameraPlanner> camera;  // every view of the clip, checked
+  SceneSettings scene;                  // its trail_include is the writers' to set
+  std::string template_text;            // --template, which declares KF_Object
+  Scenery scenery;                      // its block (input/scenery.hpp), or the defaults
 };
 
 // Reads every input the options name (an --ease table, the keyframes, the template, a

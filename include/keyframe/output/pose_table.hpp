@@ -27,7 +27,8 @@ std::string pose_table_header(bool named_objects);
 // Appends one frame's rows, each with its newline: one an object, each first naming it
 // when `named` (the scene file's objects) is given. `rates`: each object's.
 void append_pose_rows(std::string& out, const FrameState& frame,
-                      const std::vector<MotionRates>& rates, const std::deque<PlannedObject>* named);
+                      const std::vector<MotionRates>& rates,
+                      const std::deque<PlannedObject>* named);
 // One object's row of a frame, without its name.
 void append_pose_row(std::string& out, const FrameState& frame, std::size_t object,
                      const MotionRates& rates);

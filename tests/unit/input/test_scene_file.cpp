@@ -169,6 +169,21 @@ TEST(SceneFile, ANameUsedTwiceIsAnErrorAtTheSecondNamingTheFirstsLine) {
   EXPECT_EQ(p.scene.objects[0].keys.path, "a.key");
 }
 
+TEST(SceneFile, ANameTheFramesUseForThemselvesIsReserved) {
+  // KF_Object_Radius and KF_Path_Radius are every frame's own.
+  const Parsed p = parse("object Object a.key\nobject path b.key\nobject pathway c.key\n");
+  EXPECT_EQ(errors_of(p),
+            (std::vector<std::string>{
+                "scene.txt:1:8: error: the name 'Object' is reserved: the frames already declare "
+                "KF_Object_... names of their own (reserved: Object, Path, Camera, Trail, Frame, "
+                "Subframe, Template, in any case)",
+                "scene.txt:2:8: error: the name 'path' is reserved: the frames already declare "
+                "KF_path_... names of their own (reserved: Object, Path, Camera, Trail, Frame, "
+                "Subframe, Template, in any case)"}));
+  ASSERT_EQ(p.scene.objects.size(), 1u);
+  EXPECT_EQ(p.scene.objects[0].name, "pathway");
+}
+
 TEST(SceneFile, AnUnknownWordIsAnErrorWithTheNearestKnownWord) {
   const std::string expected =
       "scene.txt:2:20: error: expected one of 'radius', 'pov', 'mesh' or 'weight' after "

@@ -141,8 +141,8 @@ TEST_F(Viewed, TheTrailIsThePathAtTheTrailIncludesTimes) {
   ASSERT_TRUE(animation);
   const std::vector<double>& times = animation->trail_times();
   const std::vector<Vec3>& points = animation->trail_points();
-  EXPECT_EQ(times,
-            trail_times(key_passing_times(*animation->plan().objects.front().interpolator), animation->timing()));
+  EXPECT_EQ(times, trail_times(key_passing_times(*animation->plan().objects.front().interpolator),
+                               animation->timing()));
   ASSERT_EQ(points.size(), times.size());
   for (std::size_t i = 0; i < times.size(); ++i) {
     const Vec3 p = animation->pose(times[i]).position;
