@@ -9,10 +9,13 @@ namespace keyframe {
 
 namespace {
 
-// The envelope's running maximum reaches this far each side, and its Gaussian this far
-// (sigma): beyond 4 sigma lies 6e-5 of the kernel's weight.
-constexpr double kEnvelopeMaxReach = 3;
+// The envelope's Gaussian reaches this far each side (sigma): beyond 4 sigma lies 6e-5
+// of the kernel's weight. A shortfall is spread over +-2 sigma before it is smoothed, in
+// at most 8 passes, until none is more than a millionth of the reach there.
 constexpr double kEnvelopeKernelReach = 4;
+constexpr double kEnvelopeLiftReach = 2;
+constexpr int kEnvelopeLiftPasses = 8;
+constexpr double kEnvelopeTolerance = 1e-6;
 // Grid points per sigma at the least, and per frame at the least.
 constexpr double kEnvelopeGridPerSigma = 8;
 constexpr double kEnvelopeGridPerFrame = 2;
@@ -108,16 +111,8 @@ ReachEnvelope::ReachEnvelope(const CameraTarget& target, double sigma, double fp
     reach[j] = target.reach(p, target.aim(p));
   }
   auto clamped = [m](long j) { return static_cast<std::size_t>(std::clamp(j, 0L, m)); };
-  // The running maximum over +-3 sigma: every peak of R is felt 3 sigma ahead.
-  const long max_reach = static_cast<long>(std::ceil(kEnvelopeMaxReach * sigma / step_));
-  std::vector<double> peak(reach.size());
-  for (long j = 0; j <= m; ++j) {
-    const auto first = reach.begin() + static_cast<long>(clamped(j - max_reach));
-    const auto last = reach.begin() + static_cast<long>(clamped(j + max_reach)) + 1;
-    peak[j] = *std::max_element(first, last);
-  }
   // The centred Gaussian, the ends held. Each sum is taken about the point's own value,
-  // so that a constant reach comes out exactly as it went in.
+  // so that a constant comes out exactly as it went in.
   const long kernel_reach = static_cast<long>(std::ceil(kEnvelopeKernelReach * sigma / step_));
   std::vector<double> weights(static_cast<std::size_t>(2 * kernel_reach + 1));
   double total = 0;
@@ -125,14 +120,49 @@ ReachEnvelope::ReachEnvelope(const CameraTarget& target, double sigma, double fp
     const double z = static_cast<double>(k) * step_ / sigma;
     total += weights[k + kernel_reach] = std::exp(-0.5 * z * z);
   }
-  values_.resize(reach.size());
-  for (long j = 0; j <= m; ++j) {
-    double sum = 0;
-    for (long k = -kernel_reach; k <= kernel_reach; ++k) {
-      sum += weights[k + kernel_reach] * (peak[clamped(j + k)] - peak[j]);
+  // `reflected`: continued past each end by point reflection, r~(a - s) = 2 r(a) - r(a + s),
+  // as the aim's path is (path_smoothing.hpp), so that a reach straight in time stays
+  // straight to the ends; otherwise held there.
+  const auto smoothed = [&](const std::vector<double>& in, bool reflected) {
+    const auto at = [&](long i) {
+      if (!reflected || (i >= 0 && i <= m)) return in[clamped(i)];
+      return i < 0 ? 2 * in[0] - in[clamped(-i)] : 2 * in[m] - in[clamped(2 * m - i)];
+    };
+    std::vector<double> out(in.size());
+    for (long j = 0; j <= m; ++j) {
+      double sum = 0;
+      for (long k = -kernel_reach; k <= kernel_reach; ++k) {
+        sum += weights[k + kernel_reach] * (at(j + k) - in[j]);
+      }
+      out[j] = in[j] + sum / total;
     }
-    values_[j] = peak[j] + sum / total;
+    return out;
+  };
+  // The Gaussian of R is R wherever R is a straight line in time (two objects flying
+  // apart: no lead, no lag), and short of it only at a peak. Each pass lifts the
+  // envelope there by the Gaussian of what it lacks, spread over +-2 sigma first (95 %
+  // of the kernel's weight), so a shortfall shrinks twentyfold a pass: smooth, and only
+  // as far above R as the peaks need.
+  values_ = smoothed(reach, true);
+  const long spread = static_cast<long>(std::ceil(kEnvelopeLiftReach * sigma / step_));
+  std::vector<double> lack(reach.size()), lift(reach.size());
+  for (int pass = 0; pass < kEnvelopeLiftPasses; ++pass) {
+    bool short_of_reach = false;
+    for (long j = 0; j <= m; ++j) {
+      lack[j] = std::max(0.0, reach[j] - values_[j]);
+      short_of_reach = short_of_reach || lack[j] > kEnvelopeTolerance * reach[j];
+    }
+    if (!short_of_reach) break;
+    for (long j = 0; j <= m; ++j) {
+      const auto first = lack.begin() + static_cast<long>(clamped(j - spread));
+      const auto last = lack.begin() + static_cast<long>(clamped(j + spread)) + 1;
+      lift[j] = *std::max_element(first, last);
+    }
+    const std::vector<double> raised = smoothed(lift, false);
+    for (long j = 0; j <= m; ++j) values_[j] += raised[j];
   }
+  // What the passes leave short is below a millionth: on the grid, R_s >= R exactly.
+  for (long j = 0; j <= m; ++j) values_[j] = std::max(values_[j], reach[j]);
   smallest_ = *std::min_element(values_.begin(), values_.end());
 }
 

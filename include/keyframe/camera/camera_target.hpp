@@ -75,12 +75,15 @@ TimedPath aim_path(const CameraTarget& target);
 
 // The group's reach planned over the clip, smooth and without lag: R sampled on a grid
 // over [start, end] of step max(1 / (2 fps), sigma / 8) (at most kMaxSmoothingGridPoints
-// points: a longer clip gets a coarser grid), a running maximum over +-3 sigma, then the
-// centred Gaussian of sigma (cut at 4 sigma, the ends held), linear between grid points.
-// The running maximum lifts the envelope to every peak of R 3 sigma ahead, so the
-// Gaussian's tails (0.3 % of its weight) are all that can leave it short of R: a view
-// frames max(R_s, R) (frame_radius()), so every sphere is whole in view even there. A
-// constant R gives exactly R.
+// points: a longer clip gets a coarser grid), then the centred Gaussian of sigma (cut at
+// 4 sigma; R continued past the ends by point reflection, as the aim's path is), linear
+// between grid points. The Gaussian of R is R wherever R is straight in time, so a group
+// flying apart is framed at its size, neither ahead of it nor behind; it falls short
+// only about a peak of R, where passes of a lift (the shortfall, spread over +-2 sigma
+// and smoothed by the same Gaussian, added) raise it to within a millionth, and then to
+// R itself on the grid. Between grid points a view frames max(R_s, R)
+// (frame_radius()), so every sphere is whole in view everywhere. A constant R gives
+// exactly R.
 class ReachEnvelope {
  public:
   // sigma > 0 (seconds), fps > 0.
