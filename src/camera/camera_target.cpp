@@ -95,7 +95,7 @@ ReachEnvelope::ReachEnvelope(const CameraTarget& target, double sigma, double fp
   const double step = std::max(1 / (kEnvelopeGridPerFrame * fps), sigma / kEnvelopeGridPerSigma);
   // Whole steps over the clip; a clip too long for its smoothing gets a coarser grid (as
   // path_smoothing.hpp's), and one shorter than a step two points a step apart (so that
-  // the windows below stay within 6 sigma / step points, at most 96).
+  // the kernel below stays within 8 sigma / step points, at most 129).
   double intervals = std::ceil(duration / step);
   if (!(intervals <= static_cast<double>(kMaxSmoothingGridPoints))) {
     intervals = static_cast<double>(kMaxSmoothingGridPoints);
@@ -110,9 +110,16 @@ ReachEnvelope::ReachEnvelope(const CameraTarget& target, double sigma, double fp
     const std::vector<Vec3>& p = sampler.positions(start_ + static_cast<double>(j) * step_);
     reach[j] = target.reach(p, target.aim(p));
   }
+  if (duration < step) {
+    // Shorter than a grid step, which reaches past its end: one lens for the whole clip,
+    // at its larger end's reach.
+    values_.assign(2, std::max(reach[0], reach[1]));
+    smallest_ = values_[0];
+    return;
+  }
   auto clamped = [m](long j) { return static_cast<std::size_t>(std::clamp(j, 0L, m)); };
-  // The centred Gaussian, the ends held. Each sum is taken about the point's own value,
-  // so that a constant comes out exactly as it went in.
+  // The centred Gaussian. Each sum is taken about the point's own value, so that a
+  // constant comes out exactly as it went in.
   const long kernel_reach = static_cast<long>(std::ceil(kEnvelopeKernelReach * sigma / step_));
   std::vector<double> weights(static_cast<std::size_t>(2 * kernel_reach + 1));
   double total = 0;
@@ -161,7 +168,9 @@ ReachEnvelope::ReachEnvelope(const CameraTarget& target, double sigma, double fp
     const std::vector<double> raised = smoothed(lift, false);
     for (long j = 0; j <= m; ++j) values_[j] += raised[j];
   }
-  // What the passes leave short is below a millionth: on the grid, R_s >= R exactly.
+  // What the passes leave short is below a millionth: on the grid, R_s >= R exactly
+  // (between grid points a peak of R, no higher than R's change over a step, is left to
+  // the view's max(R_s, R)).
   for (long j = 0; j <= m; ++j) values_[j] = std::max(values_[j], reach[j]);
   smallest_ = *std::min_element(values_.begin(), values_.end());
 }

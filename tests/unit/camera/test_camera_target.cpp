@@ -380,8 +380,8 @@ TEST(CameraTarget, AimIsTheWeightedMeanAndWeightZeroIsNotFramed) {
   EXPECT_THROW(CameraTarget({{"a", &group.curve(0), 0, 1}}), std::invalid_argument);
 }
 
-// The envelope at a fine sampling: never short of R by more than the Gaussian's tails
-// allow, exactly R where R is constant, and smooth.
+// The envelope at a fine sampling: never short of R by more than R changes in a grid
+// step, exactly R where R is constant, and smooth.
 TEST(ReachEnvelope, HoldsTheReachSmoothlyAndIsExactForAConstantReach) {
   for (const std::vector<MemberSpec>& specs : scenarios()) {
     const Group group(specs, 1);
@@ -398,16 +398,22 @@ TEST(ReachEnvelope, HoldsTheReachSmoothlyAndIsExactForAConstantReach) {
     }
     const double range = *std::max_element(reach.begin(), reach.end()) -
                          *std::min_element(reach.begin(), reach.end());
-    double shortfall = 0, bend = 0, raw_bend = 0;
+    // R's largest change over one grid step of the envelope: the most a peak of R between
+    // two grid points can rise above the line between them.
+    const std::size_t per_step = static_cast<std::size_t>(std::ceil(envelope.grid_step() / fine));
+    double shortfall = 0, bend = 0, raw_bend = 0, step_change = 0;
     for (std::size_t i = 0; i < reach.size(); ++i) {
       shortfall = std::max(shortfall, reach[i] - smooth[i]);
+      if (i >= per_step)
+        step_change = std::max(step_change, std::fabs(reach[i] - reach[i - per_step]));
       if (i > 0 && i + 1 < reach.size()) {
         bend = std::max(bend, std::fabs(smooth[i + 1] - 2 * smooth[i] + smooth[i - 1]));
         raw_bend = std::max(raw_bend, std::fabs(reach[i + 1] - 2 * reach[i] + reach[i - 1]));
       }
     }
-    // The Gaussian's weight past the running maximum's 3 sigma is 0.27 %.
-    EXPECT_LE(shortfall, 0.0027 * range);
+    // On the grid the envelope holds R and its neighbours; between, it is short by at
+    // most what R changes over a step.
+    EXPECT_LE(shortfall, step_change);
     // A second difference over 1/240 s: at most that of a curve bending over sigma.
     EXPECT_LE(bend, 2 * range * fine * envelope.grid_step() / (sigma * sigma));
     std::printf(
@@ -427,6 +433,21 @@ TEST(ReachEnvelope, HoldsTheReachSmoothlyAndIsExactForAConstantReach) {
     const std::vector<Vec3>& q = sampler.positions(t);
     ASSERT_EQ(rigid.target().reach(q, rigid.target().aim(q)), constant);
     ASSERT_EQ(envelope.at(t), constant) << t;
+  }
+}
+
+// Two objects flying apart at constant speeds from the first key: R is straight in time,
+// and the envelope is R itself, to the ends (continued by reflection, not held).
+TEST(ReachEnvelope, IsTheReachWhereTheReachIsStraightInTime) {
+  const Group apart({{"a", {{0, {1, 0, 0}}, {4, {9, 0, 0}}}, 0.5},
+                     {"b", {{0, {-1, 0, 0}}, {4, {-7, 0, 0}}}, 0.5}},
+                    1);
+  const ReachEnvelope envelope(apart.target(), 0.5, kFps);
+  TargetSampler sampler(apart.target());
+  for (double t = 0; t <= 4; t += 0.01) {
+    const std::vector<Vec3>& p = sampler.positions(t);
+    const double reach = apart.target().reach(p, apart.target().aim(p));
+    ASSERT_NEAR(envelope.at(t), reach, 1e-9 * reach) << t;
   }
 }
 
