@@ -45,6 +45,13 @@ void check_output_paths(const AnimationOptions& options, const PlannedAnimation&
     std::vector<RunFile> others = plan.inputs;
     if (frames) {
       others.push_back({template_copy_path, "the template's copy beside the frames"});
+      for (const PlannedObject& object : plan.objects) {
+        if (object.pov_include.empty()) continue;
+        const std::string copy =
+            (std::filesystem::path(prefix_directory(options.output_prefix)) / object.pov_include)
+                .string();
+        others.push_back({copy, "object " + object.name + "'s pov include beside the frames"});
+      }
       others.push_back({trail_path(options.output_prefix), "the trail include (--trail)"});
       others.push_back({frame_manifest_path(options.output_prefix), "the frame manifest"});
     }
