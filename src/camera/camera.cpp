@@ -92,6 +92,46 @@ Vec3 fixed_camera_location(const PathBounds& path, const CameraSettings& setting
          normalized(settings.direction) * (kFixedMargin * reach / std::sin(half_cone));
 }
 
+namespace {
+
+// A group's lens (docs/camera.md, "Several objects"): the tangent of half the vertical
+// field of view at which every framed member's sphere, seen from `location` looking at
+// `look_at` with `sky` up, lies within --framing of the image about its centre, the
+// larger of height and width deciding as for one object. Each sphere's extent across
+// the image is exact: the plane through the camera and the image's up (or right) axis
+// tangent to a sphere at (x, z) in view coordinates, radius r, meets the image at
+// (x z +- r sqrt(x^2 + z^2 - r^2)) / (z^2 - r^2). Nothing when the camera is not wholly
+// behind a member's sphere (z <= r), where the extent is unbounded.
+std::optional<double> group_tangent(const CameraTarget& target, const std::vector<Vec3>& positions,
+                                    Vec3 location, Vec3 look_at, Vec3 sky,
+                                    const CameraSettings& settings) {
+  const Vec3 forward = normalized(look_at - location);
+  const Vec3 right = normalized(cross(sky, forward));
+  const Vec3 up = cross(forward, right);
+  double across = 0, high = 0;
+  for (std::size_t m : target.framed()) {
+    const double r = target.members()[m].radius;
+    const Vec3 d = positions[m] - location;
+    const double z = dot(d, forward);
+    if (!(z > r)) return std::nullopt;
+    const double zz = (z - r) * (z + r);
+    const double x = std::fabs(dot(d, right)), y = std::fabs(dot(d, up));
+    across = std::max(across, (x * z + r * std::sqrt(x * x + zz)) / zz);
+    high = std::max(high, (y * z + r * std::sqrt(y * y + zz)) / zz);
+  }
+  return std::max(high, across / settings.aspect()) / settings.framing;
+}
+
+// The same tangent for the group's sphere of `radius` about the aim at `distance`: the
+// lens of one object of that radius.
+double sphere_tangent(double radius, double distance, const CameraSettings& settings) {
+  return std::tan(vertical_fov_for_framing(radius, distance,
+                                           height_fraction(settings.framing, settings.aspect())) /
+                  2);
+}
+
+}  // namespace
+
 std::optional<double> framing_angle_degrees(Vec3 location, Vec3 aim, double radius,
                                             const CameraSettings& settings) {
   const double distance = length(aim - location);
@@ -123,6 +163,7 @@ CameraPlanner::CameraPlanner(const CameraTarget& target, const FrameTiming& timi
   }
   plan_mode(timing, moves);
   if (follow_ && moves) hold_follow_views(timing);
+  if (envelope_) plan_lens();
   // One pass over the views for the box of camera locations (the frames' alone, so
   // that a blur leaves the frames' scenes as they were), and to check that the camera
   // keeps out of the object: a keyed camera may come into it, and a planned one must
@@ -168,6 +209,38 @@ void CameraPlanner::plan_mode(const FrameTiming& timing, bool moves) {
   }
 }
 
+void CameraPlanner::plan_lens() {
+  // The share of the group's sphere's lens that the members' own extent needs, at each
+  // of the reach envelope's grid points, planned as the reach is: smooth, no lag, and
+  // lifted where it falls short, so the zoom does not jump when another member becomes
+  // the farthest. Each view takes at least the exact share (group_angle_degrees).
+  TargetSampler sampler(*target_);
+  SkyKeeper sky;
+  std::vector<double> share(envelope_->size(), 1.0);
+  for (std::size_t j = 0; j < share.size(); ++j) {
+    const double t = envelope_->time(j);
+    const std::vector<Vec3>& positions = sampler.positions(t);
+    const Aimed a = aimed(t, positions);
+    const Vec3 at = location(t, a);
+    const std::optional<double> exact =
+        group_tangent(*target_, positions, at, a.aim, sky.next(t, at, a.aim), settings_);
+    if (exact)
+      share[j] = std::min(1.0, *exact / sphere_tangent(a.radius, length(a.aim - at), settings_));
+  }
+  lens_.emplace(envelope_->time(0), envelope_->grid_step(), envelope_->sigma(), share);
+}
+
+double CameraPlanner::group_angle_degrees(double t, const Aimed& a, Vec3 location, Vec3 sky,
+                                          const std::vector<Vec3>& positions) const {
+  const double sphere = sphere_tangent(a.radius, length(a.aim - location), settings_);
+  double tangent = sphere;
+  if (const std::optional<double> exact =
+          group_tangent(*target_, positions, location, a.aim, sky, settings_)) {
+    tangent = std::min(sphere, std::max(*exact, lens_ ? lens_->at(t) * sphere : *exact));
+  }
+  return horizontal_fov(2 * std::atan(tangent), settings_.aspect()) * (180 / kPi);
+}
+
 void CameraPlanner::hold_follow_views(const FrameTiming& timing) {
   // The view bound (camera_follow.hpp) at every kFollowViewSamples-th of a frame from
   // the first frame to half a frame past the last: wherever a sub-frame may be, for
@@ -203,7 +276,16 @@ void CameraPlanner::check_view(double t, std::uint64_t i, int k,
           : framing_angle_degrees(at, a.aim, a.radius, settings_);
   const bool clear = settings_.mode == CameraMode::fixed ? distance > a.radius : angle.has_value();
   if (clear) {
-    if (k < 0 && target_->is_group()) note_small_members(t, at, *angle, positions);
+    if (k < 0 && target_->is_group()) {
+      // The frames in order, so the sky is the one their views will have.
+      const Vec3 look_at = settings_.mode == CameraMode::fixed ? path_.center : a.aim;
+      const Vec3 sky = frames_sky_.next(t, at, look_at);
+      note_small_members(t, at,
+                         settings_.mode == CameraMode::fixed
+                             ? *angle
+                             : group_angle_degrees(t, a, at, sky, positions),
+                         positions);
+    }
     return;
   }
   const bool group = target_->is_group();
@@ -286,6 +368,11 @@ CameraView CameraPlanner::view(double t, const std::vector<Vec3>& positions) {
   if (settings_.mode == CameraMode::fixed) {
     view.look_at = path_.center;
     view.angle_degrees = horizontal_fov(nominal_vertical_fov(), settings_.aspect()) * (180 / kPi);
+  } else if (target_->is_group()) {
+    view.look_at = a.aim;
+    view.sky = sky_.next(t, view.location, view.look_at);
+    view.angle_degrees = group_angle_degrees(t, a, view.location, view.sky, positions);
+    return view;
   } else {
     view.look_at = a.aim;
     // The planner has checked every view, frames and sub-frames, in every mode.

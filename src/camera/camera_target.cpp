@@ -88,35 +88,43 @@ TimedPath aim_path(const CameraTarget& target) {
           }};
 }
 
-ReachEnvelope::ReachEnvelope(const CameraTarget& target, double sigma, double fps)
-    : start_(target.start_time()) {
-  const double duration = target.end_time() - start_;
+namespace {
+
+// R on the envelope's grid (camera_target.hpp): whole steps over the clip; a clip too
+// long for its smoothing gets a coarser grid (as path_smoothing.hpp's), and one shorter
+// than a step two points a step apart (so that the kernel stays within 8 sigma / step
+// points, at most 129), both at its larger end's reach: one lens for the whole clip.
+ClipEnvelope reach_envelope(const CameraTarget& target, double sigma, double fps) {
+  const double start = target.start_time();
+  const double duration = target.end_time() - start;
   sigma = std::max(sigma, 1 / fps);
   const double step = std::max(1 / (kEnvelopeGridPerFrame * fps), sigma / kEnvelopeGridPerSigma);
-  // Whole steps over the clip; a clip too long for its smoothing gets a coarser grid (as
-  // path_smoothing.hpp's), and one shorter than a step two points a step apart (so that
-  // the kernel below stays within 8 sigma / step points, at most 129).
   double intervals = std::ceil(duration / step);
   if (!(intervals <= static_cast<double>(kMaxSmoothingGridPoints))) {
     intervals = static_cast<double>(kMaxSmoothingGridPoints);
   }
   intervals = std::max(1.0, intervals);
-  step_ = duration >= step ? duration / intervals : step;
-  const long m = static_cast<long>(intervals);
-
-  std::vector<double> reach(static_cast<std::size_t>(m + 1));
+  const double grid_step = duration >= step ? duration / intervals : step;
+  const std::size_t m = static_cast<std::size_t>(intervals);
+  std::vector<double> reach(m + 1);
   TargetSampler sampler(target);
-  for (long j = 0; j <= m; ++j) {
-    const std::vector<Vec3>& p = sampler.positions(start_ + static_cast<double>(j) * step_);
+  for (std::size_t j = 0; j <= m; ++j) {
+    const std::vector<Vec3>& p = sampler.positions(start + static_cast<double>(j) * grid_step);
     reach[j] = target.reach(p, target.aim(p));
   }
-  if (duration < step) {
-    // Shorter than a grid step, which reaches past its end: one lens for the whole clip,
-    // at its larger end's reach.
-    values_.assign(2, std::max(reach[0], reach[1]));
-    smallest_ = values_[0];
-    return;
-  }
+  if (duration < step) reach.assign(2, std::max(reach[0], reach[1]));
+  return ClipEnvelope(start, grid_step, sigma, reach);
+}
+
+}  // namespace
+
+ReachEnvelope::ReachEnvelope(const CameraTarget& target, double sigma, double fps)
+    : ClipEnvelope(reach_envelope(target, sigma, fps)) {}
+
+ClipEnvelope::ClipEnvelope(double start, double step, double sigma,
+                           const std::vector<double>& samples)
+    : start_(start), step_(step), sigma_(sigma) {
+  const long m = static_cast<long>(samples.size()) - 1;
   auto clamped = [m](long j) { return static_cast<std::size_t>(std::clamp(j, 0L, m)); };
   // The centred Gaussian. Each sum is taken about the point's own value, so that a
   // constant comes out exactly as it went in.
@@ -150,16 +158,16 @@ ReachEnvelope::ReachEnvelope(const CameraTarget& target, double sigma, double fp
   // envelope there by the Gaussian of what it lacks, spread over +-2 sigma first (95 %
   // of the kernel's weight), so a shortfall shrinks twentyfold a pass: smooth, and only
   // as far above R as the peaks need.
-  values_ = smoothed(reach, true);
+  values_ = smoothed(samples, true);
   const long spread = static_cast<long>(std::ceil(kEnvelopeLiftReach * sigma / step_));
-  std::vector<double> lack(reach.size()), lift(reach.size());
+  std::vector<double> lack(samples.size()), lift(samples.size());
   for (int pass = 0; pass < kEnvelopeLiftPasses; ++pass) {
-    bool short_of_reach = false;
+    bool falls_short = false;
     for (long j = 0; j <= m; ++j) {
-      lack[j] = std::max(0.0, reach[j] - values_[j]);
-      short_of_reach = short_of_reach || lack[j] > kEnvelopeTolerance * reach[j];
+      lack[j] = std::max(0.0, samples[j] - values_[j]);
+      falls_short = falls_short || lack[j] > kEnvelopeTolerance * samples[j];
     }
-    if (!short_of_reach) break;
+    if (!falls_short) break;
     for (long j = 0; j <= m; ++j) {
       const auto first = lack.begin() + static_cast<long>(clamped(j - spread));
       const auto last = lack.begin() + static_cast<long>(clamped(j + spread)) + 1;
@@ -168,14 +176,14 @@ ReachEnvelope::ReachEnvelope(const CameraTarget& target, double sigma, double fp
     const std::vector<double> raised = smoothed(lift, false);
     for (long j = 0; j <= m; ++j) values_[j] += raised[j];
   }
-  // What the passes leave short is below a millionth: on the grid, R_s >= R exactly
-  // (between grid points a peak of R, no higher than R's change over a step, is left to
-  // the view's max(R_s, R)).
-  for (long j = 0; j <= m; ++j) values_[j] = std::max(values_[j], reach[j]);
+  // What the passes leave short is below a millionth: on the grid the envelope holds
+  // its samples exactly (between grid points a peak, no higher than the samples' change
+  // over a step, is left to the view's max(R_s, R)).
+  for (long j = 0; j <= m; ++j) values_[j] = std::max(values_[j], samples[j]);
   smallest_ = *std::min_element(values_.begin(), values_.end());
 }
 
-double ReachEnvelope::at(double t) const {
+double ClipEnvelope::at(double t) const {
   const double x = std::clamp((t - start_) / step_, 0.0, static_cast<double>(values_.size() - 1));
   const std::size_t j = std::min(values_.size() - 2, static_cast<std::size_t>(x));
   const double u = std::min(1.0, x - static_cast<double>(j));

@@ -165,6 +165,11 @@ class CameraPlanner {
   Vec3 location(double t, const Aimed& aimed) const;
   void plan_mode(const FrameTiming& timing, bool moves);
   void hold_follow_views(const FrameTiming& timing);
+  void plan_lens();
+  // A group's lens at a view: its members' own extent (docs/camera.md), no less than
+  // the planned share of the sphere's lens, no more than that lens.
+  double group_angle_degrees(double t, const Aimed& a, Vec3 location, Vec3 sky,
+                             const std::vector<Vec3>& positions) const;
   void check_view(double t, std::uint64_t frame, int subframe, const std::vector<Vec3>& positions);
   void note_small_members(double t, Vec3 location, double angle_degrees,
                           const std::vector<Vec3>& positions);
@@ -177,6 +182,8 @@ class CameraPlanner {
   std::optional<FollowPlan> follow_;
   std::optional<ChasePlan> chase_;
   std::optional<ReachEnvelope> envelope_;  // a moving group's, smoothed
+  std::optional<ClipEnvelope> lens_;       // the share of its sphere's lens it needs
+  SkyKeeper frames_sky_;                   // while planning: the frames' skies, in order
   double unit_distance_ = 0;               // `frame`'s distance for a sphere of radius 1
   SkyKeeper sky_;
   Vec3 location_min_, location_max_;

@@ -84,19 +84,32 @@ TimedPath aim_path(const CameraTarget& target);
 // R itself on the grid. Between grid points a view frames max(R_s, R)
 // (frame_radius()), so every sphere is whole in view everywhere. A constant R gives
 // exactly R.
-class ReachEnvelope {
+//
+// ClipEnvelope is that planning for any quantity sampled on such a grid (the reach, and
+// the share of the group's sphere the lens needs, camera.hpp): the Gaussian of the
+// samples, lifted where it falls short of them.
+class ClipEnvelope {
+ public:
+  // samples[j] at start + j step, at least two; sigma > 0 (seconds).
+  ClipEnvelope(double start, double step, double sigma, const std::vector<double>& samples);
+
+  double at(double t) const;  // t is held to the grid
+  double smallest() const { return smallest_; }
+  double grid_step() const { return step_; }
+  double sigma() const { return sigma_; }
+  std::size_t size() const { return values_.size(); }
+  double time(std::size_t j) const { return start_ + static_cast<double>(j) * step_; }
+
+ private:
+  double start_ = 0, step_ = 1, sigma_ = 1;
+  std::vector<double> values_;  // at start_ + j step_
+  double smallest_ = 0;
+};
+
+class ReachEnvelope : public ClipEnvelope {
  public:
   // sigma > 0 (seconds), fps > 0.
   ReachEnvelope(const CameraTarget& target, double sigma, double fps);
-
-  double at(double t) const;  // R_s(t); t is held to [start, end]
-  double smallest() const { return smallest_; }
-  double grid_step() const { return step_; }
-
- private:
-  double start_ = 0, step_ = 1;
-  std::vector<double> values_;  // R_s at start_ + j step_
-  double smallest_ = 0;
 };
 
 }  // namespace keyframe

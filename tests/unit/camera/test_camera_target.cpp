@@ -120,6 +120,33 @@ double height_share(const CameraView& view, double aspect, Vec3 centre, double r
   return radius / (std::sqrt(d * d - radius * radius) * std::tan(half_v));
 }
 
+// The share of the image the framed members reach from its centre, as --framing counts
+// it (the larger of the height's share and the width's), from points on each sphere: a
+// lower bound of the exact extent, within a thousandth of it.
+double extent_share(const CameraView& view, double aspect, const CameraTarget& target,
+                    const std::vector<Vec3>& p) {
+  const Vec3 w = normalized(view.look_at - view.location);
+  const Vec3 right = normalized(cross(view.sky, w));
+  const Vec3 up = cross(w, right);
+  const double tan_h = std::tan(degrees_to_radians(view.angle_degrees) / 2);
+  const double tan_v = tan_h / aspect;
+  double share = 0;
+  for (std::size_t m : target.framed()) {
+    for (int a = 0; a < 128; ++a) {
+      for (int b = 0; b <= 64; ++b) {
+        const double theta = kPi * b / 64, phi = 2 * kPi * a / 128;
+        const Vec3 n{std::sin(theta) * std::cos(phi), std::cos(theta),
+                     std::sin(theta) * std::sin(phi)};
+        const Vec3 q = p[m] + n * target.members()[m].radius - view.location;
+        const double z = dot(q, w);
+        share = std::max(
+            {share, std::fabs(dot(q, up) / z) / tan_v, std::fabs(dot(q, right) / z) / tan_h});
+      }
+    }
+  }
+  return share;
+}
+
 double second_difference(const std::vector<Vec3>& c, std::size_t i) {
   return length(c[i + 1] - c[i] * 2 + c[i - 1]);
 }
@@ -128,7 +155,10 @@ struct Filmed {
   std::vector<Vec3> locations;  // the frames'
   std::vector<double> radii;    // the radius framed at each frame: max(R_s, R)
   double largest_ratio = 0;     // of the second difference to the radius framed
-  double least_share = 1;       // of the reach sphere's share to the framing's
+  double least_share = 1;       // of the members' extent to the framing
+  double largest_share = 0;
+  std::vector<double> zooms;     // the frames' lens, as log tan(angle / 2)
+  double largest_zoom_bend = 0;  // its largest second difference
 };
 
 // Every view of the clip, frames and sub-frames (a planner of their own, as a run
@@ -158,11 +188,18 @@ Filmed film(const CameraTarget& target, const CameraSettings& settings,
     EXPECT_TRUE(near_vec(view.look_at, aim, 1e-12 * scale)) << label << " t = " << t;
     const double planned = envelope && target.is_group() ? envelope->at(t) : reach;
     const double framed = std::max(planned, reach);
-    EXPECT_NEAR(height_share(view, aspect, aim, framed), share, kShareTolerance)
+    // The members' own extent never passes --framing (the lens frames it, no less than
+    // the planned share of the group's sphere's lens), and the group's sphere never falls
+    // inside it: the lens is no narrower than the extent, nor wider than the sphere's.
+    const double extent = extent_share(view, aspect, target, p);
+    EXPECT_LE(extent, settings.framing + kShareTolerance) << label << " t = " << t;
+    EXPECT_GE(height_share(view, aspect, aim, framed), share - kShareTolerance)
         << label << " t = " << t;
-    const double reach_share = height_share(view, aspect, aim, reach);
-    EXPECT_LE(reach_share, share + kShareTolerance) << label << " t = " << t;
-    filmed.least_share = std::min(filmed.least_share, reach_share / share);
+    if (!target.is_group()) {
+      EXPECT_NEAR(height_share(view, aspect, aim, framed), share, kShareTolerance);
+    }
+    filmed.least_share = std::min(filmed.least_share, extent / settings.framing);
+    filmed.largest_share = std::max(filmed.largest_share, extent / settings.framing);
     return framed;
   };
   for (std::uint64_t i = 0; i < timing.count; ++i) {
@@ -171,11 +208,17 @@ Filmed film(const CameraTarget& target, const CameraSettings& settings,
     const CameraView view = planner.view(t, p);
     filmed.radii.push_back(check(t, p, view));
     filmed.locations.push_back(view.location);
+    filmed.zooms.push_back(std::log(std::tan(degrees_to_radians(view.angle_degrees) / 2)));
     for (int k = 0; k < kBlur.subframes; ++k) {
       const double ts = subframe_time(timing, i, kBlur, k);
       const std::vector<Vec3>& ps = subframe_sampler.positions(ts);
       check(ts, ps, subframes.view(ts, ps));
     }
+  }
+  for (std::size_t i = 1; i + 1 < filmed.zooms.size(); ++i) {
+    filmed.largest_zoom_bend =
+        std::max(filmed.largest_zoom_bend,
+                 std::fabs(filmed.zooms[i + 1] - 2 * filmed.zooms[i] + filmed.zooms[i - 1]));
   }
   for (std::size_t i = 1; i + 1 < filmed.locations.size(); ++i) {
     filmed.largest_ratio =
@@ -349,9 +392,17 @@ TEST(CameraTarget, TheCameraIsAsSmoothAsForOneObjectOnTheAimsPathPlusTheDolly) {
           << "scenario " << n;
       std::printf(
           "scenario %d, %s: second difference / radius %.3g, one object %.3g, the "
-          "dolly's %.3g; the reach's sphere fills at least %.3f of the framing\n",
+          "dolly's %.3g; the members fill %.3f to %.3f of the framing; zoom bend %.3g\n",
           n, mode == CameraMode::frame ? "frame" : "chase", of_group.largest_ratio,
-          of_one.largest_ratio, dolly_largest, of_group.least_share);
+          of_one.largest_ratio, dolly_largest, of_group.least_share, of_group.largest_share,
+          of_group.largest_zoom_bend);
+      // Where the planned lens is tight the members fill the framing (within the
+      // sampling's thousandth).
+      EXPECT_GE(of_group.largest_share, 0.998) << "scenario " << n;
+      // The zoom is planned, not the members' extent frame by frame: its second
+      // difference (in log tan, a frame apart) stays under 0.009 in these scenarios,
+      // where a lens that followed the extent itself bends 0.01 to 0.1.
+      EXPECT_LE(of_group.largest_zoom_bend, 0.009) << "scenario " << n;
     }
   }
 }
