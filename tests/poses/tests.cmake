@@ -57,3 +57,12 @@ kf_bad_test(keys-unwritable 1 "keyframe: error: cannot create a file beside '/pr
             --keys /proc/keys.csv ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(poses-unwritable 1 "keyframe: error: cannot create a file beside '/proc/poses.csv'"
             --poses /proc/poses.csv ${KF_EXAMPLE} @OUT@/a_)
+# A scene file's tables: an `object` column first, each object's keys in turn, and a row a
+# frame an object; an output is refused over a `pov` include's copy beside the frames.
+set(KF_TWO_OBJECTS ${CMAKE_CURRENT_LIST_DIR}/two-objects.txt)
+kf_cli_test(scene-keys-stdout 0 "\nobject,key,time,frame,x,y,z,qw,qx,qy,qz\nglider,0,0,0,-2.5,0,1.5,1,0,0,0\nglider,1,1.5,45,[^\n]*\nglider,2,3,90,[^\n]*\nglider,3,4,120,2.5,0.7,1.5,0,0,1,0\ntop,0,0,0,0,0,0,1,0,0,0\ntop,1,2,60,0,1,0,1,0,0,0\ntop,2,3,90,0,1.2,0,-0.7071067812,0,-0.7071067812,0\nkeyframe: 121 frames"
+            --keys - ${KF_TWO_OBJECTS} @OUT@/s_)
+kf_cli_test(scene-poses-stdout 0 "\nobject,frame,time,x,y,z,qw,qx,qy,qz,camera_x,camera_y,camera_z,look_at_x,look_at_y,look_at_z,angle,speed,angular_speed\nglider,0,0,-2.5,0,1.5,1,0,0,0,[^\n]*\ntop,0,0,0,0,0,1,0,0,0,[^\n]*\nglider,1,0.0333333333,"
+            --poses - ${KF_TWO_OBJECTS} @OUT@/s_)
+kf_bad_test(poses-over-pov-copy 2 "keyframe: error: --poses: '[^']*/ball.inc' would overwrite object ball's pov include beside the frames"
+            --poses @OUT@/ball.inc ${CMAKE_CURRENT_LIST_DIR}/pov-object.txt @OUT@/a_)
