@@ -3,9 +3,12 @@
 #include "gltf_model.hpp"
 
 #include <algorithm>
+#include <map>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "gltf_model_merge.hpp"
 #include "keyframe/gltf/glider_mesh.hpp"
 
 namespace keyframe::internal {
@@ -119,24 +122,29 @@ class BufferBuilder {
 
 // The glider, mirrored into glTF's axes: positions and normals by z -> -z, and every
 // triangle wound the other way, since a mirror turns the front of a face to its back.
-int add_glider(tinygltf::Model& model, BufferBuilder& buffer, double radius) {
+// `materials`: the first of the gliders' materials, or -1 to add them (after them,
+// in the glider's order of parts).
+int add_glider(tinygltf::Model& model, BufferBuilder& buffer, double radius, int& materials) {
+  const bool new_materials = materials < 0;
+  if (new_materials) materials = static_cast<int>(model.materials.size());
   tinygltf::Mesh mesh;
   mesh.name = "glider";
+  int material = materials;
   for (MeshPart& part : glider_mesh(radius)) {
     for (std::size_t i = 0; i < part.indices.size(); i += 3) {
       std::swap(part.indices[i + 1], part.indices[i + 2]);
     }
-    tinygltf::Material material;
-    material.name = "glider " + part.name;
-    material.pbrMetallicRoughness.baseColorFactor = {part.colour.x, part.colour.y, part.colour.z,
-                                                     1.0};
-    material.pbrMetallicRoughness.metallicFactor = 0;
-    material.pbrMetallicRoughness.roughnessFactor = part.roughness;
-    model.materials.push_back(material);
-
+    if (new_materials) {
+      tinygltf::Material m;
+      m.name = "glider " + part.name;
+      m.pbrMetallicRoughness.baseColorFactor = {part.colour.x, part.colour.y, part.colour.z, 1.0};
+      m.pbrMetallicRoughness.metallicFactor = 0;
+      m.pbrMetallicRoughness.roughnessFactor = part.roughness;
+      model.materials.push_back(m);
+    }
     tinygltf::Primitive primitive;
     primitive.mode = TINYGLTF_MODE_TRIANGLES;
-    primitive.material = static_cast<int>(model.materials.size() - 1);
+    primitive.material = material++;
     primitive.attributes["POSITION"] = buffer.vectors(part.positions, true);
     primitive.attributes["NORMAL"] = buffer.vectors(part.normals, false);
     primitive.indices = buffer.indices(part.indices, part.positions.size());
@@ -197,22 +205,64 @@ void add_channel(tinygltf::Animation& animation, BufferBuilder& buffer, SamplerI
   animation.channels.push_back(target);
 }
 
+// The objects' nodes, standing at their first frames' poses, not yet in the model:
+// each over its model's roots (the first object of a model over the model's own nodes,
+// every later one over copies of them) or over a glider of its radius.
+std::vector<tinygltf::Node> object_nodes(tinygltf::Model& model, BufferBuilder& buffer,
+                                         const std::vector<std::vector<int>>& roots,
+                                         const std::vector<ObjectShape>& shapes,
+                                         const std::vector<GltfObjectChannels>& channels) {
+  std::vector<tinygltf::Node> nodes;
+  std::vector<bool> model_used(roots.size(), false);
+  std::map<double, int> gliders;  // radius -> mesh
+  int glider_materials = -1;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const ObjectShape& shape = shapes[i];
+    tinygltf::Node node;
+    node.name = channels[i].name;
+    if (shape.model < 0) {
+      auto glider = gliders.find(shape.radius);
+      if (glider == gliders.end()) {
+        glider =
+            gliders.emplace(shape.radius, add_glider(model, buffer, shape.radius, glider_materials))
+                .first;
+      }
+      node.mesh = glider->second;
+    } else {
+      const auto m = static_cast<std::size_t>(shape.model);
+      node.children = model_used[m] ? instance_nodes(model, roots[m]) : roots[m];
+      model_used[m] = true;
+    }
+    node.translation = first_value(channels[i].translation);
+    node.rotation = first_value(channels[i].rotation);
+    nodes.push_back(std::move(node));
+  }
+  return nodes;
+}
+
 }  // namespace
 
-tinygltf::Model build_gltf_model(tinygltf::Model model, const std::vector<int>& roots,
-                                 double object_radius, GltfAnimation& animation) {
+tinygltf::Model build_gltf_model(std::vector<SourceModel> models,
+                                 const std::vector<ObjectShape>& shapes, GltfAnimation& animation) {
+  if (shapes.size() != animation.objects.size()) {
+    throw std::logic_error("the glTF asset's objects are not its animation's");
+  }
+  tinygltf::Model model;
+  std::vector<std::vector<int>> roots;
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    std::vector<int> r = std::move(models[m].roots);
+    if (m == 0) {
+      model = std::move(models[m].model);
+    } else {
+      const int first_node = append_model(model, std::move(models[m].model));
+      for (int& root : r) root += first_node;
+    }
+    roots.push_back(std::move(r));
+  }
   merge_buffers(model);
   BufferBuilder buffer(model);
-
-  tinygltf::Node object;
-  object.name = "object";
-  if (roots.empty()) {
-    object.mesh = add_glider(model, buffer, object_radius);
-  } else {
-    object.children = roots;
-  }
-  object.translation = first_value(animation.object_translation);
-  object.rotation = first_value(animation.object_rotation);
+  std::vector<tinygltf::Node> objects =
+      object_nodes(model, buffer, roots, shapes, animation.objects);
 
   tinygltf::Camera lens;
   lens.name = "camera";
@@ -228,24 +278,28 @@ tinygltf::Model build_gltf_model(tinygltf::Model model, const std::vector<int>& 
   camera.translation = first_value(animation.camera_translation);
   camera.rotation = first_value(animation.camera_rotation);
 
-  model.nodes.push_back(object);
-  const int object_node = static_cast<int>(model.nodes.size() - 1);
-  model.nodes.push_back(camera);
-  const int camera_node = static_cast<int>(model.nodes.size() - 1);
-
-  // The asset's one scene: a --gltf-mesh's other scenes could hold its nodes as roots
-  // too, which glTF forbids once they are the object's children.
+  // The asset's one scene: a model's other scenes could hold its nodes as roots too,
+  // which glTF forbids once they are an object's children.
   tinygltf::Scene scene;
   scene.name = "keyframe";
-  scene.nodes = {object_node, camera_node};
+  for (tinygltf::Node& object : objects) {
+    scene.nodes.push_back(static_cast<int>(model.nodes.size()));
+    model.nodes.push_back(std::move(object));
+  }
+  model.nodes.push_back(camera);
+  const int camera_node = static_cast<int>(model.nodes.size() - 1);
+  scene.nodes.push_back(camera_node);
   model.scenes = {scene};
   model.defaultScene = 0;
 
   tinygltf::Animation motion;
   motion.name = "keyframe";
   SamplerInputs inputs;
-  add_channel(motion, buffer, inputs, animation.object_translation, object_node, "translation");
-  add_channel(motion, buffer, inputs, animation.object_rotation, object_node, "rotation");
+  for (std::size_t i = 0; i < animation.objects.size(); ++i) {
+    GltfObjectChannels& object = animation.objects[i];
+    add_channel(motion, buffer, inputs, object.translation, scene.nodes[i], "translation");
+    add_channel(motion, buffer, inputs, object.rotation, scene.nodes[i], "rotation");
+  }
   add_channel(motion, buffer, inputs, animation.camera_translation, camera_node, "translation");
   add_channel(motion, buffer, inputs, animation.camera_rotation, camera_node, "rotation");
   if (animation.camera_yfov) {
@@ -257,8 +311,8 @@ tinygltf::Model build_gltf_model(tinygltf::Model model, const std::vector<int>& 
       used.push_back(kPointerExtension);
     }
   }
-  // Ours first: the animation a viewer plays when it plays one; a --gltf-mesh's own
-  // (a propeller, say) follow it.
+  // Ours first: the animation a viewer plays when it plays one; the models' own (a
+  // propeller, say) follow it.
   model.animations.insert(model.animations.begin(), motion);
   model.asset.version = "2.0";
   model.asset.generator = "keyframe";

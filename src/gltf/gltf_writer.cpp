@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "gltf_model.hpp"
+#include "gltf_model_merge.hpp"
 #include "keyframe/base/file_paths.hpp"
 #include "keyframe/input/gltf_mesh.hpp"
 
@@ -108,9 +109,8 @@ class GlbSink : public std::streambuf {
 }  // namespace
 
 struct GltfFile::Model {
-  tinygltf::Model base;    // --gltf-mesh's, or empty
-  std::vector<int> roots;  // its scene's root nodes
-  double object_radius = 1;
+  std::vector<internal::SourceModel> models;  // every object's model, each once
+  std::vector<internal::ObjectShape> shapes;  // each object's
   std::optional<StagedFile> file, buffer;
 };
 
@@ -131,23 +131,53 @@ std::string gltf_buffer_path(const std::string& gltf_path) {
   return gltf_path.substr(0, gltf_path.size() - std::strlen(".gltf")) + ".bin";
 }
 
-GltfFile::GltfFile(const std::string& path, GltfFormat format, const GltfMesh* mesh,
-                   double object_radius)
-    : path_(path), format_(format), model_(std::make_unique<Model>()) {
-  model_->object_radius = object_radius;
-  if (mesh) {
-    model_->base = mesh->model;  // a copy: the asset is built by taking it apart
-    model_->roots = mesh->roots;
-    // The model's own buffers and images are inputs too.
-    for (const std::string& file : mesh->resource_files) {
-      for (const std::string& output :
-           {path, format == GltfFormat::text ? gltf_buffer_path(path) : std::string()}) {
-        if (!output.empty() && same_file(output, file)) {
-          throw GltfError("--gltf: '" + output + "' would overwrite '" + file +
-                          "', a file of the --gltf-mesh model");
-        }
+namespace {
+
+// The asset and its .bin may not overwrite a file of a model it is built from.
+void check_not_over(const std::string& path, GltfFormat format, const GltfMesh& mesh) {
+  for (const std::string& file : mesh.resource_files) {
+    for (const std::string& output :
+         {path, format == GltfFormat::text ? gltf_buffer_path(path) : std::string()}) {
+      if (!output.empty() && same_file(output, file)) {
+        throw GltfError("--gltf: '" + output + "' would overwrite '" + file +
+                        "', a file of the --gltf-mesh model");
       }
     }
+  }
+}
+
+}  // namespace
+
+GltfFile::GltfFile(const std::string& path, GltfFormat format,
+                   const std::deque<PlannedObject>& objects)
+    : path_(path), format_(format), model_(std::make_unique<Model>()) {
+  std::vector<const GltfMesh*> meshes;  // the models' sources, in the order first used
+  for (const PlannedObject& object : objects) {
+    internal::ObjectShape& shape = model_->shapes.emplace_back();
+    shape.radius = object.radius;
+    const GltfMesh* mesh = object.mesh.get();
+    if (!mesh) continue;
+    // One model whether the objects share its reading (--gltf-mesh) or each read the
+    // same file (`mesh FILE` on several lines).
+    const auto seen = std::find_if(meshes.begin(), meshes.end(), [&](const GltfMesh* other) {
+      return other == mesh || same_file(other->path, mesh->path);
+    });
+    shape.model = static_cast<int>(seen - meshes.begin());
+    if (seen != meshes.end()) continue;
+    check_not_over(path, format, *mesh);
+    // Appended after the first, its indices move; in an extension keyframe does not
+    // know they would not.
+    const std::optional<std::string> extension =
+        meshes.empty() ? std::nullopt : internal::unmovable_extension(mesh->model);
+    if (extension) {
+      throw GltfError("--gltf: '" + mesh->path + "' (the mesh of object " + object.name +
+                      ") uses " + *extension +
+                      ", which the asset cannot keep in a second model; only the scene's first "
+                      "model may use it");
+    }
+    meshes.push_back(mesh);
+    // A copy: the asset is built by taking it apart.
+    model_->models.push_back({mesh->model, mesh->roots});
   }
   try {
     model_->file.emplace(path);
@@ -160,8 +190,8 @@ GltfFile::GltfFile(const std::string& path, GltfFormat format, const GltfMesh* m
 GltfFile::~GltfFile() = default;
 
 WriteResult GltfFile::write(GltfAnimation animation) {
-  tinygltf::Model model = internal::build_gltf_model(std::move(model_->base), model_->roots,
-                                                     model_->object_radius, animation);
+  tinygltf::Model model =
+      internal::build_gltf_model(std::move(model_->models), model_->shapes, animation);
 
   tinygltf::TinyGLTF writer;
   try {

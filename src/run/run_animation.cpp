@@ -28,8 +28,7 @@ namespace {
 int check_only(const AnimationOptions& options, const PlannedAnimation& plan,
                std::ostream& messages) {
   if (!options.gltf_path.empty()) {
-    GltfRecorder(*plan.objects.front().interpolator, plan.timing, options.camera.aspect(),
-                 options.camera.object_radius);
+    GltfRecorder(plan.objects, plan.timing, options.camera.aspect());
   }
   std::size_t keys = 0;
   for (const PlannedObject& object : plan.objects) keys += object.track->size();

@@ -39,12 +39,9 @@ void RunOutputs::open_tables() {
 
 void RunOutputs::open_gltf() {
   if (options_.gltf_path.empty()) return;
-  gltf_channels_.emplace(*plan_.objects.front().interpolator, plan_.timing,
-                         options_.camera.aspect(), options_.camera.object_radius,
-                         options_.gltf_bake);
+  gltf_channels_.emplace(plan_.objects, plan_.timing, options_.camera.aspect(), options_.gltf_bake);
   created_.create_directories(prefix_directory(options_.gltf_path));
-  gltf_.emplace(options_.gltf_path, *gltf_format(options_.gltf_path),
-                plan_.objects.front().mesh.get(), options_.camera.object_radius);
+  gltf_.emplace(options_.gltf_path, *gltf_format(options_.gltf_path), plan_.objects);
 }
 
 void RunOutputs::open_frames() {

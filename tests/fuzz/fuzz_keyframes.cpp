@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -86,8 +87,8 @@ void fuzz_camera_path(std::string_view text) {
 // What glTF requires of a channel: times that increase, from 0, a value (three for a
 // CUBICSPLINE) a time, unit quaternions; and every baked channel one key a frame.
 void check_gltf(const GltfAnimation& a, std::uint64_t frames) {
-  for (const GltfChannel* c :
-       {&a.object_translation, &a.object_rotation, &a.camera_translation, &a.camera_rotation}) {
+  for (const GltfChannel* c : {&a.objects.at(0).translation, &a.objects.at(0).rotation,
+                               &a.camera_translation, &a.camera_rotation}) {
     require(!c->times.empty() && c->times[0] == 0);
     for (std::size_t k = 1; k < c->times.size(); ++k) require(c->times[k] > c->times[k - 1]);
     const std::size_t per_key = static_cast<std::size_t>(c->width) *
@@ -177,7 +178,11 @@ void fuzz_track(const Track& track, std::uint32_t h) {
   scene.camera_min = planner.location_min();
   scene.camera_max = planner.location_max();
   std::string text;
-  GltfRecorder gltf(interpolator, *timing, camera.aspect(), camera.object_radius);
+  std::deque<PlannedObject> objects(1);  // the input alone, as a key file is
+  objects[0].radius = camera.object_radius;
+  objects[0].track = track;
+  objects[0].interpolator.emplace(*objects[0].track, options);
+  GltfRecorder gltf(objects, *timing, camera.aspect());
   for (std::uint64_t i = 0; i < timing->count; ++i) {
     FrameState frame;
     frame.index = i;

@@ -1,6 +1,8 @@
 // What a glTF asset of the animation holds, in glTF's axes and before any file
-// format (gltf_writer.hpp writes it): the object's and the camera's channels, which of
-// them are the curves themselves and which are samples of them, and the camera's lens.
+// format (gltf_writer.hpp writes it): every object's and the camera's channels, which
+// of them are the curves themselves and which are samples of them, and the camera's
+// lens. Each object's channels are made from its own curves and its own pose in every
+// frame, by the rules below, as for one object alone.
 //
 // Axes. POV-Ray is left-handed with y up, glTF right-handed with y up, its camera
 // looking down its own -z. The mirror M = diag(1, 1, -1) takes one to the other: a
@@ -37,6 +39,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -44,6 +47,7 @@
 
 #include "keyframe/camera/camera.hpp"
 #include "keyframe/camera/frame_state.hpp"
+#include "keyframe/load/planned_animation.hpp"
 #include "keyframe/motion/interpolate.hpp"
 #include "keyframe/motion/sampler.hpp"
 
@@ -72,15 +76,22 @@ struct GltfChannel {
   std::size_t key_count() const { return times.size(); }
 };
 
+// One object's node and what moves it.
+struct GltfObjectChannels {
+  std::string name;  // the node's: the object's NAME ("object" for a key file alone)
+  GltfChannel translation, rotation;
+};
+
 struct GltfAnimation {
-  GltfChannel object_translation, object_rotation;
+  std::vector<GltfObjectChannels> objects;  // in the plan's order
   GltfChannel camera_translation, camera_rotation;
   std::optional<GltfChannel> camera_yfov;  // present when the camera zooms
   double yfov = 0;                         // the first frame's, radians
   double aspect = 1;                       // width / height
-  double znear = 0, zfar = 0;              // m: about the object at every frame
+  double znear = 0, zfar = 0;              // m: about every object at every frame
 
-  // "object translation exact (CUBICSPLINE, 5 keys), ..." for the run's summary.
+  // "object translation exact (CUBICSPLINE, 5 keys), rotation ...; camera ..." for the
+  // run's summary, each object under its name.
   std::string describe() const;
 };
 
@@ -97,9 +108,10 @@ class GltfRecorder {
   // `bake`: every channel one key a frame (--gltf-bake), for importers that do not
   // interpolate as glTF says (Blender 3.4: LINEAR rotations by nlerp, CUBICSPLINE
   // without its tangents). Throws GltfError when two frames' times would be one
-  // 32-bit float.
-  GltfRecorder(const Interpolator& interpolator, const FrameTiming& timing, double aspect,
-               double object_radius, bool bake = false);
+  // 32-bit float. `objects`: the plan's, each with its interpolator; each frame's
+  // poses are theirs, in their order.
+  GltfRecorder(const std::deque<PlannedObject>& objects, const FrameTiming& timing, double aspect,
+               bool bake = false);
 
   // Frames in order, every one of them.
   void add_frame(const FrameState& frame);
@@ -107,12 +119,15 @@ class GltfRecorder {
   GltfAnimation finish();
 
  private:
-  double object_radius_;
   GltfAnimation animation_;
+  std::vector<double> radii_;  // each object's
   std::vector<float> frame_times_;
   std::vector<float> yfovs_;
-  double nearest_ = 0, farthest_ = 0;  // camera to the object's origin, over frames
-  Quat last_object_, last_camera_;     // the previous baked key, for its hemisphere
+  // From the camera to the nearest and farthest reach of any object's sphere, over
+  // the frames.
+  double nearest_ = 0, farthest_ = 0;
+  std::vector<Quat> last_objects_;  // each object's previous baked key, for its hemisphere
+  Quat last_camera_;
 };
 
 }  // namespace keyframe

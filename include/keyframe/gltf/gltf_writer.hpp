@@ -1,19 +1,27 @@
 // glTF export, second half: the asset file of a GltfAnimation (gltf_animation.hpp),
 // with tinygltf. docs/gltf.md has the mapping.
 //
-// The asset's default scene has two root nodes: `object`, the default glider (the
-// template's shapes and colours as triangles and PBR materials, fitting the object
-// radius) or the root nodes of --gltf-mesh's scene, and `camera`, a perspective camera
-// (yfov, aspectRatio = width / height, znear, zfar). Both stand at the first frame's
-// pose, and one animation, the first, moves them.
+// The asset's default scene has a root node for each object, named after it (`object`
+// for a key file alone), and `camera`, a perspective camera (yfov, aspectRatio = width
+// / height, znear, zfar). An object's node holds the default glider (the template's
+// shapes and colours as triangles and PBR materials, fitting the object's radius), or
+// the root nodes of its model's scene (`mesh FILE` or --gltf-mesh). Every node stands at
+// the first frame's pose, and one animation, the first, moves them.
+//
+// Shared: objects of one radius share one glider mesh, and every glider one set of
+// materials; objects of one model share its meshes, materials and buffers, each with
+// nodes of its own (copies of the model's, its skins and its own animations' channels
+// with them).
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "keyframe/base/atomic_write.hpp"
 #include "keyframe/gltf/gltf_animation.hpp"
+#include "keyframe/load/planned_animation.hpp"
 
 namespace keyframe {
 
@@ -37,15 +45,18 @@ std::string gltf_buffer_path(const std::string& gltf_path);
 // (base/atomic_write.hpp's StagedFile), and keeps it, with its time, when unchanged.
 class GltfFile {
  public:
-  // `mesh`: --gltf-mesh's model (input/gltf_mesh.hpp), or none for the glider at
-  // `object_radius`. Throws GltfError, naming the file, on any failure.
-  GltfFile(const std::string& path, GltfFormat format, const GltfMesh* mesh, double object_radius);
+  // `objects`: the plan's, each shown by its `mesh` (input/gltf_mesh.hpp), or by the
+  // glider at its radius. Throws GltfError, naming the file, on any failure: among
+  // them a second model that uses an extension the asset could not keep (one that
+  // names a light, a texture or a buffer by its index, which merging moves).
+  GltfFile(const std::string& path, GltfFormat format, const std::deque<PlannedObject>& objects);
   ~GltfFile();
   GltfFile(const GltfFile&) = delete;
   GltfFile& operator=(const GltfFile&) = delete;
 
-  // Consumes the animation: each channel's data is released once it is in the asset's
-  // buffer (a million frames are 40 MB of it).
+  // Consumes the animation, whose objects are the constructor's, in order: each
+  // channel's data is released once it is in the asset's buffer (a million frames are
+  // 40 MB of it).
   WriteResult write(GltfAnimation animation);
 
  private:

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
 #include <functional>
+#include <string>
 
 #include "keyframe/gltf/gltf_animation.hpp"
 #include "track_support.hpp"
@@ -96,16 +98,33 @@ using Lens = std::function<double(std::uint64_t i, double t)>;
 const Lens kFixedLens = [](std::uint64_t, double) { return 40.0; };
 const Lens kZoomingLens = [](std::uint64_t, double t) { return 30 + 10 * std::sin(t); };
 
-// Records every frame, with a camera that stands still and has `lens`.
-GltfAnimation record(const Interpolator& interpolator, const FrameTiming& timing,
-                     const Lens& lens = kFixedLens) {
-  GltfRecorder recorder(interpolator, timing, 4.0 / 3, 1.0);
-  Sampler sampler(interpolator);
+// One object of a plan, named `name`, over the interpolator's track and options.
+void add_object(std::deque<PlannedObject>& objects, const Interpolator& interpolator,
+                const std::string& name = "object", double radius = 1) {
+  PlannedObject& object = objects.emplace_back();
+  object.name = name;
+  object.radius = radius;
+  object.track = interpolator.track();
+  object.interpolator.emplace(*object.track, interpolator.options());
+}
+std::deque<PlannedObject> one_object(const Interpolator& interpolator) {
+  std::deque<PlannedObject> objects;
+  add_object(objects, interpolator);
+  return objects;
+}
+
+// Records every frame of the objects, with a camera that stands still, looks at the
+// first and has `lens`.
+GltfAnimation record_all(const std::deque<PlannedObject>& objects, const FrameTiming& timing,
+                         const Lens& lens = kFixedLens) {
+  GltfRecorder recorder(objects, timing, 4.0 / 3);
+  std::vector<Sampler> samplers;
+  for (const PlannedObject& object : objects) samplers.emplace_back(*object.interpolator);
   for (std::uint64_t i = 0; i < timing.count; ++i) {
     FrameState frame;
     frame.index = i;
     frame.time = timing.time(i);
-    frame.poses = {sampler.pose(frame.time)};
+    for (Sampler& sampler : samplers) frame.poses.push_back(sampler.pose(frame.time));
     frame.camera.location = {0, 3, -20};
     frame.camera.look_at = frame.poses[0].position;
     frame.camera.sky = {0, 1, 0};
@@ -113,6 +132,11 @@ GltfAnimation record(const Interpolator& interpolator, const FrameTiming& timing
     recorder.add_frame(frame);
   }
   return recorder.finish();
+}
+
+GltfAnimation record(const Interpolator& interpolator, const FrameTiming& timing,
+                     const Lens& lens = kFixedLens) {
+  return record_all(one_object(interpolator), timing, lens);
 }
 
 FrameTiming timing_of(const Track& track, double fps) {
@@ -158,7 +182,7 @@ TEST(GltfChannels, LinearAndSlerpAreTheKeysThemselves) {
   const Interpolator interpolator(track, {});
   const FrameTiming timing = timing_of(track, 30);
   const GltfAnimation a = record(interpolator, timing);
-  for (const GltfChannel* c : {&a.object_translation, &a.object_rotation}) {
+  for (const GltfChannel* c : {&a.objects[0].translation, &a.objects[0].rotation}) {
     EXPECT_TRUE(c->exact);
     EXPECT_EQ(c->interpolation, GltfInterpolation::linear);
     ASSERT_EQ(c->key_count(), track.size());
@@ -167,14 +191,14 @@ TEST(GltfChannels, LinearAndSlerpAreTheKeysThemselves) {
     }
   }
   for (std::size_t k = 0; k < track.size(); ++k) {
-    EXPECT_TRUE(near_vec(vec_at(a.object_translation.values, 3 * k), to_gltf(track.position(k)),
+    EXPECT_TRUE(near_vec(vec_at(a.objects[0].translation.values, 3 * k), to_gltf(track.position(k)),
                          kFloatTolerance * 5));
-    EXPECT_TRUE(same_rotation(quat_at(a.object_rotation.values, 4 * k),
+    EXPECT_TRUE(same_rotation(quat_at(a.objects[0].rotation.values, 4 * k),
                               to_gltf(track.orientation(k)), kFloatTolerance));
     // One hemisphere after another: the short way in every viewer.
     if (k > 0) {
-      EXPECT_GE(dot(quat_at(a.object_rotation.values, 4 * k),
-                    quat_at(a.object_rotation.values, 4 * (k - 1))),
+      EXPECT_GE(dot(quat_at(a.objects[0].rotation.values, 4 * k),
+                    quat_at(a.objects[0].rotation.values, 4 * (k - 1))),
                 0);
     }
   }
@@ -183,11 +207,11 @@ TEST(GltfChannels, LinearAndSlerpAreTheKeysThemselves) {
   for (double t = track.start_time(); t <= track.end_time(); t += 0.0037) {
     const Pose pose = sampler.pose(t);
     const double g = t - track.start_time();
-    EXPECT_TRUE(
-        near_vec(gltf_lerp(a.object_translation, g), to_gltf(pose.position), kFloatTolerance * 5))
+    EXPECT_TRUE(near_vec(gltf_lerp(a.objects[0].translation, g), to_gltf(pose.position),
+                         kFloatTolerance * 5))
         << "t = " << t;
-    EXPECT_TRUE(
-        same_rotation(gltf_slerp(a.object_rotation, g), to_gltf(pose.orientation), kFloatTolerance))
+    EXPECT_TRUE(same_rotation(gltf_slerp(a.objects[0].rotation, g), to_gltf(pose.orientation),
+                              kFloatTolerance))
         << "t = " << t;
   }
 }
@@ -206,7 +230,7 @@ TEST(GltfChannels, AHalfTurnGetsItsMidpoint) {
     const Track track = make_track(keys);
     const Interpolator interpolator(track, {});
     const GltfAnimation a = record(interpolator, timing_of(track, 30));
-    const GltfChannel& r = a.object_rotation;
+    const GltfChannel& r = a.objects[0].rotation;
     ASSERT_TRUE(r.exact);
     // The quarter turn from 180 to 270 degrees is not split.
     EXPECT_EQ(r.times, (std::vector<float>{0, 1, 2, 3})) << keys;
@@ -218,7 +242,7 @@ TEST(GltfChannels, AHalfTurnGetsItsMidpoint) {
           << "t = " << t << " after " << track.start_time();
     }
     // The translation keeps only the keys.
-    EXPECT_EQ(a.object_translation.key_count(), 3u);
+    EXPECT_EQ(a.objects[0].translation.key_count(), 3u);
   }
 }
 
@@ -234,7 +258,7 @@ TEST(GltfChannels, EveryCatmullRomIsACubicSplineWithItsExactTangents) {
       options.tangents = tangents;
       const Interpolator interpolator(track, options);
       const GltfAnimation a = record(interpolator, timing_of(track, 24));
-      const GltfChannel& c = a.object_translation;
+      const GltfChannel& c = a.objects[0].translation;
       ASSERT_TRUE(c.exact);
       ASSERT_EQ(c.interpolation, GltfInterpolation::cubic_spline);
       ASSERT_EQ(c.key_count(), track.size());
@@ -289,11 +313,11 @@ TEST(GltfChannels, WhatGltfCannotSayIsBakedAtTheFrames) {
     const Interpolator interpolator(*c.track, c.options);
     const FrameTiming timing = timing_of(*c.track, 30);
     const GltfAnimation a = record(interpolator, timing);
-    EXPECT_EQ(a.object_translation.exact, c.translation_exact) << c.name;
-    EXPECT_EQ(a.object_rotation.exact, c.rotation_exact) << c.name;
+    EXPECT_EQ(a.objects[0].translation.exact, c.translation_exact) << c.name;
+    EXPECT_EQ(a.objects[0].rotation.exact, c.rotation_exact) << c.name;
     Sampler sampler(interpolator);
-    for (const GltfChannel* baked :
-         {&a.object_translation, &a.object_rotation, &a.camera_translation, &a.camera_rotation}) {
+    for (const GltfChannel* baked : {&a.objects[0].translation, &a.objects[0].rotation,
+                                     &a.camera_translation, &a.camera_rotation}) {
       if (baked->exact) continue;
       EXPECT_EQ(baked->interpolation, GltfInterpolation::linear) << c.name;
       ASSERT_EQ(baked->key_count(), timing.count) << c.name;
@@ -301,15 +325,15 @@ TEST(GltfChannels, WhatGltfCannotSayIsBakedAtTheFrames) {
         EXPECT_EQ(baked->times[i], static_cast<float>(static_cast<double>(i) / timing.fps));
       }
     }
-    if (!a.object_rotation.exact) {
+    if (!a.objects[0].rotation.exact) {
       for (std::uint64_t i = 0; i < timing.count; ++i) {
-        EXPECT_TRUE(same_rotation(quat_at(a.object_rotation.values, 4 * i),
+        EXPECT_TRUE(same_rotation(quat_at(a.objects[0].rotation.values, 4 * i),
                                   to_gltf(sampler.pose(timing.time(i)).orientation),
                                   kFloatTolerance))
             << c.name << " frame " << i;
         if (i > 0) {
-          EXPECT_GE(dot(quat_at(a.object_rotation.values, 4 * i),
-                        quat_at(a.object_rotation.values, 4 * (i - 1))),
+          EXPECT_GE(dot(quat_at(a.objects[0].rotation.values, 4 * i),
+                        quat_at(a.objects[0].rotation.values, 4 * (i - 1))),
                     0);
         }
       }
@@ -323,16 +347,16 @@ TEST(GltfChannels, TimesAFloatCannotTellApart) {
       make_track("0, 0,0,0, 0,1,0, 0\n1000, 1,0,0, 0,1,0, 10\n1000.00001, 2,0,0, 0,1,0, 20\n");
   const Interpolator interpolator(close, {});
   const GltfAnimation a = record(interpolator, timing_of(close, 1));
-  EXPECT_FALSE(a.object_translation.exact);
-  EXPECT_FALSE(a.object_rotation.exact);
+  EXPECT_FALSE(a.objects[0].translation.exact);
+  EXPECT_FALSE(a.objects[0].rotation.exact);
 
   // A float holds every whole number up to 2^24, not 2^24 + 1: at 1 fps, frames
   // 2^24 and 2^24 + 1 would share a time (--max-frames allows that many).
   const std::uint64_t whole = std::uint64_t{1} << 24;
   const Track day = make_track("0, 0,0,0, 0,1,0, 0\n20000000, 1,0,0, 0,1,0, 10\n");
   const Interpolator slow(day, {});
-  EXPECT_THROW(GltfRecorder(slow, FrameTiming{0, 1, whole + 2}, 1, 1), GltfError);
-  EXPECT_NO_THROW(GltfRecorder(slow, FrameTiming{0, 1, 1000}, 1, 1));
+  EXPECT_THROW(GltfRecorder(one_object(slow), FrameTiming{0, 1, whole + 2}, 1), GltfError);
+  EXPECT_NO_THROW(GltfRecorder(one_object(slow), FrameTiming{0, 1, 1000}, 1));
 }
 
 TEST(GltfChannels, TheLensZoomsOnlyWhenTheAngleChanges) {
@@ -401,6 +425,56 @@ TEST(GltfChannels, ASlightZoomIsStillAZoom) {
   });
   ASSERT_TRUE(a.camera_yfov.has_value());
   EXPECT_EQ(a.camera_yfov->key_count(), timing.count);
+}
+
+// Several objects: each its own node's channels, from its own curve and options, exact
+// or baked as it would be alone; the clip planes hold every object's sphere.
+TEST(GltfChannels, EachObjectHasItsOwnChannels) {
+  const Track uneven = make_track(kUneven);
+  const Track late = make_track("1, 8,0,0, 0,1,0, 0\n2, 9,1,0, 1,0,0, 90\n3.5, 7,0,2, 0,0,1, 45\n");
+  InterpolationOptions squad;
+  squad.rotation = RotationMode::squad;
+  const Interpolator a(uneven, {}), b(late, squad);
+  std::deque<PlannedObject> objects;
+  add_object(objects, a, "a", 1);
+  add_object(objects, b, "b", 0.25);
+  const FrameTiming timing = *frame_timing(0.5, 4.5, 30, 1'000'000);
+  const GltfAnimation scene = record_all(objects, timing);
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_EQ(scene.objects[0].name, "a");
+  EXPECT_EQ(scene.objects[1].name, "b");
+  // a alone, recorded over the same frames, has the same channels.
+  const GltfAnimation alone = record(a, timing);
+  EXPECT_EQ(scene.objects[0].translation.values, alone.objects[0].translation.values);
+  EXPECT_EQ(scene.objects[0].rotation.values, alone.objects[0].rotation.values);
+  // b: its translation its keys, timed from the clip's first frame (at 0.5 s, a's first
+  // key) like every channel; its squad baked, and held at its ends before its first
+  // key and after its last.
+  const GltfObjectChannels& second = scene.objects[1];
+  ASSERT_TRUE(second.translation.exact);
+  EXPECT_EQ(second.translation.times, (std::vector<float>{0.5f, 1.5f, 3}));
+  EXPECT_TRUE(near_vec(vec_at(second.translation.values, 3), to_gltf(Vec3{9, 1, 0}), 1e-6));
+  ASSERT_FALSE(second.rotation.exact);
+  ASSERT_EQ(second.rotation.key_count(), timing.count);
+  Sampler sampler(b);
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    const double t = std::fmin(std::fmax(timing.time(i), late.start_time()), late.end_time());
+    EXPECT_TRUE(same_rotation(quat_at(second.rotation.values, 4 * i),
+                              to_gltf(sampler.pose(t).orientation), kFloatTolerance))
+        << "frame " << i;
+  }
+  EXPECT_EQ(scene.describe(),
+            "a translation exact (LINEAR, 5 keys), rotation exact (LINEAR, 5 keys); b translation "
+            "exact (LINEAR, 3 keys), rotation baked (121 frames); camera baked (121 frames), yfov "
+            "constant (30.5369 degrees)");
+  for (std::uint64_t i = 0; i < timing.count; ++i) {
+    for (const PlannedObject& object : objects) {
+      const double d =
+          length(Vec3{0, 3, -20} - Sampler(*object.interpolator).pose(timing.time(i)).position);
+      EXPECT_LT(scene.znear, d - object.radius) << object.name << ", frame " << i;
+      EXPECT_GT(scene.zfar, d + object.radius) << object.name << ", frame " << i;
+    }
+  }
 }
 
 }  // namespace

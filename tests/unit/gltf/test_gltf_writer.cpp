@@ -3,11 +3,14 @@
 #include <tiny_gltf.h>
 #include <unistd.h>
 
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "keyframe/gltf/gltf_writer.hpp"
@@ -19,6 +22,18 @@ namespace keyframe {
 namespace {
 
 namespace fs = std::filesystem;
+
+// One object, named "object", shown by `mesh` (none: the glider) at `radius`: a key
+// file alone's.
+std::deque<PlannedObject> shown_by(const GltfMesh* mesh, double radius) {
+  std::deque<PlannedObject> objects;
+  PlannedObject& object = objects.emplace_back();
+  object.name = "object";
+  object.radius = radius;
+  // The test's own model, which outlives the asset's writer.
+  if (mesh) object.mesh = std::shared_ptr<const GltfMesh>(mesh, [](const GltfMesh*) {});
+  return objects;
+}
 
 class GltfWriter : public test::TempFolderTest {
  protected:
@@ -33,8 +48,10 @@ class GltfWriter : public test::TempFolderTest {
       c.values = std::move(values);
       return c;
     };
-    a.object_translation = channel(3, {1, 2, -3, 4, 5, -6});
-    a.object_rotation = channel(4, {0, 0, 0, 1, 0, 0.6f, 0, 0.8f});
+    a.objects.emplace_back();
+    a.objects[0].name = "object";
+    a.objects[0].translation = channel(3, {1, 2, -3, 4, 5, -6});
+    a.objects[0].rotation = channel(4, {0, 0, 0, 1, 0, 0.6f, 0, 0.8f});
     a.camera_translation = channel(3, {0, 1, 10, 0, 1, 12});
     a.camera_rotation = channel(4, {0, 0, 0, 1, 0, 0, 0, 1});
     if (zoom) a.camera_yfov = channel(1, {0.5f, 0.4f});
@@ -103,7 +120,7 @@ TEST(GltfFormat, ComesFromTheExtension) {
 TEST_F(GltfWriter, ReadsBackAsWritten) {
   for (const char* name : {"a.glb", "a.gltf"}) {
     const std::string file = path(name);
-    GltfFile(file, *gltf_format(file), nullptr, 1.0).write(animation(false));
+    GltfFile(file, *gltf_format(file), shown_by(nullptr, 1.0)).write(animation(false));
     const tinygltf::Model model = load(file);
     ASSERT_EQ(model.scenes.size(), 1u);
     const int object = node_named(model, "object"), camera = node_named(model, "camera");
@@ -153,7 +170,7 @@ TEST_F(GltfWriter, ReadsBackAsWritten) {
 // the winding agrees with its vertices' normals; and the green wing is now on -z.
 TEST_F(GltfWriter, TheMirroredGliderIsWoundForGltf) {
   const std::string file = path("g.glb");
-  GltfFile(file, GltfFormat::binary, nullptr, 2.0).write(animation(false));
+  GltfFile(file, GltfFormat::binary, shown_by(nullptr, 2.0)).write(animation(false));
   const tinygltf::Model model = load(file);
   std::size_t triangles = 0;
   for (const tinygltf::Primitive& primitive : model.meshes.at(0).primitives) {
@@ -186,7 +203,7 @@ TEST_F(GltfWriter, TheMirroredGliderIsWoundForGltf) {
 TEST_F(GltfWriter, TheZoomPointsAtTheLensWithNoTargetNode) {
   for (const char* name : {"z.gltf", "z.glb"}) {
     const std::string file = path(name);
-    GltfFile(file, *gltf_format(file), nullptr, 1.0).write(animation(true));
+    GltfFile(file, *gltf_format(file), shown_by(nullptr, 1.0)).write(animation(true));
     const nlohmann::json json = json_of(file);
     EXPECT_EQ(json["extensionsUsed"], nlohmann::json::array({"KHR_animation_pointer"}));
     EXPECT_FALSE(json.contains("extensionsRequired"));
@@ -205,14 +222,14 @@ TEST_F(GltfWriter, TheZoomPointsAtTheLensWithNoTargetNode) {
 
 TEST_F(GltfWriter, AnUnchangedAssetKeepsItsFileAndTime) {
   const std::string file = path("u.gltf");
-  EXPECT_EQ(GltfFile(file, GltfFormat::text, nullptr, 1.0).write(animation(false)),
+  EXPECT_EQ(GltfFile(file, GltfFormat::text, shown_by(nullptr, 1.0)).write(animation(false)),
             WriteResult::written);
   const auto gltf_time = fs::last_write_time(file), bin_time = fs::last_write_time(path("u.bin"));
-  EXPECT_EQ(GltfFile(file, GltfFormat::text, nullptr, 1.0).write(animation(false)),
+  EXPECT_EQ(GltfFile(file, GltfFormat::text, shown_by(nullptr, 1.0)).write(animation(false)),
             WriteResult::unchanged);
   EXPECT_EQ(fs::last_write_time(file), gltf_time);
   EXPECT_EQ(fs::last_write_time(path("u.bin")), bin_time);
-  EXPECT_EQ(GltfFile(file, GltfFormat::text, nullptr, 1.0).write(animation(true)),
+  EXPECT_EQ(GltfFile(file, GltfFormat::text, shown_by(nullptr, 1.0)).write(animation(true)),
             WriteResult::written);
 }
 
@@ -220,10 +237,10 @@ TEST_F(GltfWriter, AnUnchangedAssetKeepsItsFileAndTime) {
 // its own scenes give way to the asset's one.
 TEST_F(GltfWriter, AUsersModelBecomesTheObject) {
   const std::string model_file = path("model.glb");
-  GltfFile(model_file, GltfFormat::binary, nullptr, 3.0).write(animation(false));
+  GltfFile(model_file, GltfFormat::binary, shown_by(nullptr, 3.0)).write(animation(false));
   const std::string file = path("with-model.gltf");
   const GltfMesh mesh = read_gltf_mesh(model_file);
-  GltfFile(file, GltfFormat::text, &mesh, 1.0).write(animation(false));
+  GltfFile(file, GltfFormat::text, shown_by(&mesh, 1.0)).write(animation(false));
   const tinygltf::Model model = load(file);
   // The model has nodes named object and camera too: ours are the scene's roots.
   const int object_node = model.scenes.at(0).nodes.at(0);
@@ -240,6 +257,145 @@ TEST_F(GltfWriter, AUsersModelBecomesTheObject) {
   EXPECT_EQ(model.buffers.size(), 1u);
 }
 
+// A triangle in a model of its own: two buffers, the first 6 bytes long, a camera, and
+// the extensions `extensions` uses.
+std::string triangle_model(const std::string& extensions = "[]") {
+  return R"({"asset": {"version": "2.0"}, "extensionsUsed": )" + extensions +
+         R"(,
+ "buffers": [{"uri": "data:application/octet-stream;base64,AAABAAIA", "byteLength": 6},
+             {"uri": "data:application/octet-stream;base64,)"
+         R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA", "byteLength": 36}],
+ "bufferViews": [{"buffer": 0, "byteLength": 6, "target": 34963},
+                 {"buffer": 1, "byteLength": 36, "target": 34962}],
+ "accessors": [{"bufferView": 0, "componentType": 5123, "count": 3, "type": "SCALAR"},
+               {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3",
+                "min": [0, 0, 0], "max": [1, 1, 0]}],
+ "materials": [{"name": "triangle's"}],
+ "meshes": [{"name": "triangle", "primitives": [{"attributes": {"POSITION": 1}, "indices": 0,
+                                                 "material": 0}]}],
+ "cameras": [{"type": "perspective", "perspective": {"yfov": 1.0, "znear": 0.1, "zfar": 100}}],
+ "nodes": [{"name": "triangle", "mesh": 0}, {"name": "own camera", "camera": 0}],
+ "scenes": [{"nodes": [0, 1]}], "scene": 0})";
+}
+
+// The channels of `names`, each object's those of animation(false)'s one.
+GltfAnimation animation_of(const GltfAnimation& one, const std::vector<std::string>& names) {
+  GltfAnimation a = one;
+  a.objects.clear();
+  for (const std::string& name : names) {
+    a.objects.push_back(one.objects[0]);
+    a.objects.back().name = name;
+  }
+  return a;
+}
+
+// Objects of a scene file share what glTF lets them: a glider mesh for one radius, the
+// gliders' materials, a model's meshes for every object it shows (each with nodes of
+// its own, which the model's own animation moves too); a second model is appended with
+// every index moved to its place.
+TEST_F(GltfWriter, ObjectsShareTheirMeshesAndEachHasItsNode) {
+  const std::string glider_file = path("glider.glb");
+  GltfFile(glider_file, GltfFormat::binary, shown_by(nullptr, 3.0)).write(animation(false));
+  std::ofstream(path("triangle.gltf")) << triangle_model();
+  const auto glider = std::make_shared<const GltfMesh>(read_gltf_mesh(glider_file));
+  // The same file read again, as for two `mesh FILE` lines.
+  const auto glider_again = std::make_shared<const GltfMesh>(read_gltf_mesh(glider_file));
+  const auto triangle = std::make_shared<const GltfMesh>(read_gltf_mesh(path("triangle.gltf")));
+  std::deque<PlannedObject> objects;
+  const std::vector<std::string> names = {"a", "b", "c", "d", "e", "f"};
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    PlannedObject& object = objects.emplace_back();
+    object.name = names[i];
+    object.radius = i == 2 ? 0.5 : 1;
+  }
+  objects[3].mesh = glider;
+  objects[4].mesh = glider_again;
+  objects[5].mesh = triangle;
+  const std::string file = path("scene.glb");
+  GltfFile(file, GltfFormat::binary, objects).write(animation_of(animation(false), names));
+  const tinygltf::Model model = load(file);
+  const std::vector<int>& roots = model.scenes.at(0).nodes;
+  ASSERT_EQ(roots.size(), 7u);
+  const auto node = [&](std::size_t i) -> const tinygltf::Node& {
+    return model.nodes.at(static_cast<std::size_t>(roots[i]));
+  };
+  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(node(i).name, names[i]);
+  EXPECT_EQ(node(6).name, "camera");
+  // a and b: one glider; c: another, of its radius, in the same materials.
+  EXPECT_GE(node(0).mesh, 0);
+  EXPECT_EQ(node(0).mesh, node(1).mesh);
+  ASSERT_GE(node(2).mesh, 0);
+  EXPECT_NE(node(2).mesh, node(0).mesh);
+  const auto& a_parts = model.meshes.at(static_cast<std::size_t>(node(0).mesh)).primitives;
+  const auto& c_parts = model.meshes.at(static_cast<std::size_t>(node(2).mesh)).primitives;
+  ASSERT_EQ(a_parts.size(), c_parts.size());
+  for (std::size_t p = 0; p < a_parts.size(); ++p)
+    EXPECT_EQ(a_parts[p].material, c_parts[p].material);
+  // d and e: the glider model once, under two node trees of its own.
+  ASSERT_EQ(node(3).children.size(), 2u);
+  ASSERT_EQ(node(4).children.size(), 2u);
+  std::set<int> meshes_shown;
+  for (std::size_t c = 0; c < 2; ++c) {
+    const int mine = node(3).children[c], theirs = node(4).children[c];
+    EXPECT_NE(mine, theirs);
+    EXPECT_EQ(model.nodes.at(static_cast<std::size_t>(mine)).name,
+              model.nodes.at(static_cast<std::size_t>(theirs)).name);
+    EXPECT_EQ(model.nodes.at(static_cast<std::size_t>(mine)).mesh,
+              model.nodes.at(static_cast<std::size_t>(theirs)).mesh);
+  }
+  // The glider model's own animation moves both trees: its four channels each twice.
+  ASSERT_EQ(model.animations.size(), 2u);
+  EXPECT_EQ(model.animations[1].channels.size(), 8u);
+  // Every mesh: the model's glider, the triangle, and the two of a, b and c.
+  EXPECT_EQ(model.meshes.size(), 4u);
+  // f: the triangle's indices, positions and material found where they were moved to.
+  ASSERT_EQ(node(5).children.size(), 2u);
+  const tinygltf::Node& shown = model.nodes.at(static_cast<std::size_t>(node(5).children[0]));
+  ASSERT_GE(shown.mesh, 0);
+  const tinygltf::Mesh& mesh = model.meshes.at(static_cast<std::size_t>(shown.mesh));
+  EXPECT_EQ(mesh.name, "triangle");
+  const tinygltf::Primitive& p = mesh.primitives.at(0);
+  EXPECT_EQ(read_accessor<std::uint16_t>(model, p.indices), (std::vector<std::uint16_t>{0, 1, 2}));
+  EXPECT_EQ(read_accessor<float>(model, p.attributes.at("POSITION")),
+            (std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}));
+  EXPECT_EQ(model.materials.at(static_cast<std::size_t>(p.material)).name, "triangle's");
+  const tinygltf::Node& own_camera = model.nodes.at(static_cast<std::size_t>(node(5).children[1]));
+  EXPECT_EQ(own_camera.name, "own camera");
+  EXPECT_EQ(model.cameras.at(static_cast<std::size_t>(own_camera.camera)).perspective.zfar, 100);
+  // The asset's camera is the last.
+  EXPECT_EQ(node(6).camera, static_cast<int>(model.cameras.size()) - 1);
+}
+
+// An extension that may name an index cannot be kept in a second model, whose indices
+// move; the first model keeps it as it is.
+TEST_F(GltfWriter, ASecondModelMayNotUseAnExtensionThatNamesIndices) {
+  std::ofstream(path("lit.gltf")) << triangle_model(R"(["KHR_lights_punctual"])");
+  std::ofstream(path("plain.gltf")) << triangle_model(R"(["KHR_materials_unlit"])");
+  const auto lit = std::make_shared<const GltfMesh>(read_gltf_mesh(path("lit.gltf")));
+  const auto plain = std::make_shared<const GltfMesh>(read_gltf_mesh(path("plain.gltf")));
+  const auto scene = [&](std::shared_ptr<const GltfMesh> first,
+                         std::shared_ptr<const GltfMesh> second) {
+    std::deque<PlannedObject> objects(2);
+    objects[0].name = "one";
+    objects[0].mesh = std::move(first);
+    objects[1].name = "two";
+    objects[1].mesh = std::move(second);
+    return objects;
+  };
+  try {
+    GltfFile(path("a.glb"), GltfFormat::binary, scene(plain, lit));
+    ADD_FAILURE() << "a second model with KHR_lights_punctual was taken";
+  } catch (const GltfError& e) {
+    EXPECT_NE(std::string(e.what()).find("lit.gltf' (the mesh of object two) uses "
+                                         "KHR_lights_punctual"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(path("a.glb")));
+  EXPECT_NO_THROW(GltfFile(path("b.glb"), GltfFormat::binary, scene(lit, plain))
+                      .write(animation_of(animation(false), {"one", "two"})));
+}
+
 TEST_F(GltfWriter, ErrorsNameTheFileAndLeaveNothing) {
   const auto message = [](auto&& make) {
     try {
@@ -251,7 +407,7 @@ TEST_F(GltfWriter, ErrorsNameTheFileAndLeaveNothing) {
   };
   std::ofstream(path("plain")) << "a file, not a folder\n";
   EXPECT_NE(message([&] {
-              GltfFile(path("plain/a.glb"), GltfFormat::binary, nullptr, 1);
+              GltfFile(path("plain/a.glb"), GltfFormat::binary, shown_by(nullptr, 1));
             }).find("--gltf: "),
             std::string::npos);
   // Nothing of any failed asset, temporaries included.
@@ -266,23 +422,10 @@ TEST_F(GltfWriter, ErrorsNameTheFileAndLeaveNothing) {
 // zoom pointing at keyframe's camera, not the model's.
 TEST_F(GltfWriter, AModelsBuffersAndCameraKeepTheirPlaces) {
   const std::string model_file = path("two-buffers.gltf");
-  std::ofstream(model_file)
-      << R"({"asset": {"version": "2.0"},
- "buffers": [{"uri": "data:application/octet-stream;base64,AAABAAIA", "byteLength": 6},
-             {"uri": "data:application/octet-stream;base64,)"
-         R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA", "byteLength": 36}],
- "bufferViews": [{"buffer": 0, "byteLength": 6, "target": 34963},
-                 {"buffer": 1, "byteLength": 36, "target": 34962}],
- "accessors": [{"bufferView": 0, "componentType": 5123, "count": 3, "type": "SCALAR"},
-               {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3",
-                "min": [0, 0, 0], "max": [1, 1, 0]}],
- "meshes": [{"name": "triangle", "primitives": [{"attributes": {"POSITION": 1}, "indices": 0}]}],
- "cameras": [{"type": "perspective", "perspective": {"yfov": 1.0, "znear": 0.1, "zfar": 100}}],
- "nodes": [{"name": "triangle", "mesh": 0}, {"name": "own camera", "camera": 0}],
- "scenes": [{"nodes": [0, 1]}], "scene": 0})";
+  std::ofstream(model_file) << triangle_model();
   const std::string file = path("with-buffers.glb");
   const GltfMesh mesh = read_gltf_mesh(model_file);
-  GltfFile(file, GltfFormat::binary, &mesh, 1.0).write(animation(false));
+  GltfFile(file, GltfFormat::binary, shown_by(&mesh, 1.0)).write(animation(false));
   const tinygltf::Model model = load(file);
   ASSERT_EQ(model.buffers.size(), 1u);
   // Each of the model's buffers starts on a multiple of 4, as glTF's floats need.
@@ -294,7 +437,7 @@ TEST_F(GltfWriter, AModelsBuffersAndCameraKeepTheirPlaces) {
             (std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}));
 
   const std::string zoomed = path("with-buffers.gltf");
-  GltfFile(zoomed, GltfFormat::text, &mesh, 1.0).write(animation(true));
+  GltfFile(zoomed, GltfFormat::text, shown_by(&mesh, 1.0)).write(animation(true));
   const nlohmann::json json = nlohmann::json::parse(contents(zoomed));
   ASSERT_EQ(json["cameras"].size(), 2u);
   EXPECT_EQ(json["cameras"][1]["name"], "camera");
@@ -306,11 +449,11 @@ TEST_F(GltfWriter, AModelsBuffersAndCameraKeepTheirPlaces) {
 // A .gltf whose JSON is the same but whose buffer changed: written, not unchanged.
 TEST_F(GltfWriter, AChangeInTheBufferAloneIsWritten) {
   const std::string file = path("b.gltf");
-  GltfFile(file, GltfFormat::text, nullptr, 1.0).write(animation(false));
+  GltfFile(file, GltfFormat::text, shown_by(nullptr, 1.0)).write(animation(false));
   const std::string json = contents(file), buffer = contents(path("b.bin"));
   GltfAnimation moved = animation(false);
-  moved.object_translation.values[4] = 7;  // the second key's y: in the .bin alone
-  EXPECT_EQ(GltfFile(file, GltfFormat::text, nullptr, 1.0).write(std::move(moved)),
+  moved.objects[0].translation.values[4] = 7;  // the second key's y: in the .bin alone
+  EXPECT_EQ(GltfFile(file, GltfFormat::text, shown_by(nullptr, 1.0)).write(std::move(moved)),
             WriteResult::written);
   EXPECT_EQ(contents(file), json);
   EXPECT_NE(contents(path("b.bin")), buffer);
@@ -328,7 +471,8 @@ class BrokenModel : public GltfWriter {
  protected:
   std::string model_with(const char* name, const std::function<void(nlohmann::json&)>& edit) {
     const std::string base = path("base.gltf");
-    if (!fs::exists(base)) GltfFile(base, GltfFormat::text, nullptr, 1.0).write(animation(false));
+    if (!fs::exists(base))
+      GltfFile(base, GltfFormat::text, shown_by(nullptr, 1.0)).write(animation(false));
     nlohmann::json json = nlohmann::json::parse(contents(base));
     edit(json);
     const std::string file = path(name);
@@ -338,7 +482,7 @@ class BrokenModel : public GltfWriter {
   std::string error_for(const std::string& model) {
     try {
       const GltfMesh mesh = read_gltf_mesh(model);
-      GltfFile(path("out.glb"), GltfFormat::binary, &mesh, 1.0).write(animation(false));
+      GltfFile(path("out.glb"), GltfFormat::binary, shown_by(&mesh, 1.0)).write(animation(false));
     } catch (const GltfMeshError& e) {
       return e.what();
     }
@@ -390,7 +534,7 @@ TEST_F(BrokenModel, TheAssetMayNotOverwriteTheModelsOwnFiles) {
   const std::string bin_before = contents(path("base.bin"));
   const GltfMesh mesh = read_gltf_mesh(model);
   try {
-    GltfFile(path("base.gltf"), GltfFormat::text, &mesh, 1.0);
+    GltfFile(path("base.gltf"), GltfFormat::text, shown_by(&mesh, 1.0));
     ADD_FAILURE() << "no error";
   } catch (const GltfError& e) {
     EXPECT_NE(std::string(e.what()).find("base.bin', a file of the --gltf-mesh model"),
@@ -408,7 +552,7 @@ TEST_F(BrokenModel, AnInfiniteCameraStaysInfinite) {
   for (const char* name : {"with-infinite.gltf", "with-infinite.glb"}) {
     const std::string file = path(name);
     const GltfMesh mesh = read_gltf_mesh(model);
-    GltfFile(file, *gltf_format(file), &mesh, 1.0).write(animation(false));
+    GltfFile(file, *gltf_format(file), shown_by(&mesh, 1.0)).write(animation(false));
     const nlohmann::json json = json_of(file);
     ASSERT_EQ(json["cameras"].size(), 2u);
     EXPECT_FALSE(json["cameras"][0]["perspective"].contains("zfar")) << name;
