@@ -4,20 +4,23 @@
 // wrote, samples every channel of its animation by glTF's own rules (glTF 2.0,
 // Appendix C: STEP, LINEAR with slerp for rotations, CUBICSPLINE), written here and not
 // taken from keyframe, and compares the result with the frames DIR/PREFIX<digits>.pov:
-//   - at every frame's time, KF_Time minus the first frame's (as float32): the node
-//     "object" (translation and rotation, converted back to POV-Ray's axes) against
-//     KF_Transform, and the node "camera" against KF_Camera_Location, the direction to
+//   - at every frame's time, KF_Time minus the first frame's (as float32): each
+//     object's node (translation and rotation, converted back to POV-Ray's axes)
+//     against its transform in the frame: the node "object" against KF_Transform for a
+//     key file alone, the node NAME against KF_NAME_Transform (radius KF_NAME_Radius)
+//     for each object of a scene file; the default scene's roots are those nodes, in
+//     the frames' order, and "camera"; and the node "camera" against KF_Camera_Location, the direction to
 //     KF_Camera_Look_At, the right and up vectors POV-Ray builds from KF_Camera_Sky, its
 //     yfov (animated through KHR_animation_pointer, or constant) against
 //     KF_Camera_Angle and the frame's aspect ratio (`right x * ASPECT`), and its
 //     aspectRatio against that aspect;
 //   - the nodes' static translation and rotation (and the camera's static yfov) are the
-//     first frame's pose; znear and zfar hold the object's bounding sphere;
+//     first frame's pose; znear and zfar hold every object's bounding sphere;
 //   - every channel sampled just before and after each of its keys and past both ends
 //     gives finite values and unit quaternions; consecutive rotation keys are on one
 //     side of the quaternion sphere, and not a half turn apart (glTF does not say which
 //     way slerp turns then).
-// Tolerances: positions 1e-5 of max(|expected|, KF_Object_Radius), directions and
+// Tolerances: positions 1e-5 of max(|expected|, the object's radius), directions and
 // matrix entries 1e-5, angles 1e-5 relative.
 //
 // Axes: POV-Ray is left-handed, glTF right-handed, both y up. The asset is written with
@@ -26,16 +29,19 @@
 // POV-Ray's right, up and direction.
 //
 // Options:
-//   --keys KEYS.csv     keyframe's --keys table (key,time,frame,x,y,z,qw,qx,qy,qz)
-//   --exact LIST        object channels written exactly from the keys (needs --keys):
+//   --keys KEYS.csv     keyframe's --keys table (key,time,frame,x,y,z,qw,qx,qy,qz,
+//                       after a first column `object` for a scene file)
+//   --exact LIST        object channels written exactly from the keys (needs --keys),
+//                       every object's from the table's rows of that object:
 //                       `translation`, `rotation`, or `translation:cubic`. The sampler
 //                       input is the keys' times (minus the first frame's, float32),
 //                       LINEAR (CUBICSPLINE with :cubic), and each key's value is the key
-//   --poses POSES.csv   keyframe's --poses table of a run at a higher frame rate over the
-//                       same keys: the exact channels (--exact) must equal each row's
-//                       position and orientation, between the frames too
+//   --poses POSES.csv   keyframe's --poses table of a run over the same keys, at the
+//                       frame rate or a higher one: each row's object's channels must
+//                       equal its position and orientation, every channel at a frame's
+//                       time and the exact ones (--exact) between the frames too
 //   --baked LIST        channels sampled at the frame rate: LINEAR, one key a frame at
-//                       the frame's time. `translation`, `rotation` (the object's),
+//                       the frame's time. `translation`, `rotation` (every object's),
 //                       `camera-translation`, `camera-rotation`, `yfov`, or `camera`
 //                       (its translation and rotation)
 //   --no-axis-conversion, --mirror x|y|z
@@ -160,11 +166,20 @@ struct Axes {
 
 // ---- The frames ----------------------------------------------------------------------
 
+// One object's pose in a frame: KF_Transform for a key file alone (the object named
+// "object"), KF_<NAME>_Transform and KF_<NAME>_Radius for each object of a scene file.
+struct Placed {
+  std::string name;
+  double radius = 0;
+  M3 rotation{};
+  V3 translation;
+};
+
 struct Frame {
   std::string name;
   double time = 0, angle = 0, radius = 0, aspect = 0;
-  M3 rotation{};
-  V3 translation, location, look_at, sky;
+  std::vector<Placed> objects;  // in the frame's order
+  V3 location, look_at, sky;
 };
 
 std::vector<double> numbers_after(const std::string& text) {
@@ -179,11 +194,49 @@ std::vector<double> numbers_after(const std::string& text) {
   return out;
 }
 
+// The object a "#declare KF_Transform = " or "#declare KF_<NAME>_Transform = " line
+// declares the pose of: "object" or NAME; empty for any other line.
+std::string transform_of(const std::string& line) {
+  const std::string prefix = "#declare KF_", suffix = "Transform = ";
+  if (line.rfind(prefix, 0) != 0) return {};
+  const std::size_t at = line.find(suffix, prefix.size());
+  if (at == std::string::npos) return {};
+  if (at == prefix.size()) return "object";
+  if (line[at - 1] != '_') return {};
+  const std::string name = line.substr(prefix.size(), at - 1 - prefix.size());
+  return name.find_first_not_of(
+             "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos
+             ? name
+             : std::string();
+}
+
+// The rotation and translation of a transform's "matrix <...>".
+void read_matrix(const Frame& frame, const std::string& line, Placed& placed) {
+  const std::size_t at = line.find("matrix <");
+  if (at == std::string::npos) fail(frame.name + ": " + placed.name + "'s transform has no matrix");
+  const std::vector<double> m = numbers_after(line.substr(at + 7));
+  if (m.size() != 12) fail(frame.name + ": " + placed.name + "'s matrix is not 12 numbers");
+  // POV-Ray's matrix <a,b,c, d,e,f, g,h,i, tx,ty,tz> maps a row vector: its first
+  // three triples are the images of x, y and z, the columns here.
+  for (int axis = 0; axis < 3; ++axis)
+    for (int row = 0; row < 3; ++row) placed.rotation[row][axis] = m[axis * 3 + row];
+  placed.translation = {m[9], m[10], m[11]};
+  // The reference must be a rotation, or comparing quaternions with it means nothing.
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double d = 0;
+      for (int k = 0; k < 3; ++k) d += placed.rotation[k][i] * placed.rotation[k][j];
+      if (std::fabs(d - (i == j ? 1 : 0)) > 1e-8)
+        fail(frame.name + ": " + placed.name + "'s transform is not a rotation");
+    }
+  }
+}
+
 Frame read_frame(const std::filesystem::path& path) {
   Frame frame;
   frame.name = path.filename().string();
   const auto declared = keyframe::test::read_declarations(path.string());
-  const auto get = [&](const char* name, std::size_t n) {
+  const auto get = [&](const std::string& name, std::size_t n) {
     const auto found = declared.find(name);
     if (found == declared.end() || found->second.size() != n) {
       fail(frame.name + ": no " + name + " of " + std::to_string(n) + " numbers");
@@ -201,23 +254,18 @@ Frame read_frame(const std::filesystem::path& path) {
   frame.look_at = vec("KF_Camera_Look_At");
   frame.sky = vec("KF_Camera_Sky");
 
-  // KF_Transform's "matrix <...>" and the camera's "right x * ASPECT", from the text:
+  // The transforms' "matrix <...>" and the camera's "right x * ASPECT", from the text:
   // the declarations' reader takes numbers only.
   std::ifstream in(path);
   std::string line;
-  bool have_matrix = false, have_aspect = false;
+  bool have_aspect = false;
   while (std::getline(in, line)) {
-    if (line.rfind("#declare KF_Transform = ", 0) == 0) {
-      const std::size_t at = line.find("matrix <");
-      if (at == std::string::npos) fail(frame.name + ": KF_Transform has no matrix");
-      const std::vector<double> m = numbers_after(line.substr(at + 7));
-      if (m.size() != 12) fail(frame.name + ": KF_Transform's matrix is not 12 numbers");
-      // POV-Ray's matrix <a,b,c, d,e,f, g,h,i, tx,ty,tz> maps a row vector: its first
-      // three triples are the images of x, y and z, the columns here.
-      for (int axis = 0; axis < 3; ++axis)
-        for (int row = 0; row < 3; ++row) frame.rotation[row][axis] = m[axis * 3 + row];
-      frame.translation = {m[9], m[10], m[11]};
-      have_matrix = true;
+    const std::string object = transform_of(line);
+    if (!object.empty()) {
+      Placed& placed = frame.objects.emplace_back();
+      placed.name = object;
+      placed.radius = object == "object" ? frame.radius : get("KF_" + object + "_Radius", 1)[0];
+      read_matrix(frame, line, placed);
     }
     const std::size_t right = line.find("right x * ");
     if (right != std::string::npos && line.find("#declare") == std::string::npos) {
@@ -227,34 +275,55 @@ Frame read_frame(const std::filesystem::path& path) {
       have_aspect = true;
     }
   }
-  if (!have_matrix) fail(frame.name + ": no KF_Transform");
+  if (frame.objects.empty()) fail(frame.name + ": no KF_Transform, nor KF_<NAME>_Transform");
   if (!have_aspect) fail(frame.name + ": no `right x * ASPECT` in the camera");
-  // The reference must be a rotation, or comparing quaternions with it means nothing.
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      double d = 0;
-      for (int k = 0; k < 3; ++k) d += frame.rotation[k][i] * frame.rotation[k][j];
-      if (std::fabs(d - (i == j ? 1 : 0)) > 1e-8)
-        fail(frame.name + ": KF_Transform is not a rotation");
-    }
-  }
   return frame;
 }
 
 // ---- CSV tables ----------------------------------------------------------------------
 
+// A table of keyframe's: its numbers, and for a scene file each row's object (its
+// first column, `object`); a key file alone's rows are all "object"'s.
 struct Table : keyframe::test::CsvTable {
+  std::vector<std::string> objects;  // each row's
   std::size_t column(const std::string& name) const {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) fail("the table has no column " + name);
     return static_cast<std::size_t>(it - header.begin());
   }
+  // The rows of one object, in order.
+  std::vector<std::vector<double>> rows_of(const std::string& object) const {
+    std::vector<std::vector<double>> out;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (objects[i] == object) out.push_back(rows[i]);
+    }
+    return out;
+  }
 };
 
 Table read_table(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (!in || !std::getline(in, line)) fail("cannot read " + path + ", or it is empty");
   Table table;
-  std::string error;
-  if (!keyframe::test::read_csv_table(path, table, error)) fail(error);
+  table.header = keyframe::test::split_csv(line);
+  const bool named = !table.header.empty() && table.header.front() == "object";
+  if (named) table.header.erase(table.header.begin());
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields = keyframe::test::split_csv(line);
+    table.objects.push_back(named && !fields.empty() ? fields.front() : "object");
+    if (named && !fields.empty()) fields.erase(fields.begin());
+    std::vector<double> row;
+    for (const std::string& field : fields) {
+      char* end = nullptr;
+      row.push_back(std::strtod(field.c_str(), &end));
+      if (field.empty() || *end != '\0') fail(path + ": '" + field + "' is not a number");
+    }
+    if (row.size() != table.header.size())
+      fail(path + ": a row of " + std::to_string(row.size()) + " numbers under " +
+           std::to_string(table.header.size()) + " names");
+    table.rows.push_back(std::move(row));
+  }
   return table;
 }
 
@@ -566,10 +635,8 @@ int run(int argc, char** argv) {
   }
   if (positional.size() != 3) checker.usage("expected ASSET DIR PREFIX");
   if (!exact.empty() && keys_path.empty()) checker.usage("--exact needs --keys");
-  if (!poses_path.empty() && exact.empty())
-    checker.usage("--poses checks the --exact channels: give --exact");
   for (const auto& [name, cubic] : exact) {
-    if (baked.count(name)) checker.usage("object " + name + " cannot be both exact and baked");
+    if (baked.count(name)) checker.usage("an object's " + name + " cannot be both exact and baked");
   }
   const std::string asset_path = positional[0];
 
@@ -600,36 +667,40 @@ int run(int argc, char** argv) {
   if (!loaded) fail(asset_path + ": tinygltf cannot load it: " + error);
   const nlohmann::json json = asset_json(asset_path, binary);
 
-  // The scene: two root nodes, object and camera.
+  // The scene: a root node for each object the frames place, named as they name it
+  // ("object" for a key file alone), in their order, then camera.
+  const std::vector<Placed>& placed = frames.front().objects;
   const int scene_index = model.defaultScene >= 0 ? model.defaultScene : 0;
   if (!json.contains("scene")) fail("the asset names no default scene");
   if (scene_index >= static_cast<int>(model.scenes.size())) fail("no default scene");
   const std::vector<int>& roots = model.scenes[scene_index].nodes;
-  int object_node = -1, camera_node = -1;
-  for (int n : roots) {
-    const std::string& name = model.nodes.at(n).name;
-    if (name == "object" && object_node < 0) {
-      object_node = n;
-    } else if (name == "camera" && camera_node < 0) {
-      camera_node = n;
-    } else {
-      fail("the default scene has a root node '" + name + "' besides object and camera");
-    }
+  std::string expected_roots;
+  for (const Placed& p : placed) expected_roots += p.name + ", ";
+  expected_roots += "camera";
+  std::string got_roots;
+  for (int n : roots) got_roots += (got_roots.empty() ? "" : ", ") + model.nodes.at(n).name;
+  if (got_roots != expected_roots) {
+    fail("the default scene's root nodes are " + got_roots + ", not the frames' " + expected_roots);
   }
-  if (object_node < 0 || camera_node < 0)
-    fail("the default scene needs root nodes named object and camera");
-  const tinygltf::Node& object = model.nodes[object_node];
+  const std::vector<int> object_nodes(roots.begin(), roots.end() - 1);
+  const int camera_node = roots.back();
+  const auto object_index = [&](int node) {
+    const auto it = std::find(object_nodes.begin(), object_nodes.end(), node);
+    return it == object_nodes.end() ? -1 : static_cast<int>(it - object_nodes.begin());
+  };
   const tinygltf::Node& camera = model.nodes[camera_node];
-  for (const tinygltf::Node* node : {&object, &camera}) {
+  std::vector<const tinygltf::Node*> checked_nodes = {&camera};
+  for (int n : object_nodes) checked_nodes.push_back(&model.nodes[n]);
+  for (const tinygltf::Node* node : checked_nodes) {
     if (!node->matrix.empty())
       fail("node " + node->name + " has a matrix (translation and rotation expected)");
     if (!node->scale.empty() &&
         (node->scale[0] != 1 || node->scale[1] != 1 || node->scale[2] != 1)) {
       fail("node " + node->name + " is scaled");
     }
+    if (node != &camera && node->mesh < 0 && node->children.empty())
+      fail("node " + node->name + " has neither a mesh nor children");
   }
-  if (object.mesh < 0 && object.children.empty())
-    fail("node object has neither a mesh nor children");
   if (camera.camera < 0 || camera.camera >= static_cast<int>(model.cameras.size())) {
     fail("node camera has no camera");
   }
@@ -656,11 +727,11 @@ int run(int argc, char** argv) {
       const auto points_at = [&](const std::string& prefix) {
         return pointer.rfind(prefix, 0) == 0;
       };
-      if (node == object_node || node == camera_node ||
-          points_at("/nodes/" + std::to_string(object_node) + "/") ||
-          points_at("/nodes/" + std::to_string(camera_node) + "/") ||
-          points_at("/cameras/" + std::to_string(camera.camera) + "/")) {
-        fail("animation " + std::to_string(a) + " moves the object or the camera too");
+      for (int keyframes : roots) {
+        if (node == keyframes || points_at("/nodes/" + std::to_string(keyframes) + "/") ||
+            points_at("/cameras/" + std::to_string(camera.camera) + "/")) {
+          fail("animation " + std::to_string(a) + " moves an object or the camera too");
+        }
       }
     }
   }
@@ -689,9 +760,12 @@ int run(int argc, char** argv) {
     } else {
       if (!target.contains("node")) fail("a " + path + " channel without a node");
       const int node = target["node"].get<int>();
-      const std::string who = node == object_node ? "object" : node == camera_node ? "camera" : "";
+      const int object = object_index(node);
+      const std::string who = object >= 0           ? placed[object].name
+                              : node == camera_node ? "camera"
+                                                    : "";
       if (who.empty())
-        fail("a channel animates node " + std::to_string(node) + ", neither object nor camera");
+        fail("a channel animates node " + std::to_string(node) + ", neither an object nor camera");
       if (path != "translation" && path != "rotation") fail("a " + path + " channel on " + who);
       name = who + " " + path;
       is_rotation = path == "rotation";
@@ -767,10 +841,17 @@ int run(int argc, char** argv) {
     }
     channels[name] = ch;
   }
-  for (const char* needed :
-       {"object translation", "object rotation", "camera translation", "camera rotation"}) {
-    if (!channels.count(needed)) fail("no channel animates the " + std::string(needed));
+  // Every channel's name, in the order the summary gives them.
+  std::vector<std::string> channel_names;
+  for (const Placed& p : placed) {
+    channel_names.push_back(p.name + " translation");
+    channel_names.push_back(p.name + " rotation");
   }
+  channel_names.insert(channel_names.end(), {"camera translation", "camera rotation"});
+  for (const std::string& needed : channel_names) {
+    if (!channels.count(needed)) fail("no channel animates the " + needed);
+  }
+  channel_names.push_back("camera yfov");
   const auto in_list = [](const std::vector<std::string>& list, const std::string& s) {
     return std::find(list.begin(), list.end(), s) != list.end();
   };
@@ -783,16 +864,19 @@ int run(int argc, char** argv) {
 
   // The pose at a glTF time: channels sampled, converted back to POV-Ray's axes.
   struct Pose {
-    V3 translation, location, right, up, direction;
-    M3 rotation;
-    Quat orientation;
+    std::vector<V3> translations;  // each object's
+    std::vector<M3> rotations;
+    V3 location, right, up, direction;
     double yfov;
   };
   const auto pose_at = [&](double t) {
     Pose p;
-    p.translation = axes.point(as_v3(sample(channels["object translation"], t)));
-    p.orientation = axes.quaternion(as_quat(sample(channels["object rotation"], t)));
-    p.rotation = axes.rotation(matrix_of(as_quat(sample(channels["object rotation"], t))));
+    for (const Placed& object : placed) {
+      p.translations.push_back(
+          axes.point(as_v3(sample(channels[object.name + " translation"], t))));
+      p.rotations.push_back(
+          axes.rotation(matrix_of(as_quat(sample(channels[object.name + " rotation"], t)))));
+    }
     p.location = axes.point(as_v3(sample(channels["camera translation"], t)));
     const M3 view = matrix_of(as_quat(sample(channels["camera rotation"], t)));
     p.right = axes.point(apply(view, {1, 0, 0}));
@@ -805,7 +889,7 @@ int run(int argc, char** argv) {
 
   // Every frame.
   Errors errors;
-  const auto expect_position = [&](std::size_t i, const char* what, V3 got, V3 expected,
+  const auto expect_position = [&](std::size_t i, const std::string& what, V3 got, V3 expected,
                                    double radius, double& largest) {
     const double e = position_error(got, expected, radius);
     largest = std::max(largest, e);
@@ -841,14 +925,28 @@ int run(int argc, char** argv) {
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Frame& f = frames[i];
     const Pose p = pose_at(gltf_time(f.time));
-    expect_position(i, "object translation", p.translation, f.translation, f.radius,
-                    errors.position);
-    const double e = largest_difference(p.rotation, f.rotation);
-    errors.rotation = std::max(errors.rotation, e);
-    if (!(e <= kTolerance)) {
-      fail("frame " + std::to_string(i) + " (t = " + format(f.time) +
-           "): object rotation: expected " + format(f.rotation) + ", got " + format(p.rotation) +
-           " (error " + format_short(e) + ")");
+    if (f.objects.size() != placed.size()) fail(f.name + ": not the first frame's objects");
+    for (std::size_t o = 0; o < placed.size(); ++o) {
+      const Placed& object = f.objects[o];
+      if (object.name != placed[o].name) fail(f.name + ": not the first frame's objects");
+      expect_position(i, object.name + " translation", p.translations[o], object.translation,
+                      object.radius, errors.position);
+      const double e = largest_difference(p.rotations[o], object.rotation);
+      errors.rotation = std::max(errors.rotation, e);
+      if (!(e <= kTolerance)) {
+        fail("frame " + std::to_string(i) + " (t = " + format(f.time) + "): " + object.name +
+             " rotation: expected " + format(object.rotation) + ", got " + format(p.rotations[o]) +
+             " (error " + format_short(e) + ")");
+      }
+      // The object's bounding sphere between the clipping planes.
+      const double distance = norm(object.translation - f.location);
+      if (!(lens.perspective.znear > 0 && distance - object.radius > lens.perspective.znear) ||
+          (lens.perspective.zfar > 0 && !(distance + object.radius < lens.perspective.zfar))) {
+        fail("frame " + std::to_string(i) + " (t = " + format(f.time) + "): " + object.name +
+             "'s sphere (" + format(distance - object.radius) + " .. " +
+             format(distance + object.radius) + " from the camera) is not within znear " +
+             format(lens.perspective.znear) + " .. zfar " + format(lens.perspective.zfar));
+      }
     }
     expect_position(i, "camera translation", p.location, f.location, f.radius, errors.camera);
     const V3 d = normalized(f.look_at - f.location);
@@ -859,15 +957,6 @@ int run(int argc, char** argv) {
     expect_direction(i, "camera +Y (up)", p.up, u, errors.camera);
     expect_ratio(i, "camera yfov", p.yfov, yfov_of(f), errors.yfov);
     expect_ratio(i, "camera aspectRatio", lens.perspective.aspectRatio, f.aspect, errors.aspect);
-    // The object's bounding sphere between the clipping planes.
-    const double distance = norm(f.translation - f.location);
-    if (!(lens.perspective.znear > 0 && distance - f.radius > lens.perspective.znear) ||
-        (lens.perspective.zfar > 0 && !(distance + f.radius < lens.perspective.zfar))) {
-      fail("frame " + std::to_string(i) + " (t = " + format(f.time) + "): the object's sphere (" +
-           format(distance - f.radius) + " .. " + format(distance + f.radius) +
-           " from the camera) is not within znear " + format(lens.perspective.znear) + " .. zfar " +
-           format(lens.perspective.zfar));
-    }
   }
 
   // The nodes' static transforms: the first frame's pose.
@@ -882,12 +971,16 @@ int run(int argc, char** argv) {
                                 : Quat{n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]};
     };
     double ignored = 0;
-    expect_position(0, "object's static translation", axes.point(node_t(object)), f.translation,
-                    f.radius, ignored);
-    const M3 r = axes.rotation(matrix_of(node_r(object)));
-    if (!(largest_difference(r, f.rotation) <= kTolerance)) {
-      fail("frame 0 (t = " + format(f.time) + "): object's static rotation: expected " +
-           format(f.rotation) + ", got " + format(r));
+    for (std::size_t o = 0; o < placed.size(); ++o) {
+      const tinygltf::Node& node = model.nodes[object_nodes[o]];
+      const Placed& object = f.objects[o];
+      expect_position(0, object.name + "'s static translation", axes.point(node_t(node)),
+                      object.translation, object.radius, ignored);
+      const M3 r = axes.rotation(matrix_of(node_r(node)));
+      if (!(largest_difference(r, object.rotation) <= kTolerance)) {
+        fail("frame 0 (t = " + format(f.time) + "): " + object.name +
+             "'s static rotation: expected " + format(object.rotation) + ", got " + format(r));
+      }
     }
     expect_position(0, "camera's static translation", axes.point(node_t(camera)), f.location,
                     f.radius, ignored);
@@ -900,13 +993,13 @@ int run(int argc, char** argv) {
   // The object's triangles face the way their normals do: glTF's front faces wind
   // counter-clockwise, so a mesh mirrored into glTF's axes must have had its winding
   // flipped. Checked in each mesh's own space (a mirroring node transform flips the
-  // winding rule and the normals alike), over the object's node and its descendants.
+  // winding rule and the normals alike), over every object's node and its descendants.
   std::size_t triangles = 0, facing_away = 0;
-  std::vector<int> subtree = {object_node};
+  std::vector<int> subtree = object_nodes;
   for (std::size_t i = 0; i < subtree.size(); ++i) {
     const tinygltf::Node& node = model.nodes.at(subtree[i]);
     subtree.insert(subtree.end(), node.children.begin(), node.children.end());
-    if (subtree.size() > model.nodes.size()) fail("node object's children form a cycle");
+    if (subtree.size() > model.nodes.size()) fail("the objects' children form a cycle");
     if (node.mesh < 0) continue;
     for (const tinygltf::Primitive& primitive : model.meshes.at(node.mesh).primitives) {
       if (primitive.mode != TINYGLTF_MODE_TRIANGLES || !primitive.attributes.count("POSITION") ||
@@ -971,13 +1064,16 @@ int run(int argc, char** argv) {
     }
   }
 
-  // Claims: baked channels hold one LINEAR key a frame, at the frame's time.
-  const std::map<std::string, std::string> channel_of = {
-      {"translation", "object translation"},
-      {"rotation", "object rotation"},
-      {"camera-translation", "camera translation"},
-      {"camera-rotation", "camera rotation"},
-      {"yfov", "camera yfov"}};
+  // Claims: baked channels hold one LINEAR key a frame, at the frame's time. A claim
+  // about the object's channels is made of every object's.
+  const auto claimed = [&](const std::string& item) {
+    if (item == "camera-translation") return std::vector<std::string>{"camera translation"};
+    if (item == "camera-rotation") return std::vector<std::string>{"camera rotation"};
+    if (item == "yfov") return std::vector<std::string>{"camera yfov"};
+    std::vector<std::string> names;
+    for (const Placed& object : placed) names.push_back(object.name + " " + item);
+    return names;
+  };
   const auto same_time = [](double got, double expected) {
     const float e = static_cast<float>(expected);
     return static_cast<float>(got) == e || std::nextafter(e, INFINITY) == static_cast<float>(got) ||
@@ -985,94 +1081,110 @@ int run(int argc, char** argv) {
   };
   std::map<std::string, std::string> claim;  // channel name -> "exact" / "baked"
   for (const std::string& b : baked) {
-    const std::string name = channel_of.at(b);
-    if (!channels.count(name)) fail("--baked " + b + ": the asset has no " + name + " channel");
-    const Channel& ch = channels[name];
-    if (ch.interpolation != "LINEAR")
-      fail(name + ": baked, but " + ch.interpolation + ", not LINEAR");
-    if (ch.times.size() != frames.size()) {
-      fail(name + ": baked, but " + std::to_string(ch.times.size()) + " keys for " +
-           std::to_string(frames.size()) + " frames");
-    }
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      if (!same_time(ch.times[i], frames[i].time - t0)) {
-        fail(name + ": baked key " + std::to_string(i) + " at " + format(ch.times[i]) +
-             " s, frame " + std::to_string(i) + " at " + format(frames[i].time - t0) + " s");
+    for (const std::string& name : claimed(b)) {
+      if (!channels.count(name)) fail("--baked " + b + ": the asset has no " + name + " channel");
+      const Channel& ch = channels[name];
+      if (ch.interpolation != "LINEAR")
+        fail(name + ": baked, but " + ch.interpolation + ", not LINEAR");
+      if (ch.times.size() != frames.size()) {
+        fail(name + ": baked, but " + std::to_string(ch.times.size()) + " keys for " +
+             std::to_string(frames.size()) + " frames");
       }
+      for (std::size_t i = 0; i < frames.size(); ++i) {
+        if (!same_time(ch.times[i], frames[i].time - t0)) {
+          fail(name + ": baked key " + std::to_string(i) + " at " + format(ch.times[i]) +
+               " s, frame " + std::to_string(i) + " at " + format(frames[i].time - t0) + " s");
+        }
+      }
+      claim[name] = "baked";
     }
-    claim[name] = "baked";
   }
 
-  // Claims: exact channels hold the keys themselves.
+  // Claims: exact channels hold the keys themselves, each object's its own (the rows of
+  // the key table that name it).
   if (!exact.empty()) {
     const Table keys = read_table(keys_path);
     const std::size_t kt = keys.column("time"), kx = keys.column("x"), kw = keys.column("qw");
     for (const auto& [which, cubic] : exact) {
-      const std::string name = "object " + which;
-      const Channel& ch = channels[name];
-      const std::string wanted = cubic ? "CUBICSPLINE" : "LINEAR";
-      if (ch.interpolation != wanted)
-        fail(name + ": exact, but " + ch.interpolation + ", not " + wanted);
-      if (ch.times.size() != keys.rows.size()) {
-        fail(name + ": exact, but " + std::to_string(ch.times.size()) + " keys for the table's " +
-             std::to_string(keys.rows.size()));
-      }
-      for (std::size_t k = 0; k < keys.rows.size(); ++k) {
-        const std::vector<double>& row = keys.rows[k];
-        if (!same_time(ch.times[k], row[kt] - t0)) {
-          fail(name + ": key " + std::to_string(k) + " at " + format(ch.times[k]) +
-               " s, the table's at " + format(row[kt] - t0) + " s");
+      for (const Placed& object : placed) {
+        const std::string name = object.name + " " + which;
+        const std::vector<std::vector<double>> rows = keys.rows_of(object.name);
+        const Channel& ch = channels[name];
+        const std::string wanted = cubic ? "CUBICSPLINE" : "LINEAR";
+        if (ch.interpolation != wanted)
+          fail(name + ": exact, but " + ch.interpolation + ", not " + wanted);
+        if (ch.times.size() != rows.size()) {
+          fail(name + ": exact, but " + std::to_string(ch.times.size()) + " keys for the table's " +
+               std::to_string(rows.size()));
         }
-        if (which == "translation") {
-          const V3 expected{row[kx], row[kx + 1], row[kx + 2]};
-          const V3 got = axes.point(as_v3(ch.value(k)));
-          if (!(position_error(got, expected, frames.front().radius) <= kTolerance)) {
-            fail(name + ": key " + std::to_string(k) + ": expected " + format(expected) + ", got " +
-                 format(got));
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+          const std::vector<double>& row = rows[k];
+          if (!same_time(ch.times[k], row[kt] - t0)) {
+            fail(name + ": key " + std::to_string(k) + " at " + format(ch.times[k]) +
+                 " s, the table's at " + format(row[kt] - t0) + " s");
           }
-        } else {
-          const Quat expected{row[kw], row[kw + 1], row[kw + 2], row[kw + 3]};
-          const Quat got = axes.quaternion(as_quat(ch.value(k)));
-          if (!(quaternion_difference(got, expected) <= kTolerance)) {
-            fail(name + ": key " + std::to_string(k) + ": expected " + format(expected) + ", got " +
-                 format(got));
+          if (which == "translation") {
+            const V3 expected{row[kx], row[kx + 1], row[kx + 2]};
+            const V3 got = axes.point(as_v3(ch.value(k)));
+            if (!(position_error(got, expected, object.radius) <= kTolerance)) {
+              fail(name + ": key " + std::to_string(k) + ": expected " + format(expected) +
+                   ", got " + format(got));
+            }
+          } else {
+            const Quat expected{row[kw], row[kw + 1], row[kw + 2], row[kw + 3]};
+            const Quat got = axes.quaternion(as_quat(ch.value(k)));
+            if (!(quaternion_difference(got, expected) <= kTolerance)) {
+              fail(name + ": key " + std::to_string(k) + ": expected " + format(expected) +
+                   ", got " + format(got));
+            }
           }
         }
+        claim[name] = "exact";
       }
-      claim[name] = "exact";
     }
   }
 
-  // Between the frames: the exact channels against a denser pose table.
-  std::size_t pose_rows = 0;
+  // A pose table's rows, each against its object's channels: at a frame's time every
+  // channel (the baked ones hold the frames), between frames the exact ones.
+  std::size_t pose_rows = 0, rows_between = 0;
   if (!poses_path.empty()) {
     const Table poses = read_table(poses_path);
     const std::size_t pt = poses.column("time"), px = poses.column("x"), pw = poses.column("qw");
     if (poses.rows.empty() || std::fabs(poses.rows.front()[pt] - t0) > 1e-9)
       fail(poses_path + ": its first row is not at the first frame's time");
+    const auto at_a_frame = [&](double time) {
+      const auto it = std::lower_bound(frames.begin(), frames.end(), time - 1e-9,
+                                       [](const Frame& f, double t) { return f.time < t; });
+      return it != frames.end() && std::fabs(it->time - time) <= 1e-9;
+    };
     for (std::size_t i = 0; i < poses.rows.size(); ++i) {
       const std::vector<double>& row = poses.rows[i];
       const double t = gltf_time(row[pt]);
       const std::string where = poses_path.substr(poses_path.rfind('/') + 1) + " row " +
                                 std::to_string(i) + " (t = " + format(row[pt]) + "): ";
-      if (exact.count("translation")) {
+      const auto object = std::find_if(placed.begin(), placed.end(),
+                                       [&](const Placed& p) { return p.name == poses.objects[i]; });
+      if (object == placed.end()) fail(where + "no node of object " + poses.objects[i]);
+      const bool frame = at_a_frame(row[pt]);
+      if (!frame) ++rows_between;
+      if (frame || exact.count("translation")) {
         const V3 expected{row[px], row[px + 1], row[px + 2]};
-        const V3 got = axes.point(as_v3(sample(channels["object translation"], t)));
-        const double e = position_error(got, expected, frames.front().radius);
+        const V3 got = axes.point(as_v3(sample(channels[object->name + " translation"], t)));
+        const double e = position_error(got, expected, object->radius);
         errors.between_position = std::max(errors.between_position, e);
         if (!(e <= kTolerance)) {
-          fail(where + "object translation: expected " + format(expected) + ", got " + format(got) +
-               " (error " + format_short(e) + ")");
+          fail(where + object->name + " translation: expected " + format(expected) + ", got " +
+               format(got) + " (error " + format_short(e) + ")");
         }
       }
-      if (exact.count("rotation")) {
+      if (frame || exact.count("rotation")) {
         const Quat expected{row[pw], row[pw + 1], row[pw + 2], row[pw + 3]};
-        const Quat got = axes.quaternion(as_quat(sample(channels["object rotation"], t)));
+        const Quat got = axes.quaternion(as_quat(sample(channels[object->name + " rotation"], t)));
         const double e = quaternion_difference(got, expected);
         errors.between_rotation = std::max(errors.between_rotation, e);
         if (!(e <= kTolerance)) {
-          fail(where + "object rotation: expected " + format(expected) + ", got " + format(got) +
-               " (error " + format_short(e) + ")");
+          fail(where + object->name + " rotation: expected " + format(expected) + ", got " +
+               format(got) + " (error " + format_short(e) + ")");
         }
       }
     }
@@ -1083,8 +1195,7 @@ int run(int argc, char** argv) {
   summary << "gltf_check: " << frames.size() << " frame" << (frames.size() == 1 ? "" : "s") << ", "
           << channels.size() << " channels (";
   bool first = true;
-  for (const char* name : {"object translation", "object rotation", "camera translation",
-                           "camera rotation", "camera yfov"}) {
+  for (const std::string& name : channel_names) {
     if (!channels.count(name)) continue;
     const Channel& ch = channels[name];
     summary << (first ? "" : ", ") << name << " " << (claim.count(name) ? claim[name] + " " : "")
@@ -1100,9 +1211,9 @@ int run(int argc, char** argv) {
           << ", yfov " << format_short(errors.yfov)
           << (pointer_used ? " (animated)" : " (constant)");
   if (pose_rows) {
-    summary << ". between frames (" << pose_rows << " rows): position "
-            << format_short(errors.between_position) << ", rotation "
-            << format_short(errors.between_rotation);
+    summary << ". pose table (" << pose_rows << " rows, " << rows_between
+            << " between frames): position " << format_short(errors.between_position)
+            << ", rotation " << format_short(errors.between_rotation);
   }
   std::cout << summary.str() << "\n";
   return 0;

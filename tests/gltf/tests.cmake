@@ -43,6 +43,8 @@ set(KF_GLTF_RUN ${CMAKE_CURRENT_SOURCE_DIR}/gltf/gltf-run)
 set(KF_GLTF_VALIDATOR ${CMAKE_BINARY_DIR}/gltf-validator/node_modules)
 set(KF_GLTF_VALIDATE_PASS "validate: 1 file, 0 errors, 0 warnings \\(gltf-validator 2.0.0-dev.3.10\\)")
 set(KF_GLTF_SUMMARY "gltf_check: [0-9]+ frames?, [45] channels \\(object translation [^\n]*largest error: position ")
+# A scene file's: each object's two channels under its name, the camera's two or three.
+set(KF_GLTF_SCENE_SUMMARY "gltf_check: [0-9]+ frames, (8|9) channels \\(modelled translation [^\n]*, glider translation [^\n]*, small translation [^\n]*\\) and 1 more animations of the mesh, [1-9][0-9]* triangles facing their normals, axes z, largest error: position ")
 set(KF_GLTF_CHECK_PASS "(^|\n)${KF_GLTF_SUMMARY}")
 # kf_gltf_case(NAME KEYS ASSET "CASE OPTIONS" CHECK_REGEX KEYFRAME OPTIONS...)
 function(kf_gltf_case name keys asset case_options check_regex)
@@ -99,7 +101,7 @@ foreach(case "linear|fly-by|${KF_GLTF_EXACT} --dense 10|"
   endif()
   set(regex "${KF_GLTF_CHECK_PASS}")
   if(claims MATCHES "--dense")
-    set(regex "${KF_GLTF_CHECK_PASS}[^\n]*between frames \\([0-9]+ rows\\)")
+    set(regex "${KF_GLTF_CHECK_PASS}[^\n]*pose table \\([0-9]+ rows, [1-9][0-9]* between frames\\)")
   endif()
   kf_gltf_case(${name} ${PROJECT_SOURCE_DIR}/examples/${example}.key a.glb "${claims}" "${regex}" ${options})
 endforeach()
@@ -152,3 +154,38 @@ foreach(case "unconverted|fly-by|--no-axis-conversion|object translation: expect
                       ${KF_WORK}/gltf/axes-${name} ${PROJECT_SOURCE_DIR}/examples/${example}.key a.glb
                       ${sabotage} -- ${options})
 endforeach()
+
+# A scene file (issue 33): one node a object, named NAME and in the scene file's order,
+# each with its own channels from its own key file, exact or baked as alone: `modelled`
+# shown by a model (mesh.glb, keyframe's own asset of examples/still.key: a glider, a
+# camera and an animation of its own), `glider` and `small` by the glider at radii 1
+# and 0.4; `small` starts after the others and ends before them, and holds its end
+# poses. gltf_check finds each node's pose in every frame (KF_NAME_Transform) and in
+# every row of a --poses table of the same keys that names it (at 10 times the frame
+# rate: at the frames every channel, between them the exact ones).
+file(WRITE ${KF_GENERATED}/gltf-scene-late.key
+     "1.25, 2, 2, -3, 0,1,0, 10\n2.0, 3, 2.5, -1, 1,1,0, 60\n3.1, 1, 4, 2, 0,0,1, -30\n3.5, -2, 3, 0, 1,0,1, 120\n")
+file(WRITE ${KF_GENERATED}/gltf-scene.txt
+     "object modelled \"${PROJECT_SOURCE_DIR}/examples/fly-by.key\" mesh mesh.glb\n"
+     "object glider \"${PROJECT_SOURCE_DIR}/examples/zigzag.key\"\n"
+     "object small \"${KF_GENERATED}/gltf-scene-late.key\" radius 0.4\n")
+set(KF_GLTF_SCENE_PASS "(^|\n)${KF_GLTF_SCENE_SUMMARY}[^\n]*pose table \\([0-9]+ rows, [1-9][0-9]* between frames\\)")
+kf_gltf_case(scene ${KF_GENERATED}/gltf-scene.txt a.glb "--scene --mesh ${KF_GLTF_EXACT} --dense 10"
+             "${KF_GLTF_SCENE_PASS}")
+kf_gltf_case(scene-gltf ${KF_GENERATED}/gltf-scene.txt a.gltf "--scene --mesh ${KF_GLTF_EXACT} --dense 10"
+             "${KF_GLTF_SCENE_PASS}")
+kf_gltf_case(scene-bake ${KF_GENERATED}/gltf-scene.txt a.glb "--scene --mesh --baked translation,rotation,camera,yfov"
+             "(^|\n)${KF_GLTF_SCENE_SUMMARY}" --gltf-bake)
+kf_gltf_case(scene-cubic ${KF_GENERATED}/gltf-scene.txt a.glb "--scene --mesh ${KF_GLTF_CUBIC}"
+             "${KF_GLTF_SCENE_PASS}" --translation catmull-rom --tangents time)
+# Several models in one asset: `first` and `again` share mesh.glb (one copy of its
+# meshes and buffers, a node tree and its animation's channels each), `ball` is
+# sphere_glb's model, appended after it with every index moved, and `plain` the glider.
+file(WRITE ${KF_GENERATED}/gltf-models.txt
+     "object first \"${PROJECT_SOURCE_DIR}/examples/fly-by.key\" mesh mesh.glb\n"
+     "object ball \"${PROJECT_SOURCE_DIR}/examples/zigzag.key\" mesh sphere.glb radius 0.5\n"
+     "object again \"${KF_GENERATED}/gltf-scene-late.key\" mesh mesh.glb\n"
+     "object plain \"${PROJECT_SOURCE_DIR}/examples/spin.key\" radius 0.7\n")
+kf_gltf_case(scene-models ${KF_GENERATED}/gltf-models.txt a.glb
+             "--scene --mesh --sphere $<TARGET_FILE:sphere_glb> ${KF_GLTF_EXACT} --dense 10"
+             "(^|\n)gltf_check: [0-9]+ frames, 11 channels \\(first translation [^\n]*, ball translation [^\n]*, again translation [^\n]*, plain translation [^\n]* and 1 more animations of the mesh, [1-9][0-9]* triangles")
