@@ -146,19 +146,18 @@ void check_not_over(const std::string& path, GltfFormat format, const GltfMesh& 
   }
 }
 
-}  // namespace
-
-GltfFile::GltfFile(const std::string& path, GltfFormat format,
-                   const std::deque<PlannedObject>& objects)
-    : path_(path), format_(format), model_(std::make_unique<Model>()) {
-  std::vector<const GltfMesh*> meshes;  // the models' sources, in the order first used
+// The objects' models, each once (whether the objects share its reading, as for
+// --gltf-mesh, or each read the same file, as for `mesh FILE` on several lines), checked
+// as the asset will hold them; `shapes` gets what shows each object.
+std::vector<const GltfMesh*> checked_models(const std::string& path, GltfFormat format,
+                                            const std::deque<PlannedObject>& objects,
+                                            std::vector<internal::ObjectShape>& shapes) {
+  std::vector<const GltfMesh*> meshes;
   for (const PlannedObject& object : objects) {
-    internal::ObjectShape& shape = model_->shapes.emplace_back();
+    internal::ObjectShape& shape = shapes.emplace_back();
     shape.radius = object.radius;
     const GltfMesh* mesh = object.mesh.get();
     if (!mesh) continue;
-    // One model whether the objects share its reading (--gltf-mesh) or each read the
-    // same file (`mesh FILE` on several lines).
     const auto seen = std::find_if(meshes.begin(), meshes.end(), [&](const GltfMesh* other) {
       return other == mesh || same_file(other->path, mesh->path);
     });
@@ -176,6 +175,22 @@ GltfFile::GltfFile(const std::string& path, GltfFormat format,
                       "model may use it");
     }
     meshes.push_back(mesh);
+  }
+  return meshes;
+}
+
+}  // namespace
+
+void check_gltf_models(const std::string& path, GltfFormat format,
+                       const std::deque<PlannedObject>& objects) {
+  std::vector<internal::ObjectShape> shapes;
+  checked_models(path, format, objects, shapes);
+}
+
+GltfFile::GltfFile(const std::string& path, GltfFormat format,
+                   const std::deque<PlannedObject>& objects)
+    : path_(path), format_(format), model_(std::make_unique<Model>()) {
+  for (const GltfMesh* mesh : checked_models(path, format, objects, model_->shapes)) {
     // A copy: the asset is built by taking it apart.
     model_->models.push_back({mesh->model, mesh->roots});
   }

@@ -23,12 +23,13 @@ namespace keyframe {
 
 namespace {
 
-// --check: what --gltf could refuse before writing (frames too close for its floats;
-// load checked --gltf-mesh), then one line about the animation.
+// --check: what --gltf could refuse before writing (frames too close for its floats,
+// its models; load checked that they are models), then one line about the animation.
 int check_only(const AnimationOptions& options, const PlannedAnimation& plan,
                std::ostream& messages) {
   if (!options.gltf_path.empty()) {
     GltfRecorder(plan.objects, plan.timing, options.camera.aspect());
+    check_gltf_models(options.gltf_path, *gltf_format(options.gltf_path), plan.objects);
   }
   std::size_t keys = 0;
   for (const PlannedObject& object : plan.objects) keys += object.track->size();

@@ -33,6 +33,33 @@ kf_bad_test(gltf-buffer-over-keys 2 "keyframe: error: --keys: '[^']*/a.bin' woul
 kf_bad_test(trail-without-outprefix 2 "keyframe: error: --trail draws the path in the frames: give OUTPREFIX"
             --trail --gltf @OUT@/a.glb ${KF_EXAMPLE})
 
+# A scene file's second model may not use an extension whose indices appending would
+# leave pointing at the wrong objects (a light here); the first may. Refused by --check
+# too, and before anything is written.
+foreach(model "plain|[]" "lit|[\"KHR_lights_punctual\"]")
+  string(REPLACE "|" ";" fields "${model}")
+  list(GET fields 0 name)
+  list(GET fields 1 extensions)
+  file(WRITE ${KF_GENERATED}/gltf-models/${name}.gltf
+       "{\"asset\": {\"version\": \"2.0\"}, \"extensionsUsed\": ${extensions},
+ \"buffers\": [{\"uri\": \"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA\", \"byteLength\": 36}],
+ \"bufferViews\": [{\"buffer\": 0, \"byteLength\": 36}],
+ \"accessors\": [{\"bufferView\": 0, \"componentType\": 5126, \"count\": 3, \"type\": \"VEC3\", \"min\": [0, 0, 0], \"max\": [1, 1, 0]}],
+ \"meshes\": [{\"primitives\": [{\"attributes\": {\"POSITION\": 0}}]}],
+ \"nodes\": [{\"mesh\": 0}], \"scenes\": [{\"nodes\": [0]}], \"scene\": 0}\n")
+endforeach()
+file(WRITE ${KF_GENERATED}/gltf-models/lit-second.txt
+     "object plain \"${KF_EXAMPLE}\" mesh plain.gltf\nobject lamp \"${KF_EXAMPLE}\" mesh lit.gltf\n")
+file(WRITE ${KF_GENERATED}/gltf-models/lit-first.txt
+     "object lamp \"${KF_EXAMPLE}\" mesh lit.gltf\nobject plain \"${KF_EXAMPLE}\" mesh plain.gltf\n")
+set(KF_GLTF_LIT_SECOND "keyframe: error: --gltf: '[^']*lit.gltf' \\(the mesh of object lamp\\) uses KHR_lights_punctual, which the asset cannot keep in a second model. only the scene's first model may use it")
+kf_bad_test(gltf-second-model-extension 1 "${KF_GLTF_LIT_SECOND}"
+            --gltf @OUT@/a.glb ${KF_GENERATED}/gltf-models/lit-second.txt @OUT@/a_)
+kf_bad_test(check-gltf-second-model-extension 1 "${KF_GLTF_LIT_SECOND}"
+            --check --gltf @OUT@/a.glb ${KF_GENERATED}/gltf-models/lit-second.txt)
+kf_cli_test(gltf-first-model-extension 0 "keyframe: glTF [^ ]*/a.glb: lamp translation exact [^\n]*; plain translation exact"
+            --gltf @OUT@/a.glb ${KF_GENERATED}/gltf-models/lit-first.txt)
+
 # --gltf: one glTF 2.0 asset of the whole animation (tests/gltf/gltf-run). For each case
 # the Khronos validator (npm, installed by make test into the build tree) finds no
 # error and no warning, and tests/checkers/gltf_check, sampling the asset by glTF's own

@@ -39,6 +39,12 @@ std::optional<GltfFormat> gltf_format(const std::string& path);
 // The buffer file of a .gltf: the same name with .bin for its extension.
 std::string gltf_buffer_path(const std::string& gltf_path);
 
+// What GltfFile refuses in the objects' models, for --check, which opens no file: an
+// asset (or its .bin) over a file of a model, a second model with an extension the asset
+// cannot keep. Throws GltfError.
+void check_gltf_models(const std::string& path, GltfFormat format,
+                       const std::deque<PlannedObject>& objects);
+
 // One asset file, opened before the run makes any frame so that every error it can
 // have (a path that cannot be written, one over a file of the --gltf-mesh model) stops
 // the run first; like every output, it replaces the old file only when whole
