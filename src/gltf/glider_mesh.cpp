@@ -2,6 +2,7 @@
 #include "keyframe/gltf/glider_mesh.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace keyframe {
 
@@ -137,6 +138,12 @@ std::vector<MeshPart> glider_mesh(double radius) {
     for (Vec3& p : part.positions) p = p * radius;
   }
   return parts;
+}
+
+MeshPart sphere_part(std::string name, Vec3 colour, double roughness, double radius) {
+  MeshPart part{std::move(name), colour, roughness, {}, {}, {}};
+  add_sphere(part, {0, 0, 0}, radius);
+  return part;
 }
 
 }  // namespace keyframe

@@ -28,4 +28,8 @@ struct MeshPart {
 // 0.87 radius from the origin, as in the template.
 std::vector<MeshPart> glider_mesh(double radius);
 
+// A sphere of `radius` about the origin, as the glider's tail is made (a 32-gon around,
+// 16 rings from pole to pole): the viewer's stand-in for an object it cannot draw.
+MeshPart sphere_part(std::string name, Vec3 colour, double roughness, double radius);
+
 }  // namespace keyframe
