@@ -80,6 +80,7 @@ in vec3 world_normal;
 in vec3 to_camera;
 uniform vec3 colour;
 uniform float specular;
+uniform float alpha;  // below 1: a bounding sphere, seen through
 uniform bool shadow;
 uniform float ground_height;  // the ground's y relative to the camera
 out vec4 result;
@@ -106,7 +107,7 @@ void main() {
     light += c * 0.6 * max(dot(n, l), 0.0);
     highlight += c * specular * pow(max(dot(n, normalize(l + v)), 0.0), 60.0);
   }
-  result = vec4(to_srgb(colour * light + highlight), 1.0);
+  result = vec4(to_srgb(colour * light + highlight), alpha);
 }
 )";
 
@@ -272,13 +273,22 @@ struct Part {
   double specular = 0.3;
 };
 
+// One object's triangles, as ViewedAnimation's shape of it.
+struct Shape {
+  std::vector<Part> parts;
+  bool translucent = false;  // its bounding sphere
+};
+
+// A bounding sphere's opacity: the ground and the other objects show through it.
+constexpr float kBoundingSphereAlpha = 0.55f;
+
 }  // namespace
 
 struct Renderer::Gl {
   GLuint mesh = 0, ground = 0, lines = 0, picture = 0;
   GLuint empty_vao = 0;
   GLuint line_vao = 0, line_buffer = 0;
-  std::vector<Part> parts;
+  std::vector<Shape> shapes;  // every object's, in the plan's order
   // The offscreen framebuffers: multisampled, and resolved for reading.
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0, resolve_fbo = 0, resolve_colour = 0;
   int fbo_width = 0, fbo_height = 0;
@@ -293,13 +303,15 @@ struct Renderer::Gl {
     msaa_fbo = 0;
   }
 
-  void clear_parts() {
-    for (Part& part : parts) {
-      glDeleteVertexArrays(1, &part.vao);
-      glDeleteBuffers(1, &part.buffer);
-      glDeleteBuffers(1, &part.indices);
+  void clear_shapes() {
+    for (Shape& shape : shapes) {
+      for (Part& part : shape.parts) {
+        glDeleteVertexArrays(1, &part.vao);
+        glDeleteBuffers(1, &part.buffer);
+        glDeleteBuffers(1, &part.indices);
+      }
     }
-    parts.clear();
+    shapes.clear();
   }
 };
 
@@ -324,7 +336,7 @@ Renderer::Renderer() : gl_(new Gl) {
 
 Renderer::~Renderer() {
   const GlLeakScope gl_calls;
-  gl_->clear_parts();
+  gl_->clear_shapes();
   glDeleteProgram(gl_->mesh);
   glDeleteProgram(gl_->ground);
   glDeleteProgram(gl_->lines);
@@ -336,44 +348,66 @@ Renderer::~Renderer() {
   delete gl_;
 }
 
+namespace {
+
+Part make_part(const MeshPart& mesh) {
+  Part part;
+  part.colour = mesh.colour;
+  part.specular = std::clamp(0.4 * (1 - mesh.roughness), 0.0, 0.4);
+  std::vector<float> vertices;
+  vertices.reserve(mesh.positions.size() * 6);
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    for (Vec3 v : {mesh.positions[i], mesh.normals[i]}) {
+      vertices.insert(vertices.end(),
+                      {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
+    }
+  }
+  glGenVertexArrays(1, &part.vao);
+  glBindVertexArray(part.vao);
+  glGenBuffers(1, &part.buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, part.buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+               vertices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glGenBuffers(1, &part.indices);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, part.indices);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+               mesh.indices.data(), GL_STATIC_DRAW);
+  part.count = static_cast<GLsizei>(mesh.indices.size());
+  glBindVertexArray(0);
+  return part;
+}
+
+// The parts with the mesh program `p` in use and the object placed.
+void draw_parts(GLuint p, const std::vector<Part>& parts, float alpha) {
+  glUniform1f(at(p, "alpha"), alpha);
+  for (const Part& part : parts) {
+    uniform(p, "colour", part.colour);
+    glUniform1f(at(p, "specular"), static_cast<float>(part.specular));
+    glBindVertexArray(part.vao);
+    glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, nullptr);
+  }
+}
+
+}  // namespace
+
 void Renderer::set_animation(ViewedAnimation& animation) {
   const GlLeakScope gl_calls;
-  gl_->clear_parts();
-  for (const MeshPart& mesh : animation.mesh()) {
-    Part part;
-    part.colour = mesh.colour;
-    part.specular = std::clamp(0.4 * (1 - mesh.roughness), 0.0, 0.4);
-    std::vector<float> vertices;
-    vertices.reserve(mesh.positions.size() * 6);
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-      for (Vec3 v : {mesh.positions[i], mesh.normals[i]}) {
-        vertices.insert(vertices.end(), {static_cast<float>(v.x), static_cast<float>(v.y),
-                                         static_cast<float>(v.z)});
-      }
-    }
-    glGenVertexArrays(1, &part.vao);
-    glBindVertexArray(part.vao);
-    glGenBuffers(1, &part.buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, part.buffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-                 vertices.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<void*>(3 * sizeof(float)));
-    glGenBuffers(1, &part.indices);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, part.indices);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                 mesh.indices.data(), GL_STATIC_DRAW);
-    part.count = static_cast<GLsizei>(mesh.indices.size());
-    glBindVertexArray(0);
-    gl_->parts.push_back(part);
+  gl_->clear_shapes();
+  trails_.clear();
+  for (std::size_t i = 0; i < animation.object_count(); ++i) {
+    Shape shape;
+    shape.translucent = animation.shape(i).bounding_sphere;
+    for (const MeshPart& mesh : animation.shape(i).mesh) shape.parts.push_back(make_part(mesh));
+    gl_->shapes.push_back(std::move(shape));
+    trails_.push_back(
+        {animation.trail_points(i), animation.trail_times(i), animation.key_positions(i)});
   }
-  trail_points_ = animation.trail_points();
-  trail_times_ = animation.trail_times();
-  key_points_ = animation.key_positions();
   camera_path_ = animation.camera_path();
 }
 
@@ -429,9 +463,9 @@ void Renderer::draw(const DrawRequest& request, int x, int y, int width, int hei
   const Frame frame(request);
   begin(frame, x, y, width, height);
   if (!request.transparent) draw_ground(frame);
-  // The object, after its shadow on the ground.
+  // The objects, after their shadows on the ground.
   if (!request.transparent && request.eye.location.y > request.ground.y) draw_shadow(frame);
-  draw_mesh(frame);
+  draw_objects(frame);
   if (!request.transparent && (request.trail || request.orbit_extras)) {
     std::vector<float> lines, points;
     add_trail(frame, lines, points);
@@ -507,13 +541,21 @@ void Renderer::draw_ground(const Frame& frame) {
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-// The mesh program with the object's pose and the camera, for its shadow and itself.
+// The mesh program with the camera, for the objects' shadows and themselves.
 void Renderer::use_mesh(const Frame& frame) {
   const DrawRequest& request = frame.request;
   const GLuint p = gl_->mesh;
   glUseProgram(p);
   set_scenery(p, request.scenery);
-  const Mat3 m = rotation_matrix(request.pose.orientation);
+  glUniformMatrix4fv(at(p, "eye"), 1, GL_FALSE, frame.rotation.data());
+  glUniformMatrix4fv(at(p, "projection"), 1, GL_FALSE, frame.lens.data());
+  glUniform1f(at(p, "ground_height"), static_cast<float>(request.ground.y - frame.eye.location.y));
+}
+
+// An object's pose, for the mesh program in use.
+void Renderer::place(const Frame& frame, const Pose& pose) {
+  const GLuint p = gl_->mesh;
+  const Mat3 m = rotation_matrix(pose.orientation);
   float r[9];
   for (int c = 0; c < 3; ++c) {
     const Vec3 column = m.column(c);
@@ -522,14 +564,11 @@ void Renderer::use_mesh(const Frame& frame) {
     r[c * 3 + 2] = static_cast<float>(column.z);
   }
   glUniformMatrix3fv(at(p, "rotation"), 1, GL_FALSE, r);
-  uniform(p, "offset", request.pose.position - frame.eye.location);
-  glUniformMatrix4fv(at(p, "eye"), 1, GL_FALSE, frame.rotation.data());
-  glUniformMatrix4fv(at(p, "projection"), 1, GL_FALSE, frame.lens.data());
-  glUniform1f(at(p, "ground_height"), static_cast<float>(request.ground.y - frame.eye.location.y));
+  uniform(p, "offset", pose.position - frame.eye.location);
 }
 
 // Multiplies the ground by the share of its light that is not the sun's, once (the
-// stencil keeps overlapping triangles from darkening it twice).
+// stencil keeps overlapping triangles, of one object or of two, from darkening it twice).
 void Renderer::draw_shadow(const Frame& frame) {
   use_mesh(frame);
   const GLuint p = gl_->mesh;
@@ -545,9 +584,12 @@ void Renderer::draw_shadow(const Frame& frame) {
   glDepthMask(GL_FALSE);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(-1, -1);
-  for (const Part& part : gl_->parts) {
-    glBindVertexArray(part.vao);
-    glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, nullptr);
+  for (std::size_t i = 0; i < gl_->shapes.size(); ++i) {
+    place(frame, frame.request.poses[i]);
+    for (const Part& part : gl_->shapes[i].parts) {
+      glBindVertexArray(part.vao);
+      glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, nullptr);
+    }
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDepthMask(GL_TRUE);
@@ -555,29 +597,49 @@ void Renderer::draw_shadow(const Frame& frame) {
   glDisable(GL_STENCIL_TEST);
 }
 
-void Renderer::draw_mesh(const Frame& frame) {
+// The solid objects, then the bounding spheres over them: each sphere's depth first,
+// so that only its near side is blended, once (its far side would darken it twice).
+void Renderer::draw_objects(const Frame& frame) {
   use_mesh(frame);
-  const GLuint p = gl_->mesh;
-  glUniform1i(at(p, "shadow"), 0);
-  for (const Part& part : gl_->parts) {
-    uniform(p, "colour", part.colour);
-    glUniform1f(at(p, "specular"), static_cast<float>(part.specular));
-    glBindVertexArray(part.vao);
-    glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT, nullptr);
+  glUniform1i(at(gl_->mesh, "shadow"), 0);
+  const std::vector<Shape>& shapes = gl_->shapes;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    if (shapes[i].translucent) continue;
+    place(frame, frame.request.poses[i]);
+    draw_parts(gl_->mesh, shapes[i].parts, 1);
   }
+  glEnable(GL_BLEND);
+  // A transparent picture's alpha is the coverage: the sphere's over nothing.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    if (!shapes[i].translucent) continue;
+    place(frame, frame.request.poses[i]);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    draw_parts(gl_->mesh, shapes[i].parts, 1);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    draw_parts(gl_->mesh, shapes[i].parts, kBoundingSphereAlpha);
+  }
+  glDisable(GL_BLEND);
 }
 
-// The path, travelled and ahead of the object, and a point at every key; vertices
+// Each object's path, travelled and ahead of it, and a point at every key; vertices
 // relative to the camera.
 void Renderer::add_trail(const Frame& frame, std::vector<float>& lines,
                          std::vector<float>& points) const {
+  for (std::size_t object = 0; object < trails_.size(); ++object) {
+    add_trail(frame, trails_[object], frame.request.poses[object].position, lines, points);
+  }
+}
+
+void Renderer::add_trail(const Frame& frame, const Trail& trail, Vec3 now,
+                         std::vector<float>& lines, std::vector<float>& points) const {
   const DrawRequest& request = frame.request;
   const Vec3 origin = frame.eye.location;
   const Vec3 travelled = request.scenery.trail_travelled_colour;
   const Vec3 ahead = request.scenery.trail_ahead_colour;
-  for (std::size_t i = 1; i < trail_points_.size(); ++i) {
-    const Vec3 a = trail_points_[i - 1], b = trail_points_[i];
-    const double ta = trail_times_[i - 1], tb = trail_times_[i];
+  for (std::size_t i = 1; i < trail.points.size(); ++i) {
+    const Vec3 a = trail.points[i - 1], b = trail.points[i];
+    const double ta = trail.times[i - 1], tb = trail.times[i];
     if (tb <= request.time) {
       push_vertex(lines, a, origin, travelled);
       push_vertex(lines, b, origin, travelled);
@@ -586,12 +648,12 @@ void Renderer::add_trail(const Frame& frame, std::vector<float>& lines,
       push_vertex(lines, b, origin, ahead);
     } else {
       push_vertex(lines, a, origin, travelled);
-      push_vertex(lines, request.pose.position, origin, travelled);
-      push_vertex(lines, request.pose.position, origin, ahead);
+      push_vertex(lines, now, origin, travelled);
+      push_vertex(lines, now, origin, ahead);
       push_vertex(lines, b, origin, ahead);
     }
   }
-  for (Vec3 k : key_points_) push_vertex(points, k, origin, request.scenery.trail_key_colour);
+  for (Vec3 k : trail.keys) push_vertex(points, k, origin, request.scenery.trail_key_colour);
 }
 
 // The orbit view's: the animation camera's path, and its frustum out to the object.

@@ -65,6 +65,12 @@ bool PovraySnapshot::start(ViewedAnimation& animation, double t, bool trail, int
     folder_ = pattern;
     SceneSettings scene = plan.scene;
     write_file_if_changed(folder_ + "/" + scene.template_include, plan.template_text);
+    // Each `pov` include beside the scene, as the batch run copies it beside its frames.
+    for (const PlannedObject& object : plan.objects) {
+      if (!object.pov_include.empty()) {
+        write_file_if_changed(folder_ + "/" + object.pov_include, object.pov_text);
+      }
+    }
     if (trail) {
       write_trail(folder_ + "/f_", *plan.objects.front().interpolator, plan.timing);
       scene.trail_include = "f_trail.inc";
@@ -73,7 +79,7 @@ bool PovraySnapshot::start(ViewedAnimation& animation, double t, bool trail, int
     const double position = (t - plan.timing.start) * plan.timing.fps;
     frame.index = static_cast<std::uint64_t>(std::max(0.0, position + 1e-9));
     frame.time = t;
-    frame.poses = {animation.pose(t)};
+    frame.poses = animation.poses(t);
     frame.camera = animation.camera(t);
     std::string text;
     write_scene(text, scene, plan.objects, frame);

@@ -1,6 +1,6 @@
 // `P` in the viewer: POV-Ray's own frame of the moment shown. The scene keyframe would
 // write for that time (the same writer, output/scene_writer.hpp) goes to a temporary
-// folder with the template (and the trail), and POV-Ray renders it there in the
+// folder with the template, every object's `pov` include (and the trail), and POV-Ray renders it there in the
 // background while the window goes on; its progress and then its picture come back
 // through poll().
 #pragma once

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <limits>
 
 namespace keyframe::view {
 
@@ -11,7 +13,7 @@ namespace {
 DrawRequest common(ViewedAnimation& animation, double t) {
   DrawRequest request;
   const SceneSettings& scene = animation.plan().scene;
-  request.pose = animation.pose(t);
+  request.poses = animation.poses(t);
   request.animation_camera = animation.camera(t);
   request.ground = animation.ground();
   request.scenery = animation.plan().scenery;
@@ -26,10 +28,16 @@ DrawRequest common(ViewedAnimation& animation, double t) {
 DrawRequest animation_request(ViewedAnimation& animation, double t, double aspect, bool trail) {
   DrawRequest request = common(animation, t);
   request.eye = projection(request.animation_camera, request.planned_aspect, aspect);
-  // The planner keeps the camera out of the object's sphere: the near plane halfway to
-  // it holds the whole object, and keeps depth precise at any scale.
-  const double distance = length(request.pose.position - request.eye.location);
-  request.near = std::max(1e-6 * distance, 0.5 * (distance - request.object_radius));
+  // The planner keeps the camera out of every object's sphere: the near plane halfway
+  // to the nearest sphere holds every object, and keeps depth precise at any scale.
+  const std::deque<PlannedObject>& objects = animation.plan().objects;
+  double farthest = 0, clear = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const double distance = length(request.poses[i].position - request.eye.location);
+    farthest = std::max(farthest, distance);
+    clear = std::min(clear, distance - objects[i].radius);
+  }
+  request.near = std::max(1e-6 * farthest, 0.5 * clear);
   request.trail = trail;
   return request;
 }
@@ -38,7 +46,7 @@ DrawRequest orbit_request(ViewedAnimation& animation, double t, double aspect,
                           const OrbitCamera& orbit) {
   DrawRequest request = common(animation, t);
   const SceneSettings& scene = animation.plan().scene;
-  // Far enough that the path, the object and the camera's own path all fit in a
+  // Far enough that the paths, the objects and the camera's own path all fit in a
   // 40-degree cone.
   double reach = scene.path.radius + scene.object_radius;
   for (Vec3 c : animation.camera_path()) reach = std::max(reach, length(c - scene.path.center));

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "keyframe/output/trail_writer.hpp"
@@ -15,20 +16,33 @@ constexpr std::size_t kCameraPathPoints = 4096;
 
 }  // namespace
 
+ViewedAnimation::Object::Object(const PlannedObject& planned, ObjectShape object_shape,
+                                const FrameTiming& timing)
+    : shape(std::move(object_shape)), sampler(*planned.interpolator) {
+  const Track& track = *planned.track;
+  for (std::size_t i = 0; i < track.size(); ++i) key_positions.push_back(track.position(i));
+  trail_times = keyframe::trail_times(key_passing_times(*planned.interpolator), timing);
+  for (double t : trail_times) trail_points.push_back(sampler.position(t));
+}
+
 ViewedAnimation::ViewedAnimation(std::unique_ptr<const PlannedAnimation> plan,
-                                 std::vector<MeshPart> mesh)
+                                 std::vector<ObjectShape> shapes)
     : plan_(std::move(plan)),
-      mesh_(std::move(mesh)),
-      sampler_(*plan_->objects.front().interpolator),
       positions_(*plan_->target),
       replay_positions_(*plan_->target),
       planner_(*plan_->camera) {
-  const Track& track = this->track();
-  for (std::size_t i = 0; i < track.size(); ++i) key_positions_.push_back(track.position(i));
-
-  trail_times_ =
-      keyframe::trail_times(key_passing_times(*plan_->objects.front().interpolator), plan_->timing);
-  for (double t : trail_times_) trail_points_.push_back(sampler_.position(t));
+  if (shapes.size() != plan_->objects.size()) {
+    throw std::logic_error("ViewedAnimation: a shape for each of the plan's objects");
+  }
+  objects_.reserve(shapes.size());
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    objects_.emplace_back(plan_->objects[i], std::move(shapes[i]), plan_->timing);
+    const std::vector<double>& times = track(i).times();
+    key_count_ += times.size();
+    key_times_.insert(key_times_.end(), times.begin(), times.end());
+  }
+  std::sort(key_times_.begin(), key_times_.end());
+  key_times_.erase(std::unique(key_times_.begin(), key_times_.end()), key_times_.end());
 
   // Every frame's view in order, as the batch run asks for them: the checkpoints, and
   // the camera's path.
@@ -67,8 +81,15 @@ CameraView ViewedAnimation::camera(double t) {
   return planner_.view(clamped, replay_positions_.positions(clamped));
 }
 
-std::size_t ViewedAnimation::segment(double t) const {
-  const std::vector<double>& times = track().times();
+std::vector<Pose> ViewedAnimation::poses(double t) {
+  std::vector<Pose> poses;
+  poses.reserve(objects_.size());
+  for (Object& object : objects_) poses.push_back(object.sampler.pose(t));
+  return poses;
+}
+
+std::size_t ViewedAnimation::segment(std::size_t object, double t) const {
+  const std::vector<double>& times = track(object).times();
   if (times.size() < 2) return 0;
   const auto after = std::upper_bound(times.begin(), times.end(), t);
   const std::size_t i =
@@ -85,6 +106,16 @@ GroundRule ViewedAnimation::ground() const {
                     scene.camera_min.y - scenery.ground_below_camera * r);
   rule.finest = std::max(r, scenery.square_steps * scene.path.largest_step);
   return rule;
+}
+
+std::vector<std::string> ViewedAnimation::watched_files() const {
+  std::vector<std::string> files;
+  for (const RunFile& input : plan_->inputs) {
+    // Keys from standard input cannot be read again: nothing reloads.
+    if (input.path == "-") return {};
+    files.push_back(input.path);
+  }
+  return files;
 }
 
 }  // namespace keyframe::view

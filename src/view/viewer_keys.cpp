@@ -106,14 +106,13 @@ bool ViewerLoop::handle_key(SDL_Keycode key) {
   return false;
 }
 
-// The previous key strictly before the time (less half a frame, so a key just passed
-// is not found again), or the next one after it.
+// The previous key of any object strictly before the time (less half a frame, so a key
+// just passed is not found again), or the next one after it.
 void ViewerLoop::seek_key(SDL_Keycode key) {
   const double frame = 1 / animation_->timing().fps;
   const double t = clock_.time();
   double target = key == SDLK_PAGEUP ? animation_->start() : animation_->end();
-  for (std::size_t i = 0; i < animation_->key_count(); ++i) {
-    const double k = animation_->key_time(i);
+  for (const double k : animation_->key_times()) {
     if (key == SDLK_PAGEUP && k < t - frame / 2) target = k;
     if (key == SDLK_PAGEDOWN && k > t + frame / 2) {
       target = k;

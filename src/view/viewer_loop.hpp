@@ -58,6 +58,7 @@ class ViewerLoop {
   // viewer_overlay.cpp
   void draw_overlay();
   void draw_status();
+  void draw_labels(float width, float height);
   void draw_banner(float width);
   void draw_help(float width, float height);
   void draw_timeline(float width, float height);
@@ -65,6 +66,8 @@ class ViewerLoop {
   // The timeline: a strip along the bottom of the window.
   static constexpr float kTimelineHeight = 34;
   static constexpr float kTimelineMargin = 12;
+  // The status lists this many objects' keys at most.
+  static constexpr std::size_t kStatusObjects = 8;
 
   const AnimationOptions& options_;
   std::unique_ptr<ViewedAnimation> animation_;

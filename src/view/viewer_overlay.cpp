@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
@@ -52,6 +53,7 @@ void ViewerLoop::draw_overlay() {
   const ImGuiIO& io = ImGui::GetIO();
   const float width = io.DisplaySize.x, height = io.DisplaySize.y;
   draw_status();
+  if (!picture_texture_) draw_labels(width, height);
   if (!banner_.empty()) draw_banner(width);
   if (help_) draw_help(width, height);
   draw_timeline(width, height);
@@ -71,16 +73,26 @@ void ViewerLoop::draw_status() {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                    ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
                    ImGuiWindowFlags_NoNav);
-  const std::size_t segment = a.segment(t);
-  const MotionRates rates = a.rates(t);
   ImGui::Text("t %s / %s s   frame %llu / %llu", short_number(t, 6).c_str(),
               short_number(a.end(), 6).c_str(), static_cast<unsigned long long>(clock_.frame()),
               static_cast<unsigned long long>(clock_.frame_count()));
-  if (a.key_count() > 1) {
-    ImGui::Text("key %zu to %zu   speed %s units/s", segment, segment + 1,
-                short_number(rates.speed).c_str());
-  } else {
-    ImGui::Text("one key   speed 0 units/s");
+  // A line an object, its own keys counted, the first few of a large scene; a key file
+  // alone is unnamed.
+  const bool named = a.plan().scene.named_objects;
+  const std::size_t listed = std::min(a.object_count(), kStatusObjects);
+  for (std::size_t i = 0; i < listed; ++i) {
+    const std::string name = named ? a.plan().objects[i].name + ": " : "";
+    const std::size_t keys = a.object_key_count(i);
+    if (keys > 1) {
+      const std::size_t segment = a.segment(i, t);
+      ImGui::Text("%skey %zu to %zu of %zu   speed %s units/s", name.c_str(), segment, segment + 1,
+                  keys, short_number(a.rates(i, t).speed).c_str());
+    } else {
+      ImGui::Text("%sone key   speed 0 units/s", name.c_str());
+    }
+  }
+  if (listed < a.object_count()) {
+    ImGui::Text("and %zu objects more, %zu keys in all", a.object_count() - listed, a.key_count());
   }
   ImGui::Text("%s x%s%s%s%s", clock_.playing() ? "playing" : "paused",
               short_number(clock_.rate(), 3).c_str(), clock_.loop() ? "  loop" : "",
@@ -93,6 +105,28 @@ void ViewerLoop::draw_status() {
   }
   ImGui::TextDisabled("H: keys");
   ImGui::End();
+}
+
+// A scene file's objects named where they are (over each object's centre, which for
+// a bounding sphere is all that tells which object it stands in for).
+void ViewerLoop::draw_labels(float width, float height) {
+  ViewedAnimation& a = *animation_;
+  if (!a.plan().scene.named_objects || width <= 0 || height <= 0) return;
+  const DrawRequest seen = request(static_cast<double>(width) / height);
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  for (std::size_t i = 0; i < a.object_count(); ++i) {
+    const auto at = image_point(seen.eye, seen.poses[i].position, static_cast<int>(width),
+                                static_cast<int>(height));
+    if (!at) continue;
+    const std::string& name = a.plan().objects[i].name;
+    const ImVec2 size = ImGui::CalcTextSize(name.c_str());
+    const ImVec2 corner(static_cast<float>(at->x) - size.x / 2,
+                        static_cast<float>(at->y) - size.y / 2);
+    draw->AddRectFilled(ImVec2(corner.x - 3, corner.y - 1),
+                        ImVec2(corner.x + size.x + 3, corner.y + size.y + 1),
+                        IM_COL32(0, 0, 0, 140), 3);
+    draw->AddText(corner, IM_COL32(255, 255, 255, 255), name.c_str());
+  }
 }
 
 // Top centre, in red: a reload's errors.
@@ -121,7 +155,7 @@ void ViewerLoop::draw_help(float width, float height) {
   ImGui::End();
 }
 
-// Every key a mark, in the trail's key colour, and the time a handle.
+// Every object's keys a mark each, in the trail's key colour, and the time a handle.
 void ViewerLoop::draw_timeline(float width, float height) {
   const ViewedAnimation& a = *animation_;
   ImDrawList* draw = ImGui::GetForegroundDrawList();
@@ -134,8 +168,8 @@ void ViewerLoop::draw_timeline(float width, float height) {
     return x0 + static_cast<float>((time - a.start()) / span) * (x1 - x0);
   };
   const ImU32 key = overlay_colour(a.plan().scenery.trail_key_colour);
-  for (std::size_t i = 0; i < a.key_count(); ++i) {
-    const float x = x_of(a.key_time(i));
+  for (const double k : a.key_times()) {
+    const float x = x_of(k);
     draw->AddLine(ImVec2(x, mid - 8), ImVec2(x, mid + 8), key, 2);
   }
   const float now_x = x_of(clock_.time());

@@ -13,6 +13,27 @@
 
 namespace keyframe::view {
 
+namespace {
+
+// The bounding sphere's colour: the viewer's own (no template draws one), a magenta
+// that neither the glider, the ground nor the sky has, so it reads as a stand-in.
+constexpr Vec3 kBoundingSphereColour{0.85, 0.1, 0.75};
+
+ObjectShape object_shape(const PlannedObject& object) {
+  ObjectShape shape;
+  if (object.mesh) {
+    shape.mesh = gltf_mesh_parts(*object.mesh);
+  } else if (!object.pov_include.empty()) {
+    shape.mesh = {sphere_part("bounding sphere", kBoundingSphereColour, 0.6, object.radius)};
+    shape.bounding_sphere = true;
+  } else {
+    shape.mesh = glider_mesh(object.radius);
+  }
+  return shape;
+}
+
+}  // namespace
+
 Loaded load_viewed(const AnimationOptions& options, std::ostream& messages) {
   Loaded loaded;
   try {
@@ -21,25 +42,14 @@ Loaded load_viewed(const AnimationOptions& options, std::ostream& messages) {
       loaded.status = kExitInputError;
       return loaded;
     }
-    const PlannedObject& object = plan->objects.front();
-    std::vector<MeshPart> mesh =
-        object.mesh ? gltf_mesh_parts(*object.mesh) : glider_mesh(object.radius);
-    loaded.animation = std::make_unique<ViewedAnimation>(std::move(plan), std::move(mesh));
+    std::vector<ObjectShape> shapes;
+    for (const PlannedObject& object : plan->objects) shapes.push_back(object_shape(object));
+    loaded.animation = std::make_unique<ViewedAnimation>(std::move(plan), std::move(shapes));
   } catch (...) {
     // As the batch run reports it; a reload that meets one keeps the last animation.
     loaded.status = report_error(messages);
   }
   return loaded;
-}
-
-std::vector<std::string> watched_files(const PlannedAnimation& plan) {
-  std::vector<std::string> files;
-  for (const RunFile& input : plan.inputs) {
-    // Keys from standard input cannot be read again: nothing reloads.
-    if (input.path == "-") return {};
-    files.push_back(input.path);
-  }
-  return files;
 }
 
 std::optional<double> requested_time(const AnimationOptions& options,
@@ -74,7 +84,9 @@ std::optional<double> requested_time(const AnimationOptions& options,
 std::string describe(const ViewedAnimation& animation) {
   std::ostringstream out;
   const std::size_t keys = animation.key_count();
-  out << animation.plan().source_name << ": " << keys << (keys == 1 ? " key, " : " keys, ")
+  out << animation.plan().source_name << ": ";
+  if (animation.plan().scene.named_objects) out << animation.object_count() << " objects, ";
+  out << keys << (keys == 1 ? " key, " : " keys, ")
       << format_number(animation.end() - animation.start()) << " s";
   return out.str();
 }

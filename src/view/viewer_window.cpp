@@ -85,7 +85,7 @@ int run_window(const AnimationOptions& options, std::unique_ptr<ViewedAnimation>
   int status = kExitSuccess;
   {
     const Uint32 reload_event = SDL_RegisterEvents(1);
-    const std::vector<std::string> watched = watched_files(animation->plan());
+    const std::vector<std::string> watched = animation->watched_files();
     ViewerLoop viewer(options, std::move(animation), start, *window);
     WatchThread watch(watched, reload_event);
     status = viewer.run(reload_event);

@@ -47,7 +47,8 @@ class Viewed : public test::TempFolderTest {
       batch_states_.push_back(planner.sky_state());
     }
     batch_planner_ = std::make_unique<CameraPlanner>(*plan->camera);
-    return std::make_unique<ViewedAnimation>(std::move(plan), glider_mesh(1));
+    return std::make_unique<ViewedAnimation>(std::move(plan),
+                                             std::vector<ObjectShape>{{glider_mesh(1), false}});
   }
   std::vector<CameraView> batch_;
   std::vector<SkyKeeper> batch_states_;
@@ -115,7 +116,7 @@ TEST_F(Viewed, TheLensFramesTheObjectAsPlanned) {
   for (double t : {0.0, 0.7, 1.5, 2.9}) {
     const CameraView view = animation->camera(t);
     const Projection p = projection(view, 4.0 / 3, 4.0 / 3);
-    const Vec3 object = animation->pose(t).position;
+    const Vec3 object = animation->pose(0, t).position;
     const auto centre = image_point(p, object, width, height);
     ASSERT_TRUE(centre);
     EXPECT_NEAR(centre->x, width / 2.0, 1e-9);
@@ -139,18 +140,18 @@ TEST_F(Viewed, TheLensFramesTheObjectAsPlanned) {
 TEST_F(Viewed, TheTrailIsThePathAtTheTrailIncludesTimes) {
   auto animation = load(kOverhead, CameraMode::frame);
   ASSERT_TRUE(animation);
-  const std::vector<double>& times = animation->trail_times();
-  const std::vector<Vec3>& points = animation->trail_points();
+  const std::vector<double>& times = animation->trail_times(0);
+  const std::vector<Vec3>& points = animation->trail_points(0);
   EXPECT_EQ(times, trail_times(key_passing_times(*animation->plan().objects.front().interpolator),
                                animation->timing()));
   ASSERT_EQ(points.size(), times.size());
   for (std::size_t i = 0; i < times.size(); ++i) {
-    const Vec3 p = animation->pose(times[i]).position;
+    const Vec3 p = animation->pose(0, times[i]).position;
     EXPECT_EQ(points[i].x, p.x) << "point " << i << " at " << times[i] << " s";
     EXPECT_EQ(points[i].y, p.y) << "point " << i;
     EXPECT_EQ(points[i].z, p.z) << "point " << i;
   }
-  for (const Vec3 key : animation->key_positions()) {
+  for (const Vec3 key : animation->key_positions(0)) {
     double nearest = 1e300;
     for (const Vec3 p : points) nearest = std::min(nearest, length(p - key));
     EXPECT_LT(nearest, 1e-9) << "key at " << key.x << ", " << key.y << ", " << key.z;
@@ -168,8 +169,8 @@ TEST_F(Viewed, TheGroundIsTheTemplatesForFastAndSlowPaths) {
     const FrameTiming& timing = animation->timing();
     double step = 0;
     for (std::uint64_t i = 1; i < timing.count; ++i) {
-      step = std::max(step, length(animation->pose(timing.time(i)).position -
-                                   animation->pose(timing.time(i - 1)).position));
+      step = std::max(step, length(animation->pose(0, timing.time(i)).position -
+                                   animation->pose(0, timing.time(i - 1)).position));
     }
     const SceneSettings& scene = animation->plan().scene;
     const double r = scene.object_radius;
