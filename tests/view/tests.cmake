@@ -46,3 +46,11 @@ kf_add_test(view.scenery-edit 0 "(^|\n)scenery-edit: [^\n]*: red ground in POV-R
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/scenery-edit $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
                     ${PROJECT_SOURCE_DIR}/templates/default.inc 36 ${KF_WORK}/view/scenery-edit)
 set_tests_properties(view.scenery-edit PROPERTIES TIMEOUT 120)
+
+# Every object of a scene file drawn where the frames' camera puts it (tests/view/
+# several-objects): the glider, a `pov` include's bounding sphere and a mesh, each
+# found in its own colour about its centre as --poses' numbers project it.
+kf_add_test(view.several-objects 0 "(^|\n)several-objects: 3 objects in 3 frames, each [^\n]*: the glider, a bounding sphere and a mesh\n"
+            SKIPPABLE LABELS view
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/several-objects $<TARGET_FILE:keyframe>
+                    $<TARGET_FILE:sphere_glb> ${KF_WORK}/view/several-objects)
