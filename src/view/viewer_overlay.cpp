@@ -107,21 +107,24 @@ void ViewerLoop::draw_status() {
   ImGui::End();
 }
 
-// A scene file's objects named where they are (over each object's centre, which for
-// a bounding sphere is all that tells which object it stands in for).
+// A scene file's objects named where they are: above each object's sphere, centred on
+// it, so that a small object is not hidden by its own name (for a bounding sphere the
+// name is all that tells which object it stands in for).
 void ViewerLoop::draw_labels(float width, float height) {
   ViewedAnimation& a = *animation_;
   if (!a.plan().scene.named_objects || width <= 0 || height <= 0) return;
   const DrawRequest seen = request(static_cast<double>(width) / height);
+  const int w = static_cast<int>(width), h = static_cast<int>(height);
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   for (std::size_t i = 0; i < a.object_count(); ++i) {
-    const auto at = image_point(seen.eye, seen.poses[i].position, static_cast<int>(width),
-                                static_cast<int>(height));
-    if (!at) continue;
+    const Vec3 centre = seen.poses[i].position;
+    const auto at = image_point(seen.eye, centre, w, h);
+    const auto top = image_point(seen.eye, centre + seen.eye.up * a.plan().objects[i].radius, w, h);
+    if (!at || !top) continue;
     const std::string& name = a.plan().objects[i].name;
     const ImVec2 size = ImGui::CalcTextSize(name.c_str());
     const ImVec2 corner(static_cast<float>(at->x) - size.x / 2,
-                        static_cast<float>(at->y) - size.y / 2);
+                        static_cast<float>(std::min(top->y, at->y)) - size.y - 4);
     draw->AddRectFilled(ImVec2(corner.x - 3, corner.y - 1),
                         ImVec2(corner.x + size.x + 3, corner.y + size.y + 1),
                         IM_COL32(0, 0, 0, 140), 3);
