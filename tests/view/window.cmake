@@ -13,8 +13,15 @@ kf_add_test(view.window-povray-frame 0 "(^|\n)window-session: P: POV-Ray's frame
             SKIPPABLE LABELS view povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
                     ${PROJECT_SOURCE_DIR}/templates/default.inc p)
+# view.window-scene is a scene file of three objects: a save of its second object's key
+# file shows the object's new pose; saves of its include, its mesh and the scene file
+# reload.
+kf_add_test(view.window-scene 0 "(^|\n)window-session: scene: the title, [^\n]*new pose shown[^\n]*: 5 reloads; Q; [0-9]+ ms\n"
+            SKIPPABLE LABELS view
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
+                    ${PROJECT_SOURCE_DIR}/templates/default.inc scene)
 # A stuck window (a key press never delivered) fails here rather than at CTest's default.
-set_tests_properties(view.window-session view.window-povray-frame PROPERTIES TIMEOUT 120)
+set_tests_properties(view.window-session view.window-povray-frame view.window-scene PROPERTIES TIMEOUT 120)
 
 # The window on Wayland, under private weston compositors (tests/view/wayland-session):
 # on one with no seat it says it cannot and names X11; on one with a seat it opens, plays,
