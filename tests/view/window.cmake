@@ -20,8 +20,14 @@ kf_add_test(view.window-scene 0 "(^|\n)window-session: scene: the title, [^\n]*n
             SKIPPABLE LABELS view
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
                     ${PROJECT_SOURCE_DIR}/templates/default.inc scene)
+# view.window-scene-povray-frame is its P: the batch run's frame, with the include.
+kf_add_test(view.window-scene-povray-frame 0 "(^|\n)window-session: scene: P: the batch run's frame 30 byte for byte, ball\\.inc beside it, rendered [^\n]*; Q; [0-9]+ ms\n"
+            SKIPPABLE LABELS view povray
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/window-session $<TARGET_FILE:keyframe> ${KF_EXAMPLE}
+                    ${PROJECT_SOURCE_DIR}/templates/default.inc scene-p)
 # A stuck window (a key press never delivered) fails here rather than at CTest's default.
-set_tests_properties(view.window-session view.window-povray-frame view.window-scene PROPERTIES TIMEOUT 120)
+set_tests_properties(view.window-session view.window-povray-frame view.window-scene
+                     view.window-scene-povray-frame PROPERTIES TIMEOUT 120)
 
 # The window on Wayland, under private weston compositors (tests/view/wayland-session):
 # on one with no seat it says it cannot and names X11; on one with a seat it opens, plays,
