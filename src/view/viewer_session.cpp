@@ -15,9 +15,10 @@ namespace keyframe::view {
 
 namespace {
 
-// The bounding sphere's colour: the viewer's own (no template draws one), a magenta
-// that neither the glider, the ground nor the sky has, so it reads as a stand-in.
-constexpr Vec3 kBoundingSphereColour{0.85, 0.1, 0.75};
+// The bounding sphere's colour: the viewer's own (no template draws one), a violet
+// that neither the glider, the ground, the sky nor the trail has (its key marks are a
+// redder magenta), so it reads as a stand-in.
+constexpr Vec3 kBoundingSphereColour{0.6, 0.04, 1.0};
 
 ObjectShape object_shape(const PlannedObject& object) {
   ObjectShape shape;
@@ -85,7 +86,9 @@ std::string describe(const ViewedAnimation& animation) {
   std::ostringstream out;
   const std::size_t keys = animation.key_count();
   out << animation.plan().source_name << ": ";
-  if (animation.plan().scene.named_objects) out << animation.object_count() << " objects, ";
+  if (animation.plan().scene.named_objects) {
+    out << animation.object_count() << (animation.object_count() == 1 ? " object, " : " objects, ");
+  }
   out << keys << (keys == 1 ? " key, " : " keys, ")
       << format_number(animation.end() - animation.start()) << " s";
   return out.str();
