@@ -463,15 +463,17 @@ void Renderer::draw(const DrawRequest& request, int x, int y, int width, int hei
   const Frame frame(request);
   begin(frame, x, y, width, height);
   if (!request.transparent) draw_ground(frame);
-  // The objects, after their shadows on the ground.
+  // The objects, after their shadows on the ground; the bounding spheres last, so that
+  // the lines inside and behind them show through.
   if (!request.transparent && request.eye.location.y > request.ground.y) draw_shadow(frame);
-  draw_objects(frame);
+  draw_objects(frame, false);
   if (!request.transparent && (request.trail || request.orbit_extras)) {
     std::vector<float> lines, points;
     add_trail(frame, lines, points);
     if (request.orbit_extras) add_camera(frame, lines, points);
     draw_lines(frame, lines, points);
   }
+  draw_objects(frame, true);
   glBindVertexArray(0);
   glDisable(GL_SCISSOR_TEST);
 }
@@ -597,23 +599,25 @@ void Renderer::draw_shadow(const Frame& frame) {
   glDisable(GL_STENCIL_TEST);
 }
 
-// The solid objects, then the bounding spheres over them: each sphere's depth first,
-// so that only its near side is blended, once (its far side would darken it twice).
-void Renderer::draw_objects(const Frame& frame) {
+// The solid objects, or the bounding spheres over what is drawn: each sphere's depth
+// first, so that only its near side is blended, once (its far side would darken it
+// twice).
+void Renderer::draw_objects(const Frame& frame, bool translucent) {
   use_mesh(frame);
   glUniform1i(at(gl_->mesh, "shadow"), 0);
   const std::vector<Shape>& shapes = gl_->shapes;
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    if (shapes[i].translucent) continue;
-    place(frame, frame.request.poses[i]);
-    draw_parts(gl_->mesh, shapes[i].parts, 1);
+  if (translucent) {
+    glEnable(GL_BLEND);
+    // A transparent picture's alpha is the coverage: the sphere's over nothing.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   }
-  glEnable(GL_BLEND);
-  // A transparent picture's alpha is the coverage: the sphere's over nothing.
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   for (std::size_t i = 0; i < shapes.size(); ++i) {
-    if (!shapes[i].translucent) continue;
+    if (shapes[i].translucent != translucent) continue;
     place(frame, frame.request.poses[i]);
+    if (!translucent) {
+      draw_parts(gl_->mesh, shapes[i].parts, 1);
+      continue;
+    }
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     draw_parts(gl_->mesh, shapes[i].parts, 1);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

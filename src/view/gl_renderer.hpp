@@ -73,7 +73,7 @@ class Renderer {
   void draw_shadow(const Frame& frame);
   void use_mesh(const Frame& frame);
   void place(const Frame& frame, const Pose& pose);
-  void draw_objects(const Frame& frame);
+  void draw_objects(const Frame& frame, bool translucent);
   void add_trail(const Frame& frame, std::vector<float>& lines, std::vector<float>& points) const;
   void add_trail(const Frame& frame, const Trail& trail, Vec3 now, std::vector<float>& lines,
                  std::vector<float>& points) const;

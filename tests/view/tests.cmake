@@ -49,8 +49,9 @@ set_tests_properties(view.scenery-edit PROPERTIES TIMEOUT 120)
 
 # Every object of a scene file drawn where the frames' camera puts it (tests/view/
 # several-objects): the glider, a `pov` include's bounding sphere and a mesh, each
-# found in its own colour about its centre as --poses' numbers project it.
-kf_add_test(view.several-objects 0 "(^|\n)several-objects: 3 objects in 3 frames, each [^\n]*: the glider, a bounding sphere and a mesh\n"
+# found in its own colour about its centre as --poses' numbers project it; with
+# --trail, each object's trail through its places.
+kf_add_test(view.several-objects 0 "(^|\n)several-objects: 3 objects in 3 frames, each [^\n]*: the glider, a bounding sphere and a mesh; each object's trail through its places \\([0-9]+ of 12\\)\n"
             SKIPPABLE LABELS view
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/several-objects $<TARGET_FILE:keyframe>
                     $<TARGET_FILE:sphere_glb> ${KF_WORK}/view/several-objects)
