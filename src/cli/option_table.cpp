@@ -177,17 +177,10 @@ void add_camera_options(CLI::App& app, AnimationOptions& options, OptionTable& t
 
 // The motion between the keys: path, orientation, timing and motion blur.
 void add_motion_options(CLI::App& app, AnimationOptions& options, OptionTable& table) {
-  add_choice(app, "--translation", options.interpolation.translation,
-             {{"linear", TranslationMode::linear},
-              {"catmull-rom", TranslationMode::catmull_rom},
-              {"centripetal", TranslationMode::centripetal},
-              {"chordal", TranslationMode::chordal}},
+  add_choice(app, "--translation", options.interpolation.translation, translation_mode_words(),
              "Path through the keys: straight lines, or a Catmull-Rom spline (uniform, "
              "centripetal or chordal)");
-  add_choice(app, "--rotation", options.interpolation.rotation,
-             {{"slerp", RotationMode::slerp},
-              {"bezier", RotationMode::bezier},
-              {"squad", RotationMode::squad}},
+  add_choice(app, "--rotation", options.interpolation.rotation, rotation_mode_words(),
              "Orientation between keys: shortest-arc slerp, or the smooth Shoemake Bezier or "
              "squad curves");
   app.add_flag("--spins", options.interpolation.spins,

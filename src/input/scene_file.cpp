@@ -15,11 +15,14 @@ namespace keyframe {
 namespace {
 
 constexpr std::string_view kObject = "object";
-constexpr const char* kForm = "object NAME KEYFILE [radius R] [pov FILE] [mesh FILE] [weight W]";
+constexpr const char* kForm =
+    "object NAME KEYFILE [radius R] [pov FILE] [mesh FILE] [weight W] [translation MODE] "
+    "[rotation MODE]";
 
 // The words that may follow KEYFILE, each with its value.
-enum class Word { radius, pov, mesh, weight };
-constexpr std::array<std::string_view, 4> kWords = {"radius", "pov", "mesh", "weight"};
+enum class Word { radius, pov, mesh, weight, translation, rotation };
+constexpr std::array<std::string_view, 6> kWords = {"radius", "pov",         "mesh",
+                                                    "weight", "translation", "rotation"};
 
 bool is_blank(char c) { return c == ' ' || c == '\t'; }
 bool is_name_char(char c) {
@@ -45,7 +48,7 @@ std::optional<Word> known_word(const Token& token) {
 
 std::string quoted(std::string_view text) { return quote_token(std::string(text)); }
 
-// "'radius', 'pov', 'mesh' or 'weight'"
+// "'radius', 'pov', ... or 'rotation'"
 std::string word_list() {
   std::string list;
   for (std::size_t i = 0; i < kWords.size(); ++i) {
@@ -293,6 +296,13 @@ class ObjectLine {
         return;
       case Word::mesh:
         object.mesh = ScenePath{std::string(token.value), at(token)};
+        return;
+      // A mode's word is checked by load, which knows the modes (motion/).
+      case Word::translation:
+        object.translation = ScenePath{std::string(token.value), at(token)};
+        return;
+      case Word::rotation:
+        object.rotation = ScenePath{std::string(token.value), at(token)};
         return;
     }
   }

@@ -230,8 +230,12 @@ std::unique_ptr<const PlannedAnimation> load_animation(const AnimationOptions& o
   if (!load_scenery(options, *plan, messages)) return nullptr;
   plan->scene.template_include = include_file_name(options.template_path, "template");
   plan->timing = checked_timing(options, *plan);
-  for (PlannedObject& object : plan->objects)
-    object.interpolator.emplace(*object.track, interpolation);
+  for (PlannedObject& object : plan->objects) {
+    InterpolationOptions own = interpolation;
+    own.translation = object.translation.value_or(own.translation);
+    own.rotation = object.rotation.value_or(own.rotation);
+    object.interpolator.emplace(*object.track, own);
+  }
   plan->target.emplace(camera_target(options, *plan));
   if (options.camera.mode == CameraMode::path && !load_camera_path(options, *plan, messages)) {
     return nullptr;

@@ -14,7 +14,9 @@
 #include "keyframe/input/gltf_mesh.hpp"
 #include "keyframe/input/raw_keyframes.hpp"
 #include "keyframe/input/scene_file.hpp"
+#include "keyframe/motion/rotation_curve.hpp"
 #include "keyframe/motion/timing_warnings.hpp"
+#include "keyframe/motion/translation_curve.hpp"
 
 namespace keyframe::internal {
 
@@ -57,6 +59,26 @@ auto read_named(const ScenePath& named, const std::string& scene_path, const std
   }
 }
 
+// A scene file's `translation` or `rotation` word, one of `words` (any case, as the
+// options take them); an error at its place when it is none of them.
+template <class Mode>
+std::optional<Mode> mode_word(const std::optional<ScenePath>& written,
+                              const std::vector<std::pair<std::string, Mode>>& words,
+                              const char* what, Diagnostics& scene) {
+  if (!written) return std::nullopt;
+  std::string word = written->path;
+  std::transform(word.begin(), word.end(), word.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::string names;
+  for (const auto& [name, mode] : words) {
+    if (name == word) return mode;
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  scene.error(written->where, std::string("expected a ") + what + " mode (" + names + ", as --" +
+                                  what + " takes), found " + quote_token(written->path));
+  return std::nullopt;
+}
+
 // One scene file line's files: its keys (reported in their own file's diagnostics), its
 // `pov` include and its `mesh`. False when one has an error.
 bool read_scene_object(const SceneObject& line, const AnimationOptions& options,
@@ -66,8 +88,10 @@ bool read_scene_object(const SceneObject& line, const AnimationOptions& options,
   object.where = line.where;
   object.radius = line.radius.value_or(options.camera.object_radius);
   object.weight = line.weight;
+  object.translation = mode_word(line.translation, translation_mode_words(), "translation", scene);
+  object.rotation = mode_word(line.rotation, rotation_mode_words(), "rotation", scene);
+  bool ok = !(line.translation && !object.translation) && !(line.rotation && !object.rotation);
   const std::string what = " of object " + line.name;
-  bool ok = true;
   if (const auto text = read_named(line.keys, options.input_path, "the keyframe file" + what, plan,
                                    scene, read_input)) {
     Diagnostics keys(scene_relative(options.input_path, line.keys.path));

@@ -166,4 +166,12 @@ Quat RotationCurve::orientation(std::size_t segment, double u) const {
   return piece(first + static_cast<std::size_t>(k), x - k);
 }
 
+const std::vector<std::pair<std::string, RotationMode>>& rotation_mode_words() {
+  static const std::vector<std::pair<std::string, RotationMode>> words{
+      {"slerp", RotationMode::slerp},
+      {"bezier", RotationMode::bezier},
+      {"squad", RotationMode::squad}};
+  return words;
+}
+
 }  // namespace keyframe

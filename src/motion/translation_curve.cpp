@@ -115,4 +115,13 @@ Vec3 TranslationCurve::derivative(std::size_t segment, double u) const {
   return c.c1 + (c.c2 * 2 + c.c3 * (3 * u)) * u;
 }
 
+const std::vector<std::pair<std::string, TranslationMode>>& translation_mode_words() {
+  static const std::vector<std::pair<std::string, TranslationMode>> words{
+      {"linear", TranslationMode::linear},
+      {"catmull-rom", TranslationMode::catmull_rom},
+      {"centripetal", TranslationMode::centripetal},
+      {"chordal", TranslationMode::chordal}};
+  return words;
+}
+
 }  // namespace keyframe

@@ -27,6 +27,9 @@ struct SceneObject {
   std::optional<ScenePath> pov;   // `pov FILE`: an include that declares KF_Object
   std::optional<ScenePath> mesh;  // `mesh FILE`: a .glb/.gltf model
   double weight = 1;              // `weight W`: finite, >= 0
+  // `translation MODE`, `rotation MODE`: this object's --translation and --rotation, as
+  // written (load reads the word); none: the options'.
+  std::optional<ScenePath> translation, rotation;
 };
 
 struct SceneFile {

@@ -69,6 +69,9 @@ struct PlannedObject {
   std::optional<Interpolator> interpolator;  // over *track
   double radius = 1;  // its bounding sphere about its origin (--object-radius, or `radius`)
   double weight = 1;  // its share in the camera's framing; 0: not framed
+  // A scene file's `translation` and `rotation`, over the options' for this object.
+  std::optional<TranslationMode> translation;
+  std::optional<RotationMode> rotation;
   // `pov FILE`: its name as the frame includes it, beside the frames as the template
   // is, and its text (which declares KF_Object for this object); empty: the template's
   // KF_Object.

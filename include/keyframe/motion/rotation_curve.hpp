@@ -30,6 +30,8 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "keyframe/base/math.hpp"
@@ -39,6 +41,9 @@
 namespace keyframe {
 
 enum class RotationMode { slerp, bezier, squad };
+
+// Each mode by its word, as --rotation and a scene file's `rotation` write it.
+const std::vector<std::pair<std::string, RotationMode>>& rotation_mode_words();
 
 class RotationCurve {
  public:

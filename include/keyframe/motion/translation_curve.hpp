@@ -27,6 +27,8 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "keyframe/base/math.hpp"
@@ -35,6 +37,9 @@
 namespace keyframe {
 
 enum class TranslationMode { linear, catmull_rom, centripetal, chordal };
+
+// Each mode by its word, as --translation and a scene file's `translation` write it.
+const std::vector<std::pair<std::string, TranslationMode>>& translation_mode_words();
 
 class TranslationCurve {
  public:

@@ -47,7 +47,9 @@ std::string error_on_line_2(const std::string& line) {
   return p.diagnostics.format(p.diagnostics.items().front());
 }
 
-const std::string kForm = "object NAME KEYFILE [radius R] [pov FILE] [mesh FILE] [weight W]";
+const std::string kForm =
+    "object NAME KEYFILE [radius R] [pov FILE] [mesh FILE] [weight W] [translation MODE] "
+    "[rotation MODE]";
 
 void expect_at(const SourcePosition& where, std::uint32_t line, std::uint32_t column) {
   EXPECT_EQ(where.line, line);
@@ -186,7 +188,7 @@ TEST(SceneFile, ANameTheFramesUseForThemselvesIsReserved) {
 
 TEST(SceneFile, AnUnknownWordIsAnErrorWithTheNearestKnownWord) {
   const std::string expected =
-      "scene.txt:2:20: error: expected one of 'radius', 'pov', 'mesh' or 'weight' after "
+      "scene.txt:2:20: error: expected one of 'radius', 'pov', 'mesh', 'weight', 'translation' or 'rotation' after "
       "KEYFILE, found ";
   EXPECT_EQ(error_on_line_2("object ball b.key  raduis 2"),
             expected + "'raduis'; did you mean 'radius'?");

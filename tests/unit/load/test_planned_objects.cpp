@@ -102,6 +102,38 @@ TEST_F(SceneLoad, FramesTheNamedObjectAloneForChaseAndTrackByName) {
   EXPECT_THROW(load("object a a.key\n"), UsageError);
 }
 
+// `translation` and `rotation` over the options' for one object: its curves are those
+// of its key file run alone with those options.
+TEST_F(SceneLoad, AnObjectsOwnModesAreThoseOfItsKeyFileAloneWithThem) {
+  file("scene/c.key",
+       "0, 0,0,0, 0,1,0, 0\n1, 4,0,0, 0,1,0, 90\n2, 4,4,0, 1,0,0, 90\n3, 0,4,4, 0,0,1, 45\n");
+  const auto scene =
+      load("object a c.key translation Catmull-Rom rotation squad\nobject b c.key\n");
+  ASSERT_TRUE(scene) << messages_.str();
+  options_.input_path = in_scene("c.key");
+  const auto plain = load_animation(options_, messages_);
+  options_.interpolation.translation = TranslationMode::catmull_rom;
+  options_.interpolation.rotation = RotationMode::squad;
+  const auto own = load_animation(options_, messages_);
+  ASSERT_TRUE(plain && own) << messages_.str();
+  Sampler a(*scene->objects[0].interpolator), b(*scene->objects[1].interpolator);
+  Sampler alone_plain(*plain->objects[0].interpolator), alone_own(*own->objects[0].interpolator);
+  for (double t = 0; t <= 3; t += 0.125) {
+    const Pose pa = a.pose(t), pb = b.pose(t), po = alone_own.pose(t), pp = alone_plain.pose(t);
+    EXPECT_EQ(pa.position.x, po.position.x) << t;
+    EXPECT_EQ(pa.position.y, po.position.y) << t;
+    EXPECT_EQ(pa.orientation.w, po.orientation.w) << t;
+    EXPECT_EQ(pb.position.x, pp.position.x) << t;
+    EXPECT_EQ(pb.orientation.w, pp.orientation.w) << t;
+  }
+  messages_.str("");
+  EXPECT_FALSE(load("object a c.key translation spline\n"));
+  EXPECT_NE(messages_.str().find(":1:28: error: expected a translation mode (linear, catmull-rom, "
+                                 "centripetal, chordal, as --translation takes), found 'spline'"),
+            std::string::npos)
+      << messages_.str();
+}
+
 TEST_F(SceneLoad, TwoIncludesOfOneFileNameFromTwoFoldersAreRefused) {
   std::filesystem::create_directories(dir_ / "scene/other");
   file("scene/other/ball.inc", "#declare KF_Object = sphere { 0, 1 }\n");
