@@ -36,18 +36,11 @@
 
 #include "checker.hpp"
 #include "scene_text.hpp"
+#include "vec3.hpp"
 
 namespace {
 
-struct V {
-  double x = 0, y = 0, z = 0;
-};
-V operator-(V a, V b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V operator+(V a, V b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V operator*(V a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-double dot(V a, V b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V cross(V a, V b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-double norm(V a) { return std::sqrt(dot(a, a)); }
+using V = keyframe::test::V3;
 double angle_degrees(V a, V b) { return std::atan2(norm(cross(a, b)), dot(a, b)) * 180 / M_PI; }
 
 struct Frame {

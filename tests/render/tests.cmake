@@ -25,6 +25,25 @@ foreach(scale_case "mm|1e-3|2e-4" "unit|1|0.1" "hundred|100|1" "far|1e5|1")
   endforeach()
 endforeach()
 
+# A scene file's group: every member's ball in every frame and sub-frame, the group
+# at --framing where the reach's envelope is tight, and the camera as smooth as a
+# smoothing allows, on paths of a millimetre and of 1e5 units (tests/render/group-framing-check).
+foreach(group_case apart2 apart3 cross2 cross3 orbit2 orbit3)
+  foreach(scale_case "mm|1e-3" "far|1e5")
+    string(REPLACE "|" ";" fields "${scale_case}")
+    list(GET fields 0 scale_name)
+    list(GET fields 1 scale)
+    foreach(mode frame track)
+      set(name render.group-${group_case}-${mode}-${scale_name})
+      add_test(NAME ${name}
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/group-framing-check $<TARGET_FILE:keyframe>
+                       $<TARGET_FILE:group_framing_check> $<TARGET_FILE:group_smooth_check>
+                       ${group_case} ${mode} ${scale} ${KF_WORK}/group-framing/${group_case}-${mode}-${scale_name})
+      set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;povray")
+    endforeach()
+  endforeach()
+endforeach()
+
 # The default scenery shows motion from a close camera at every scale: near the ground
 # at the start of the path, and high in the middle of the longest one.
 foreach(scenery_case "mm|1e-3|2e-4|0003|0006" "unit|1|0.1|0003|0006" "hundred|100|1|0003|0006"
