@@ -57,3 +57,16 @@ kf_bad_test(keys-unwritable 1 "keyframe: error: cannot create a file beside '/pr
             --keys /proc/keys.csv ${KF_EXAMPLE} @OUT@/a_)
 kf_bad_test(poses-unwritable 1 "keyframe: error: cannot create a file beside '/proc/poses.csv'"
             --poses /proc/poses.csv ${KF_EXAMPLE} @OUT@/a_)
+# A scene file's objects move as their key files do alone, with the same options, and
+# hold their last pose after their last key (tests/poses/scene-equals-alone).
+set(KF_SCENE_ALONE_PASS "fly: [0-9]+ frames[^\n]*: ok\n[^\n]*stop: [0-9]+ frames[^\n]*, [1-9][0-9]* held[^\n]*: ok\n[^\n]*spin[^\n]*: ok\n[^\n]*zig[^\n]*: ok")
+foreach(case "default|" "smooth|--translation catmull-rom --rotation bezier --ease ease --fps 24"
+        "squad|--translation centripetal --rotation squad --ease ease-in-out --spins"
+        "whole|--speed constant --ease ease-out --ease-scope whole --tangents time --translation chordal")
+  string(REGEX REPLACE "[|].*" "" label "${case}")
+  string(REGEX REPLACE "^[^|]*[|]" "" options "${case}")
+  separate_arguments(options UNIX_COMMAND "${options}")
+  kf_add_test(poses.scene-equals-alone-${label} 0 "${KF_SCENE_ALONE_PASS}" LABELS cli
+              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poses/scene-equals-alone $<TARGET_FILE:keyframe>
+                      ${KF_WORK}/scene-equals-alone-${label} ${options})
+endforeach()
