@@ -1,23 +1,35 @@
-# Every bad input in bad/: NAME.key gives the message in NAME.expect, status 1, no output.
-file(GLOB KF_BAD_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.key)
-foreach(bad ${KF_BAD_INPUTS})
-  get_filename_component(name ${bad} NAME_WE)
-  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/bad/${name}.expect expected)
-  # An edited .expect file reconfigures, so the test never runs an old regex.
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/${name}.expect)
-  string(STRIP "${expected}" expected)
-  kf_bad_test(${name} 1 "${expected}" ${bad} @OUT@/a_)
-endforeach()
-# Every bad camera path in bad/camera/: NAME.txt with --camera path:NAME.txt gives the
-# message in NAME.expect, status 1, no output.
-file(GLOB KF_BAD_CAMERA_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/bad/camera/*.txt)
-foreach(bad ${KF_BAD_CAMERA_PATHS})
-  get_filename_component(name ${bad} NAME_WE)
-  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/bad/camera/${name}.expect expected)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/camera/${name}.expect)
-  string(STRIP "${expected}" expected)
-  kf_bad_test(camera-path-${name} 1 "${expected}" --camera path:${bad} ${KF_EXAMPLE} @OUT@/a_)
-endforeach()
+# kf_bad_files(DIR EXT PREFIX ARGS...): every DIR/NAME.EXT gives the message in
+# DIR/NAME.expect, status 1, no output: the test bad.PREFIXNAME runs keyframe ARGS, in
+# which @FILE@ is DIR/NAME.EXT.
+function(kf_bad_files dir ext prefix)
+  file(GLOB files ${dir}/*.${ext})
+  foreach(bad ${files})
+    get_filename_component(name ${bad} NAME_WE)
+    file(READ ${dir}/${name}.expect expected)
+    # An edited .expect file reconfigures, so the test never runs an old regex.
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${dir}/${name}.expect)
+    string(STRIP "${expected}" expected)
+    string(REPLACE "@FILE@" "${bad}" args "${ARGN}")
+    kf_bad_test(${prefix}${name} 1 "${expected}" ${args})
+  endforeach()
+endfunction()
+# Every bad input in bad/.
+kf_bad_files(${CMAKE_CURRENT_SOURCE_DIR}/bad key "" @FILE@ @OUT@/a_)
+# Every bad camera path in bad/camera/, with --camera path:NAME.txt.
+kf_bad_files(${CMAKE_CURRENT_SOURCE_DIR}/bad/camera txt camera-path- --camera path:@FILE@ ${KF_EXAMPLE} @OUT@/a_)
+# Every bad scene file in bad/scene/ (the key files and include beside them are what
+# the scenes name): the scene file's own errors at its line:col, a named key file's at
+# its own; every bad line and every bad file reported, not the first alone.
+kf_bad_files(${CMAKE_CURRENT_SOURCE_DIR}/bad/scene txt scene- @FILE@ @OUT@/a_)
+# --camera chase:NAME and track:NAME name an object of the scene file.
+set(KF_SCENE_TWO ${CMAKE_CURRENT_SOURCE_DIR}/bad/scene/two-objects.scene)
+kf_bad_test(scene-chase-nobody 2 "keyframe: error: --camera: [^ ]*two-objects.scene has no object named 'nobody' \\(its objects: a, b\\)"
+            --camera chase:nobody ${KF_SCENE_TWO} @OUT@/a_)
+kf_bad_test(scene-track-nobody 2 "keyframe: error: --camera: [^ ]*two-objects.scene has no object named 'nobody' \\(its objects: a, b\\)"
+            --camera track:nobody ${KF_SCENE_TWO} @OUT@/a_)
+kf_bad_test(scene-track-name-of-a-key-file 2
+            "keyframe: error: --camera track:a names an object of a scene file, and [^ ]*fly-by.key is a key file: its one object is filmed with --camera track"
+            --camera track:a ${KF_EXAMPLE} @OUT@/a_)
 include(bad/options.cmake)
 
 # Bad inputs too big or too odd to keep in the repository, made at configure time.
