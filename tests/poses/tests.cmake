@@ -66,3 +66,16 @@ kf_cli_test(scene-poses-stdout 0 "\nobject,frame,time,x,y,z,qw,qx,qy,qz,camera_x
             --poses - ${KF_TWO_OBJECTS} @OUT@/s_)
 kf_bad_test(poses-over-pov-copy 2 "keyframe: error: --poses: '[^']*/ball.inc' would overwrite object ball's pov include beside the frames"
             --poses @OUT@/ball.inc ${CMAKE_CURRENT_LIST_DIR}/pov-object.txt @OUT@/a_)
+# A scene file's objects move as their key files do alone, with the same options, and
+# hold their last pose after their last key (tests/poses/scene-equals-alone).
+set(KF_SCENE_ALONE_PASS "fly: [0-9]+ frames[^\n]*: ok\n[^\n]*stop: [0-9]+ frames[^\n]*, [1-9][0-9]* held[^\n]*: ok\n[^\n]*spin[^\n]*: ok\n[^\n]*zig[^\n]*: ok")
+foreach(case "default|" "smooth|--translation catmull-rom --rotation bezier --ease ease --fps 24"
+        "squad|--translation centripetal --rotation squad --ease ease-in-out --spins"
+        "whole|--speed constant --ease ease-out --ease-scope whole --tangents time --translation chordal")
+  string(REGEX REPLACE "[|].*" "" label "${case}")
+  string(REGEX REPLACE "^[^|]*[|]" "" options "${case}")
+  separate_arguments(options UNIX_COMMAND "${options}")
+  kf_add_test(poses.scene-equals-alone-${label} 0 "${KF_SCENE_ALONE_PASS}" LABELS cli
+              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poses/scene-equals-alone $<TARGET_FILE:keyframe>
+                      ${KF_WORK}/scene-equals-alone-${label} ${options})
+endforeach()
