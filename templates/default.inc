@@ -14,9 +14,9 @@
 // see the object alone).
 //
 // With --trail the frame includes the trail before this file (KF_Trail_Points and the
-// rest, docs/povray.md), and the path is drawn as a thin line through the object's
-// centre, the part already travelled in orange and the rest in cyan, with a small
-// magenta marker at every key.
+// rest, or a scene file's KF_Trails arrays, docs/povray.md), and each object's path is
+// drawn as a thin line through its centre, the part already travelled in orange and
+// the rest in cyan, with a small magenta marker at every key.
 
 // The scenery's numbers. The viewer (keyframe-view) reads the block between the two
 // marker lines below from the template it is given and draws its window's ground, sky,
@@ -179,7 +179,7 @@ global_settings { assumed_gamma 1.0 }
   }
 #end
 
-#ifdef (KF_Trail_Points)
+#if (defined(KF_Trail_Points) | defined(KF_Trails))
   // Thin on screen at any scale and through any lens: every radius is its point's
   // distance from the camera times the world size of one pixel at unit distance.
   // KF_Camera_Angle spans the image's width; a 640-wide image (4:3, 480 lines) is the
@@ -208,35 +208,50 @@ global_settings { assumed_gamma 1.0 }
     #end
   #end
 
-  union {
-    // The first point is the first frame's: travelled in every frame.
-    KF_Trail_Piece(KF_Trail_Points[0], KF_Trail_Points[0], KF_Trail_Travelled)
-    #local KF_I = 1;
-    #while (KF_I < KF_Trail_Count)
-      #local KF_A = KF_Trail_Points[KF_I - 1];
-      #local KF_B = KF_Trail_Points[KF_I];
-      #if (KF_Trail_Times[KF_I] <= KF_Time)
-        KF_Trail_Piece(KF_A, KF_B, KF_Trail_Travelled)
-      #elseif (KF_Trail_Times[KF_I - 1] >= KF_Time)
-        KF_Trail_Piece(KF_A, KF_B, KF_Trail_Ahead)
-      #else
-        // The object is between two samples (a long run's trail is sampled more
-        // sparsely than its frames): the colour changes where it is.
-        KF_Trail_Piece(KF_A, KF_Position, KF_Trail_Travelled)
-        KF_Trail_Piece(KF_Position, KF_B, KF_Trail_Ahead)
+  // One object's trail: its points at their times, split where it is now (KF_Here),
+  // and its keys.
+  #macro KF_Trail_Draw(KF_Points, KF_Times, KF_Keys, KF_Here)
+    union {
+      // The first point is the first frame's: travelled in every frame.
+      KF_Trail_Piece(KF_Points[0], KF_Points[0], KF_Trail_Travelled)
+      #local KF_I = 1;
+      #while (KF_I < dimension_size(KF_Points, 1))
+        #local KF_A = KF_Points[KF_I - 1];
+        #local KF_B = KF_Points[KF_I];
+        #if (KF_Times[KF_I] <= KF_Time)
+          KF_Trail_Piece(KF_A, KF_B, KF_Trail_Travelled)
+        #elseif (KF_Times[KF_I - 1] >= KF_Time)
+          KF_Trail_Piece(KF_A, KF_B, KF_Trail_Ahead)
+        #else
+          // The object is between two samples (a long run's trail is sampled more
+          // sparsely than its frames): the colour changes where it is.
+          KF_Trail_Piece(KF_A, KF_Here, KF_Trail_Travelled)
+          KF_Trail_Piece(KF_Here, KF_B, KF_Trail_Ahead)
+        #end
+        #local KF_I = KF_I + 1;
       #end
-      #local KF_I = KF_I + 1;
-    #end
-    #local KF_I = 0;
-    #while (KF_I < KF_Trail_Key_Count)
-      #local KF_D = vlength(KF_Trail_Keys[KF_I] - KF_Camera_Location);
-      #if (KF_D > 0)
-        sphere { KF_Trail_Keys[KF_I], KF_Marker * KF_D texture { KF_Trail_Key } }
+      #local KF_I = 0;
+      #while (KF_I < dimension_size(KF_Keys, 1))
+        #local KF_D = vlength(KF_Keys[KF_I] - KF_Camera_Location);
+        #if (KF_D > 0)
+          sphere { KF_Keys[KF_I], KF_Marker * KF_D texture { KF_Trail_Key } }
+        #end
+        #local KF_I = KF_I + 1;
       #end
-      #local KF_I = KF_I + 1;
+      // A shadow or a reflection would change pixels away from the trail itself.
+      no_shadow
+      no_reflection
+    }
+  #end
+
+  #ifdef (KF_Trails)
+    // A scene file's: every object's trail, each split where that object is.
+    #local KF_T = 0;
+    #while (KF_T < KF_Trails)
+      KF_Trail_Draw(KF_Trails_Points[KF_T], KF_Trails_Times[KF_T], KF_Trails_Keys[KF_T], KF_Trails_Position[KF_T])
+      #local KF_T = KF_T + 1;
     #end
-    // A shadow or a reflection would change pixels away from the trail itself.
-    no_shadow
-    no_reflection
-  }
+  #else
+    KF_Trail_Draw(KF_Trail_Points, KF_Trail_Times, KF_Trail_Keys, KF_Position)
+  #end
 #end

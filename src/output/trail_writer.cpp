@@ -1,4 +1,4 @@
-// Trail stage: the path sampled once for the whole clip, written as one include.
+// Trail stage: each path sampled once for the whole clip, written as one include.
 #include "keyframe/output/trail_writer.hpp"
 
 #include <algorithm>
@@ -48,21 +48,30 @@ std::vector<double> trail_times(const std::vector<double>& key_times, const Fram
 
 namespace {
 
-// "#declare NAME = array[N] {\n  a,\n  b\n}\n": one value a line, so a diff of two
-// trails shows which points moved.
+// "array[N] {\n  a,\n  b\n}": one value a line, so a diff of two trails shows which
+// points moved; `indent` before each line but the first, for an array inside another.
+template <typename Values, typename Append>
+void append_values(std::string& out, const std::string& indent, const Values& values,
+                   Append append) {
+  out += "array[";
+  out += std::to_string(values.size());
+  out += "] {\n";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    out += indent + "  ";
+    append(out, values[i]);
+    out += i + 1 < values.size() ? ",\n" : "\n";
+  }
+  out += indent + "}";
+}
+
+// "#declare NAME = array[N] {...}\n".
 template <typename Values, typename Append>
 void append_array(std::string& out, const char* name, const Values& values, Append append) {
   out += "#declare ";
   out += name;
-  out += " = array[";
-  out += std::to_string(values.size());
-  out += "] {\n";
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    out += "  ";
-    append(out, values[i]);
-    out += i + 1 < values.size() ? ",\n" : "\n";
-  }
-  out += "}\n";
+  out += " = ";
+  append_values(out, "", values, append);
+  out += "\n";
 }
 
 void append_count(std::string& out, const char* name, std::size_t count) {
@@ -73,31 +82,93 @@ void append_count(std::string& out, const char* name, std::size_t count) {
   out += ";\n";
 }
 
+// One object's trail: its path at trail_times(), and its keys.
+struct ObjectTrail {
+  std::vector<double> times;
+  std::vector<Vec3> points;
+  std::vector<Vec3> keys;
+  std::vector<double> key_times;
+};
+
+ObjectTrail sample_trail(const Interpolator& interpolator, const FrameTiming& timing,
+                         std::size_t max_points) {
+  ObjectTrail trail;
+  trail.times = trail_times(key_passing_times(interpolator), timing, max_points);
+  Sampler sampler(interpolator);
+  trail.points.reserve(trail.times.size());
+  for (const double t : trail.times) trail.points.push_back(sampler.position(t));
+  const Track& track = interpolator.track();
+  for (std::size_t i = 0; i < track.size(); ++i) trail.keys.push_back(track.position(i));
+  trail.key_times = track.times();
+  return trail;
+}
+
+// "#declare NAME = array[objects] { array[n] {...}, ... }\n": one array an object, its
+// trail's `part`.
+template <typename Values, typename Append>
+void append_per_object(std::string& out, const char* name, const std::vector<ObjectTrail>& trails,
+                       Values ObjectTrail::*part, Append append) {
+  out += "#declare ";
+  out += name;
+  out += " = array[";
+  out += std::to_string(trails.size());
+  out += "] {\n";
+  for (std::size_t i = 0; i < trails.size(); ++i) {
+    out += "  ";
+    append_values(out, "  ", trails[i].*part, append);
+    out += i + 1 < trails.size() ? ",\n" : "\n";
+  }
+  out += "}\n";
+}
+
 }  // namespace
 
 std::string trail_include(const Interpolator& interpolator, const FrameTiming& timing,
                           std::size_t max_points) {
-  const Track& track = interpolator.track();
-  const std::vector<double> times =
-      trail_times(key_passing_times(interpolator), timing, max_points);
-  Sampler sampler(interpolator);
-  std::vector<Vec3> points;
-  points.reserve(times.size());
-  for (const double t : times) points.push_back(sampler.position(t));
-
+  const ObjectTrail trail = sample_trail(interpolator, timing, max_points);
   std::string out;
   out +=
       "// The trail of an animation made by keyframe (--trail): its path, sampled, and its\n"
       "// keys. Every frame includes it before the template; regenerate it rather than edit it.\n";
-  append_count(out, "KF_Trail_Count", points.size());
-  append_array(out, "KF_Trail_Points", points, append_vector);
-  append_array(out, "KF_Trail_Times", times, append_number);
-  append_count(out, "KF_Trail_Key_Count", track.size());
-  std::vector<Vec3> keys;
-  for (std::size_t i = 0; i < track.size(); ++i) keys.push_back(track.position(i));
-  append_array(out, "KF_Trail_Keys", keys, append_vector);
-  append_array(out, "KF_Trail_Key_Times", track.times(), append_number);
+  append_count(out, "KF_Trail_Count", trail.points.size());
+  append_array(out, "KF_Trail_Points", trail.points, append_vector);
+  append_array(out, "KF_Trail_Times", trail.times, append_number);
+  append_count(out, "KF_Trail_Key_Count", trail.keys.size());
+  append_array(out, "KF_Trail_Keys", trail.keys, append_vector);
+  append_array(out, "KF_Trail_Key_Times", trail.key_times, append_number);
   return out;
+}
+
+std::string scene_trail_include(const std::deque<PlannedObject>& objects, const FrameTiming& timing,
+                                std::size_t max_points) {
+  std::vector<ObjectTrail> trails;
+  std::vector<std::string> names, positions;
+  for (const PlannedObject& object : objects) {
+    trails.push_back(sample_trail(*object.interpolator, timing, max_points));
+    names.push_back("\"" + object.name + "\"");
+    positions.push_back("KF_" + object.name + "_Position");
+  }
+  const auto append_text = [](std::string& out, const std::string& text) { out += text; };
+  std::string out;
+  out +=
+      "// The trails of a scene made by keyframe (--trail): each object's path, sampled, and\n"
+      "// its keys, in the scene file's order. Every frame includes it before the template;\n"
+      "// regenerate it rather than edit it.\n";
+  append_count(out, "KF_Trails", trails.size());
+  append_array(out, "KF_Trails_Name", names, append_text);
+  out += "// Where each object is in the frame that includes this file, which declares it first.\n";
+  append_array(out, "KF_Trails_Position", positions, append_text);
+  append_per_object(out, "KF_Trails_Points", trails, &ObjectTrail::points, append_vector);
+  append_per_object(out, "KF_Trails_Times", trails, &ObjectTrail::times, append_number);
+  append_per_object(out, "KF_Trails_Keys", trails, &ObjectTrail::keys, append_vector);
+  append_per_object(out, "KF_Trails_Key_Times", trails, &ObjectTrail::key_times, append_number);
+  return out;
+}
+
+std::string trail_include(const PlannedAnimation& plan, std::size_t max_points) {
+  if (!plan.scene.named_objects)
+    return trail_include(*plan.objects.front().interpolator, plan.timing, max_points);
+  return scene_trail_include(plan.objects, plan.timing, max_points);
 }
 
 std::string trail_path(std::string_view prefix) {
@@ -106,9 +177,8 @@ std::string trail_path(std::string_view prefix) {
   return path;
 }
 
-void write_trail(const std::string& prefix, const Interpolator& interpolator,
-                 const FrameTiming& timing) {
-  write_file_if_changed(trail_path(prefix), trail_include(interpolator, timing));
+void write_trail(const std::string& prefix, const PlannedAnimation& plan) {
+  write_file_if_changed(trail_path(prefix), trail_include(plan));
 }
 
 void remove_stale_trail(const std::string& prefix) {

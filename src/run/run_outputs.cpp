@@ -59,7 +59,7 @@ void RunOutputs::open_frames() {
   }
   if (options_.trail) {
     created_.note_if_new(trail_path(prefix));
-    write_trail(prefix, *plan_.objects.front().interpolator, plan_.timing);
+    write_trail(prefix, plan_);
   }
   frames_.emplace(prefix, plan_.timing.count, digits_, options_.blur.subframes);
 }

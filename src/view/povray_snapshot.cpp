@@ -66,7 +66,7 @@ bool PovraySnapshot::start(ViewedAnimation& animation, double t, bool trail, int
     SceneSettings scene = plan.scene;
     write_file_if_changed(folder_ + "/" + scene.template_include, plan.template_text);
     if (trail) {
-      write_trail(folder_ + "/f_", *plan.objects.front().interpolator, plan.timing);
+      write_trail(folder_ + "/f_", plan);
       scene.trail_include = "f_trail.inc";
     }
     FrameState frame;

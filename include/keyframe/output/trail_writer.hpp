@@ -1,4 +1,4 @@
-// The trail (--trail): the object's path sampled over the whole clip, and its keys,
+// The trail (--trail): each object's path sampled over the whole clip, and its keys,
 // written once beside the frames as a POV-Ray include that every frame includes
 // before the template. The template decides how (and whether) to draw it.
 //
@@ -8,10 +8,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "keyframe/load/planned_animation.hpp"
 #include "keyframe/motion/interpolate.hpp"
 #include "keyframe/motion/sampler.hpp"
 
@@ -38,15 +40,27 @@ std::vector<double> trail_times(const std::vector<double>& key_times, const Fram
 std::string trail_include(const Interpolator& interpolator, const FrameTiming& timing,
                           std::size_t max_points = kTrailMaxPoints);
 
+// A scene file's include: KF_Trails (how many objects), and one entry an object, in
+// the scene file's order: KF_Trails_Name (its NAME, a string), KF_Trails_Position (the
+// identifier KF_<NAME>_Position, which each frame declares before it includes the
+// trail, so that the template need not know the names), and KF_Trails_Points,
+// KF_Trails_Times, KF_Trails_Keys and KF_Trails_Key_Times (each an array, as the one
+// object's above). The counts are the arrays' dimension_size().
+std::string scene_trail_include(const std::deque<PlannedObject>& objects, const FrameTiming& timing,
+                                std::size_t max_points = kTrailMaxPoints);
+
+// The plan's: a key file's trail_include() of its one object, a scene file's
+// scene_trail_include() (plan.scene.named_objects).
+std::string trail_include(const PlannedAnimation& plan, std::size_t max_points = kTrailMaxPoints);
+
 // Its file name beside the frames: PREFIX + "trail.inc" ("out/f_" -> "out/f_trail.inc").
 // Not a frame name (no digits after the prefix), so removing stale frames spares it.
 std::string trail_path(std::string_view prefix);
 
-// Writes trail_path(prefix) as write_file_if_changed() does (whole or not at all, and
-// an unchanged trail keeps its mtime, so no frame is rendered again for it).
-// Throws std::runtime_error naming the path.
-void write_trail(const std::string& prefix, const Interpolator& interpolator,
-                 const FrameTiming& timing);
+// Writes the plan's trail_include() to trail_path(prefix) as write_file_if_changed()
+// does (whole or not at all, and an unchanged trail keeps its mtime, so no frame is
+// rendered again for it). Throws std::runtime_error naming the path.
+void write_trail(const std::string& prefix, const PlannedAnimation& plan);
 
 // A run without --trail removes the trail an earlier run with the same prefix left:
 // keyframe owns that name, and an include no frame uses would be only misleading

@@ -1,5 +1,6 @@
 // The trail's sample times and its include.
 #include <algorithm>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -133,6 +134,43 @@ TEST(TrailInclude, PointsAreWhereTheSamplerPutsTheObject) {
   std::string expected;
   append_vector(expected, sampler.position(timing.time(45)));
   EXPECT_NE(text.find("  " + expected + ",\n"), std::string::npos) << expected;
+}
+
+// A scene of two objects whose trails differ: each named, each its own points and keys.
+TEST(SceneTrailInclude, DeclaresEveryObjectsTrailInTheScenesOrder) {
+  std::deque<PlannedObject> objects;
+  const char* const keys[] = {"0, 0,0,0, 0,1,0, 0\n1, 1,0,0, 0,1,0, 0\n",
+                              "0, 0,5,0, 0,1,0, 0\n0.5, 0,6,0, 0,1,0, 0\n1, 0,7,0, 0,1,0, 0\n"};
+  for (const char* name : {"glider", "ball"}) {
+    PlannedObject& object = objects.emplace_back();
+    object.name = name;
+    object.track = make_track(keys[objects.size() - 1]);
+    object.interpolator.emplace(*object.track, InterpolationOptions{});
+  }
+  const FrameTiming timing = *frame_timing(0, 1, 2, 1000);
+  const std::string text = scene_trail_include(objects, timing);
+  // Each declaration whole, one value a line.
+  for (const char* declaration :
+       {"#declare KF_Trails = 2;\n",
+        "#declare KF_Trails_Name = array[2] {\n  \"glider\",\n  \"ball\"\n}\n",
+        "#declare KF_Trails_Position = array[2] {\n  KF_glider_Position,\n"
+        "  KF_ball_Position\n}\n",
+        "#declare KF_Trails_Points = array[2] {\n"
+        "  array[3] {\n    <0, 0, 0>,\n    <0.5, 0, 0>,\n    <1, 0, 0>\n  },\n"
+        "  array[3] {\n    <0, 5, 0>,\n    <0, 6, 0>,\n    <0, 7, 0>\n  }\n}\n",
+        "#declare KF_Trails_Times = array[2] {\n"
+        "  array[3] {\n    0,\n    0.5,\n    1\n  },\n"
+        "  array[3] {\n    0,\n    0.5,\n    1\n  }\n}\n",
+        "#declare KF_Trails_Keys = array[2] {\n"
+        "  array[2] {\n    <0, 0, 0>,\n    <1, 0, 0>\n  },\n"
+        "  array[3] {\n    <0, 5, 0>,\n    <0, 6, 0>,\n    <0, 7, 0>\n  }\n}\n",
+        "#declare KF_Trails_Key_Times = array[2] {\n"
+        "  array[2] {\n    0,\n    1\n  },\n"
+        "  array[3] {\n    0,\n    0.5,\n    1\n  }\n}\n"}) {
+    EXPECT_NE(text.find(declaration), std::string::npos) << declaration << "\nnot in\n" << text;
+  }
+  // A scene's include names none of a key file's: a template tells the two apart.
+  EXPECT_EQ(text.find("KF_Trail_"), std::string::npos) << text;
 }
 
 TEST(TrailPath, IsBesideTheFrames) {
