@@ -1,6 +1,6 @@
 // golden_compare EXPECTED_DIR ACTUAL_DIR TOLERANCE
 //
-// Compares two directories of scene files: the same file names, and in each pair of
+// Compares two directories of scene files (the frames and the trail include): the same file names, and in each pair of
 // files the same text, except that numbers may differ by up to TOLERANCE (absolute).
 // Prints the first difference of each file as FILE:LINE: ... and exits 1 if any.
 #include <cmath>
@@ -69,7 +69,14 @@ std::string read(const fs::path& p) {
 std::set<std::string> scene_files(const fs::path& dir) {
   std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() == ".pov") names.insert(entry.path().filename().string());
+    // The frames, and the trail include (--trail) that keyframe writes beside them; the
+    // copies of the template and of `pov` includes are the inputs, not outputs.
+    const std::string name = entry.path().filename().string();
+    const std::string trail = "trail.inc";
+    if (entry.path().extension() == ".pov" ||
+        (name.size() >= trail.size() &&
+         name.compare(name.size() - trail.size(), trail.size(), trail) == 0))
+      names.insert(name);
   }
   return names;
 }

@@ -1,4 +1,5 @@
-# Golden frames: every example as it is, and every mode. "NAME|EXAMPLE|OPTIONS".
+# Golden frames: every example as it is, and every mode. "NAME|EXAMPLE|OPTIONS": EXAMPLE
+# is examples/EXAMPLE.key, or with a suffix of its own a file of examples/ (a scene file).
 set(KF_EXAMPLES_DIR ${PROJECT_SOURCE_DIR}/examples)
 set(KF_GOLDEN_CASES
   "fly-by|fly-by|"
@@ -26,7 +27,10 @@ set(KF_GOLDEN_CASES
   "camera-chase|zigzag|--camera chase"
   "camera-rigid|zigzag|--camera-smooth 0"
   "camera-direction|fly-by|--camera-direction 0,1,-0.5 --framing 0.6"
-  "camera-path|fly-by|--camera path:${KF_CAMERA_DIR}/over-the-top.txt")
+  "camera-path|fly-by|--camera path:${KF_CAMERA_DIR}/over-the-top.txt"
+  "scene-two|scene/scene.txt|--trail"
+  "scene-three|scene/three.txt|"
+  "scene-late-early|scene/late-early.txt|")
 set(KF_GOLDEN_UPDATE)
 foreach(case ${KF_GOLDEN_CASES})
   string(REPLACE "|" ";" fields "${case}")
@@ -38,8 +42,11 @@ foreach(case ${KF_GOLDEN_CASES})
     list(GET fields 2 option_text)
     separate_arguments(options UNIX_COMMAND "${option_text}")
   endif()
+  if(NOT example MATCHES "\\.")
+    set(example ${example}.key)
+  endif()
   set(args $<TARGET_FILE:keyframe> $<TARGET_FILE:golden_compare> ${name}
-           ${KF_EXAMPLES_DIR}/${example}.key ${KF_WORK}/golden ${options})
+           ${KF_EXAMPLES_DIR}/${example} ${KF_WORK}/golden ${options})
   kf_add_test(golden.${name} 0 "(^|\n)[1-9][0-9]* golden files, 0 differ " LABELS golden
               COMMAND ${KF_CHECKERS}/golden check ${args})
   list(APPEND KF_GOLDEN_UPDATE COMMAND ${KF_CHECKERS}/golden update ${args})

@@ -1,0 +1,55 @@
+// Frame 8 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 8;
+#declare KF_Frame_Count = 17;
+#declare KF_Time = 2;
+#declare KF_early_Position = <-0.25, 1.4, -0.25>;
+#declare KF_early_Orientation = <0.9558759082, 0.1350466572, 0.2608901079, 0>;
+#declare KF_early_Transform = transform { matrix <0.8638727032, 0.070464674, -0.4987571377,  0.070464674, 0.9635248007, 0.2581756922,  0.4987571377, -0.2581756922, 0.8273975039,  -0.25, 1.4, -0.25> }
+#declare KF_early_Radius = 1;
+#declare KF_late_Position = <-0.1666666667, 0.8333333333, -2.1666666667>;
+#declare KF_late_Orientation = <0.9659258263, 0, 0, -0.2588190451>;
+#declare KF_late_Transform = transform { matrix <0.8660254038, -0.5, 0,  0.5, 0.8660254038, 0,  0, 0, 1,  -0.1666666667, 0.8333333333, -2.1666666667> }
+#declare KF_late_Radius = 0.5;
+#declare KF_Camera_Location = <6.8401302752, 5.8133103577, -16.8473047539>;
+#declare KF_Camera_Look_At = <-0.2083333333, 1.1166666667, -1.2083333333>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.7879428206;
+#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
+#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Object_Radius = 1;
+#declare KF_Path_Min = <-3, 0.5, -2.5>;
+#declare KF_Path_Max = <3, 1.6, 1>;
+#declare KF_Path_Center = <0, 1.05, -0.75>;
+#declare KF_Path_Radius = 3.4734708866;
+#declare KF_Path_Step = 0.5153882032;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+#declare KF_Template_Object = KF_Object;
+
+// early: the template's KF_Object
+object { KF_Template_Object transform { KF_early_Transform } }
+
+// late: ball.inc
+#declare KF_Object_Radius = 0.5;
+#undef KF_Object
+#include "ball.inc"
+#ifndef (KF_Object)
+  #error "ball.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_late_Transform } }

@@ -1,0 +1,74 @@
+// Frame 3 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 3;
+#declare KF_Frame_Count = 19;
+#declare KF_Time = 0.75;
+#declare KF_ball_Position = <-1.5, 0.95, 0>;
+#declare KF_ball_Orientation = <0.9238795325, 0, 0, -0.3826834324>;
+#declare KF_ball_Transform = transform { matrix <0.7071067812, -0.7071067812, 0,  0.7071067812, 0.7071067812, 0,  0, 0, 1,  -1.5, 0.95, 0> }
+#declare KF_ball_Radius = 0.5;
+#declare KF_moon_Position = <-1.9, 1.45, 0.2>;
+#declare KF_moon_Orientation = <0.8660254038, 0, 0.5, 0>;
+#declare KF_moon_Transform = transform { matrix <0.5, 0, -0.8660254038,  0, 1, 0,  0.8660254038, 0, 0.5,  -1.9, 1.45, 0.2> }
+#declare KF_moon_Radius = 0.25;
+#declare KF_crate_Position = <-0.75, 2.525, -1.125>;
+#declare KF_crate_Orientation = <0.9569403357, 0.2052622638, 0.2052622638, 0>;
+#declare KF_crate_Transform = transform { matrix <0.9157348062, 0.0842651938, -0.3928474792,  0.0842651938, 0.9157348062, 0.3928474792,  0.3928474792, -0.3928474792, 0.8314696123,  -0.75, 2.525, -1.125> }
+#declare KF_crate_Radius = 0.6;
+#declare KF_Camera_Location = <5.4645206512, 5.9951939145, -15.4109087148>;
+#declare KF_Camera_Look_At = <-1.3428571429, 1.4714285714, -0.2928571429>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.7840119854;
+#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
+#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Object_Radius = 0.6;
+#declare KF_Path_Min = <-2.5, 0.5, -1.2>;
+#declare KF_Path_Max = <3.6, 2.6, 1.4>;
+#declare KF_Path_Center = <0.55, 1.55, 0.1>;
+#declare KF_Path_Radius = 3.3249060137;
+#declare KF_Path_Step = 0.6148622249;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+#declare KF_Template_Object = KF_Object;
+
+// ball: ball.inc
+#declare KF_Object_Radius = 0.5;
+#undef KF_Object
+#include "ball.inc"
+#ifndef (KF_Object)
+  #error "ball.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_ball_Transform } }
+
+// moon: moon.inc
+#declare KF_Object_Radius = 0.25;
+#undef KF_Object
+#include "moon.inc"
+#ifndef (KF_Object)
+  #error "moon.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_moon_Transform } }
+
+// crate: crate.inc
+#declare KF_Object_Radius = 0.6;
+#undef KF_Object
+#include "crate.inc"
+#ifndef (KF_Object)
+  #error "crate.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_crate_Transform } }

@@ -1,0 +1,74 @@
+// Frame 17 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 17;
+#declare KF_Frame_Count = 19;
+#declare KF_Time = 4.25;
+#declare KF_ball_Position = <3.1666666667, 1.0833333333, 0.4166666667>;
+#declare KF_ball_Orientation = <-0.608761429, 0, 0, -0.7933533403>;
+#declare KF_ball_Transform = transform { matrix <-0.2588190451, 0.9659258263, 0,  -0.9659258263, -0.2588190451, 0,  0, 0, 1,  3.1666666667, 1.0833333333, 0.4166666667> }
+#declare KF_ball_Radius = 0.5;
+#declare KF_moon_Position = <3.3833333333, 1.6833333333, 1.05>;
+#declare KF_moon_Orientation = <-0.984807753, 0, 0.1736481777, 0>;
+#declare KF_moon_Transform = transform { matrix <0.9396926208, 0, 0.3420201433,  0, 1, 0,  -0.3420201433, 0, 0.9396926208,  3.3833333333, 1.6833333333, 1.05> }
+#declare KF_moon_Radius = 0.25;
+#declare KF_crate_Position = <2.75, 2.58, -0.82>;
+#declare KF_crate_Orientation = <-0.0784590957, 0.704927007, 0.704927007, 0>;
+#declare KF_crate_Transform = transform { matrix <0.0061558297, 0.9938441703, 0.110615871,  0.9938441703, 0.0061558297, -0.110615871,  -0.110615871, 0.110615871, -0.9876883406,  2.75, 2.58, -0.82> }
+#declare KF_crate_Radius = 0.6;
+#declare KF_Camera_Location = <8.7000731757, 5.3451880542, -12.338499021>;
+#declare KF_Camera_Look_At = <3.0785714286, 1.5966666667, 0.1538095238>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.7747466424;
+#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
+#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Object_Radius = 0.6;
+#declare KF_Path_Min = <-2.5, 0.5, -1.2>;
+#declare KF_Path_Max = <3.6, 2.6, 1.4>;
+#declare KF_Path_Center = <0.55, 1.55, 0.1>;
+#declare KF_Path_Radius = 3.3249060137;
+#declare KF_Path_Step = 0.6148622249;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+#declare KF_Template_Object = KF_Object;
+
+// ball: ball.inc
+#declare KF_Object_Radius = 0.5;
+#undef KF_Object
+#include "ball.inc"
+#ifndef (KF_Object)
+  #error "ball.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_ball_Transform } }
+
+// moon: moon.inc
+#declare KF_Object_Radius = 0.25;
+#undef KF_Object
+#include "moon.inc"
+#ifndef (KF_Object)
+  #error "moon.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_moon_Transform } }
+
+// crate: crate.inc
+#declare KF_Object_Radius = 0.6;
+#undef KF_Object
+#include "crate.inc"
+#ifndef (KF_Object)
+  #error "crate.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_crate_Transform } }

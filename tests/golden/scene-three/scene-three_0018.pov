@@ -1,0 +1,74 @@
+// Frame 18 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 18;
+#declare KF_Frame_Count = 19;
+#declare KF_Time = 4.5;
+#declare KF_ball_Position = <3.5, 1.2, 0.5>;
+#declare KF_ball_Orientation = <-0.7071067812, 0, 0, -0.7071067812>;
+#declare KF_ball_Transform = transform { matrix <0, 1, 0,  -1, 0, 0,  0, 0, 1,  3.5, 1.2, 0.5> }
+#declare KF_ball_Radius = 0.5;
+#declare KF_moon_Position = <3.6, 1.8, 1.4>;
+#declare KF_moon_Orientation = <-1, 0, 0, 0>;
+#declare KF_moon_Transform = transform { matrix <1, 0, 0,  0, 1, 0,  0, 0, 1,  3.6, 1.8, 1.4> }
+#declare KF_moon_Radius = 0.25;
+#declare KF_crate_Position = <3, 2.6, -0.8>;
+#declare KF_crate_Orientation = <-0.1736481777, 0.6963642403, 0.6963642403, 0>;
+#declare KF_crate_Transform = transform { matrix <0.0301536896, 0.9698463104, 0.2418447626,  0.9698463104, 0.0301536896, -0.2418447626,  -0.2418447626, 0.2418447626, -0.9396926208,  3, 2.6, -0.8> }
+#declare KF_crate_Radius = 0.6;
+#declare KF_Camera_Location = <8.9931455464, 5.4335256024, -12.2355615317>;
+#declare KF_Camera_Look_At = <3.3714285714, 1.6857142857, 0.2571428571>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.7740275621;
+#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
+#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Object_Radius = 0.6;
+#declare KF_Path_Min = <-2.5, 0.5, -1.2>;
+#declare KF_Path_Max = <3.6, 2.6, 1.4>;
+#declare KF_Path_Center = <0.55, 1.55, 0.1>;
+#declare KF_Path_Radius = 3.3249060137;
+#declare KF_Path_Step = 0.6148622249;
+
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+#declare KF_Template_Object = KF_Object;
+
+// ball: ball.inc
+#declare KF_Object_Radius = 0.5;
+#undef KF_Object
+#include "ball.inc"
+#ifndef (KF_Object)
+  #error "ball.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_ball_Transform } }
+
+// moon: moon.inc
+#declare KF_Object_Radius = 0.25;
+#undef KF_Object
+#include "moon.inc"
+#ifndef (KF_Object)
+  #error "moon.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_moon_Transform } }
+
+// crate: crate.inc
+#declare KF_Object_Radius = 0.6;
+#undef KF_Object
+#include "crate.inc"
+#ifndef (KF_Object)
+  #error "crate.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_crate_Transform } }

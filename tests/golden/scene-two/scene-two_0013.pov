@@ -1,0 +1,56 @@
+// Frame 13 of an animation made by keyframe; regenerate it rather than edit it.
+#version 3.7;
+
+#declare KF_Frame = 13;
+#declare KF_Frame_Count = 19;
+#declare KF_Time = 3.25;
+#declare KF_glider_Position = <0.7333333333, 1.7833333333, -0.1833333333>;
+#declare KF_glider_Orientation = <0.9955345475, -0.0943979066, 0, 0>;
+#declare KF_glider_Transform = transform { matrix <1, 0, 0,  0, 0.9821780705, -0.1879527544,  0, 0.1879527544, 0.9821780705,  0.7333333333, 1.7833333333, -0.1833333333> }
+#declare KF_glider_Radius = 0.7;
+#declare KF_ball_Position = <1.8333333333, 0.6166666667, 0.0833333333>;
+#declare KF_ball_Orientation = <-0.1305261922, 0, 0, -0.9914448614>;
+#declare KF_ball_Transform = transform { matrix <-0.9659258263, 0.2588190451, 0,  -0.2588190451, -0.9659258263, 0,  0, 0, 1,  1.8333333333, 0.6166666667, 0.0833333333> }
+#declare KF_ball_Radius = 0.5;
+#declare KF_Camera_Location = <6.4217208187, 4.4009574878, -10.9663791781>;
+#declare KF_Camera_Look_At = <1.4666666667, 1.0055555556, -0.0055555556>;
+#declare KF_Camera_Sky = <0, 1, 0>;
+#declare KF_Camera_Angle = 51.8461747039;
+#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
+#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Object_Radius = 0.7;
+#declare KF_Path_Min = <-3.6, 0.5, -0.3>;
+#declare KF_Path_Max = <3.5, 2.2, 0.5>;
+#declare KF_Path_Center = <-0.05, 1.35, 0.1>;
+#declare KF_Path_Radius = 3.5756118358;
+#declare KF_Path_Step = 0.3655285367;
+
+#include "scene-two_trail.inc"
+#include "default.inc"
+#ifndef (KF_Object)
+  #error "the template default.inc declares no KF_Object"
+#end
+
+camera {
+  perspective
+  location KF_Camera_Location
+  sky KF_Camera_Sky
+  up y
+  right x * 1.3333333333
+  angle KF_Camera_Angle
+  look_at KF_Camera_Look_At
+}
+
+#declare KF_Template_Object = KF_Object;
+
+// glider: the template's KF_Object
+object { KF_Template_Object transform { KF_glider_Transform } }
+
+// ball: ball.inc
+#declare KF_Object_Radius = 0.5;
+#undef KF_Object
+#include "ball.inc"
+#ifndef (KF_Object)
+  #error "ball.inc declares no KF_Object"
+#end
+object { KF_Object transform { KF_ball_Transform } }
