@@ -3,7 +3,9 @@
 // Compares a frame rendered without --trail (PLAIN) and with it (TRAIL), both PPM
 // (P6), and fails unless some pixels differ (the trail shows) and every pixel that
 // differs has its centre within TOLERANCE_PX of the trail's projection: the polyline
-// through KF_Trail_Points and the key markers at KF_Trail_Keys. The points are
+// through KF_Trail_Points and the key markers at KF_Trail_Keys. A scene's include
+// (KF_Trails_Points, KF_Trails_Keys) has a trail an object, and each must show: some
+// changed pixels near it and near no other. The points are
 // projected here, from the frame's camera as POV-Ray builds it (location, look_at,
 // sky, `right x * ASPECT`, `up y`, horizontal `angle`), not by keyframe's code. A
 // shadow, a reflection or a trail drawn in the wrong place changes pixels away from
@@ -66,20 +68,25 @@ bool read_camera(const char* path, Camera& camera) {
   return true;
 }
 
-// The positions of the array NAME in the trail include, one "<x, y, z>" a line.
-std::vector<V> read_array(const char* path, const std::string& name) {
+// The positions of the array NAME in the trail include, one "<x, y, z>" a line: one
+// list, or for a scene's KF_Trails_ arrays one list an object (each inner "array[").
+std::vector<std::vector<V>> read_arrays(const char* path, const std::string& name) {
   std::ifstream in(path);
   std::string line;
-  std::vector<V> out;
+  std::vector<std::vector<V>> out;
   bool inside = false;
   while (std::getline(in, line)) {
     if (line.rfind("#declare " + name + " = array[", 0) == 0) {
       inside = true;
     } else if (inside && line == "}") {
       break;
+    } else if (inside && line.rfind("  array[", 0) == 0) {
+      out.emplace_back();
     } else if (inside) {
       const std::vector<double> n = numbers_in(line);
-      if (n.size() == 3) out.push_back({n[0], n[1], n[2]});
+      if (n.size() != 3) continue;
+      if (out.empty()) out.emplace_back();
+      out.back().push_back({n[0], n[1], n[2]});
     }
   }
   return out;
@@ -111,10 +118,13 @@ int main(int argc, char** argv) {
     std::cout << "trail_check: the two images differ in size: FAIL\n";
     return 1;
   }
-  const std::vector<V> points = read_array(argv[2], "KF_Trail_Points");
-  const std::vector<V> keys = read_array(argv[2], "KF_Trail_Keys");
-  if (points.empty() || keys.empty()) {
-    std::cout << "trail_check: " << argv[2] << " has no points or no keys: FAIL\n";
+  // A key file's one trail, or a scene's one an object.
+  const std::string prefix =
+      read_arrays(argv[2], "KF_Trails_Points").empty() ? "KF_Trail_" : "KF_Trails_";
+  const std::vector<std::vector<V>> points = read_arrays(argv[2], prefix + "Points");
+  const std::vector<std::vector<V>> keys = read_arrays(argv[2], prefix + "Keys");
+  if (points.empty() || points.size() != keys.size()) {
+    std::cout << "trail_check: " << argv[2] << " has no points or not as many keys: FAIL\n";
     return 1;
   }
   // POV-Ray's look_at camera: direction towards look_at, right = sky x direction
@@ -132,15 +142,31 @@ int main(int argc, char** argv) {
     return P{(0.5 + dot(v, right) / depth / (2 * half_width)) * plain.width,
              (0.5 - dot(v, up) / depth / (2 * half_height)) * plain.height};
   };
-  std::vector<P> line, markers;
-  for (const V& p : points) line.push_back(project(p));
-  for (const V& k : keys) markers.push_back(project(k));
+  std::vector<std::vector<P>> lines(points.size()), markers(points.size());
+  for (std::size_t o = 0; o < points.size(); ++o) {
+    for (const V& p : points[o]) lines[o].push_back(project(p));
+    for (const V& k : keys[o]) markers[o].push_back(project(k));
+  }
   if (behind) {
     std::cout
         << "trail_check: part of the trail is behind the camera (choose another frame): FAIL\n";
     return 1;
   }
+  // Each trail's distance from a pixel's centre.
+  const auto distance = [&](std::size_t o, P centre) {
+    const std::vector<P>& line = lines[o];
+    double nearest = INFINITY;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      nearest = std::fmin(
+          nearest, distance_to_segment(centre, line[i], line[i + 1 < line.size() ? i + 1 : i]));
+    }
+    for (const P& m : markers[o])
+      nearest = std::fmin(nearest, std::hypot(centre.x - m.x, centre.y - m.y));
+    return nearest;
+  };
   long different = 0, outside = 0;
+  // The changed pixels near each trail and no other: every object's trail must show.
+  std::vector<long> alone(points.size(), 0);
   double farthest = 0;
   for (int y = 0; y < plain.height; ++y) {
     for (int x = 0; x < plain.width; ++x) {
@@ -152,20 +178,27 @@ int main(int argc, char** argv) {
       ++different;
       const P centre{x + 0.5, y + 0.5};
       double nearest = INFINITY;
-      for (std::size_t i = 0; i < line.size(); ++i) {
-        nearest = std::fmin(
-            nearest, distance_to_segment(centre, line[i], line[i + 1 < line.size() ? i + 1 : i]));
+      std::size_t near_count = 0, near_one = 0;
+      for (std::size_t o = 0; o < points.size(); ++o) {
+        const double d = distance(o, centre);
+        nearest = std::fmin(nearest, d);
+        if (d <= tolerance) ++near_count, near_one = o;
       }
-      for (const P& m : markers)
-        nearest = std::fmin(nearest, std::hypot(centre.x - m.x, centre.y - m.y));
+      if (near_count == 1) ++alone[near_one];
       farthest = std::fmax(farthest, nearest);
       if (nearest > tolerance) ++outside;
     }
   }
-  const bool ok = different > 0 && outside == 0;
+  bool every_trail = true;
+  for (const long n : alone) every_trail = every_trail && n > 0;
+  const bool ok = different > 0 && outside == 0 && every_trail;
   std::cout << "trail_check: " << different << " pixels differ, " << outside
             << " of them more than " << tolerance
-            << " px from the trail's projection (the farthest " << farthest << " px)"
-            << (ok ? ": ok\n" : ": FAIL\n");
+            << " px from the trail's projection (the farthest " << farthest << " px)";
+  if (points.size() > 1) {
+    std::cout << "; near one trail alone:";
+    for (const long n : alone) std::cout << " " << n;
+  }
+  std::cout << (ok ? ": ok\n" : ": FAIL\n");
   return ok ? 0 : 1;
 }

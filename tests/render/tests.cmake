@@ -1,3 +1,6 @@
+# The example scene files (examples/scene/), which the golden cases use too.
+set(KF_SCENE_DIR ${PROJECT_SOURCE_DIR}/examples/scene)
+
 # Every example renders with the object wholly in view.
 foreach(example ${KF_EXAMPLES})
   get_filename_component(name ${example} NAME_WE)
@@ -59,8 +62,10 @@ add_test(NAME render.small-object
 set_tests_properties(render.small-object PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;povray")
 
 # --trail shows in a render, and only where the trail projects: followed by the camera,
-# and from the fixed camera that sees the whole path and every key.
-foreach(trail_case "fly-by|${KF_EXAMPLE}|0020|" "zigzag-fixed|${KF_ZIGZAG}|0015|--camera fixed")
+# and from the fixed camera that sees the whole path and every key; a scene's, every
+# object's trail.
+foreach(trail_case "fly-by|${KF_EXAMPLE}|0020|" "zigzag-fixed|${KF_ZIGZAG}|0015|--camera fixed"
+                   "scene|${KF_SCENE_DIR}/scene.txt|0020|")
   string(REPLACE "|" ";" fields "${trail_case}")
   list(GET fields 0 case_name)
   list(GET fields 1 keys)
