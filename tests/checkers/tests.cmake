@@ -1,5 +1,5 @@
 foreach(tool golden_compare mask_check framing_check scenery_check camera_check colour_check png_pixels
-             trail_check poses_check gltf_check blur_check frame_times_check)
+             trail_check poses_check gltf_check blur_check frame_times_check objects_check)
   add_executable(${tool} checkers/${tool}.cpp)
   target_compile_options(${tool} PRIVATE ${KF_TEST_WARNINGS})
 endforeach()

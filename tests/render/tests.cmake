@@ -78,6 +78,17 @@ foreach(trail_case "fly-by|${KF_EXAMPLE}|0020|" "zigzag-fixed|${KF_ZIGZAG}|0015|
                       $<TARGET_FILE:trail_check> ${keys} ${frame} ${KF_WORK}/trail/${case_name} ${trail_options})
 endforeach()
 
+# The scene files of the golden cases (tests/golden/tests.cmake) rendered: every object
+# shows in every frame, each a self-lit ball of its own colour (tests/render/scene-check).
+foreach(scene_case "two|scene.txt" "three|three.txt" "late-early|late-early.txt")
+  string(REPLACE "|" ";" fields "${scene_case}")
+  list(GET fields 0 case_name)
+  list(GET fields 1 scene)
+  kf_add_test(render.scene-${case_name} 0 "scene-check: [2-9] objects in each of [1-9][0-9]* frames, each in its own colour"
+              SKIPPABLE LABELS render povray
+              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/scene-check $<TARGET_FILE:keyframe>
+                      $<TARGET_FILE:objects_check> ${KF_SCENE_DIR}/${scene} ${KF_WORK}/scene/${case_name})
+endforeach()
 
 kf_add_test(render.render-frames 0 "broken template stopped cleanly" SKIPPABLE LABELS render povray
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/render-frames-check $<TARGET_FILE:keyframe>
