@@ -141,10 +141,14 @@ std::string trail_include(const Interpolator& interpolator, const FrameTiming& t
 
 std::string scene_trail_include(const std::deque<PlannedObject>& objects, const FrameTiming& timing,
                                 std::size_t max_points) {
+  // The objects share the points that one object may have: every frame parses them all
+  // (100 objects of 4096 points each took POV-Ray 30 s a frame to parse).
+  const std::size_t each =
+      std::max<std::size_t>(max_points / std::max<std::size_t>(objects.size(), 1), 2);
   std::vector<ObjectTrail> trails;
   std::vector<std::string> names, positions;
   for (const PlannedObject& object : objects) {
-    trails.push_back(sample_trail(*object.interpolator, timing, max_points));
+    trails.push_back(sample_trail(*object.interpolator, timing, each));
     names.push_back("\"" + object.name + "\"");
     positions.push_back("KF_" + object.name + "_Position");
   }

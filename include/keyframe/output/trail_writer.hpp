@@ -45,7 +45,9 @@ std::string trail_include(const Interpolator& interpolator, const FrameTiming& t
 // identifier KF_<NAME>_Position, which each frame declares before it includes the
 // trail, so that the template need not know the names), and KF_Trails_Points,
 // KF_Trails_Times, KF_Trails_Keys and KF_Trails_Key_Times (each an array, as the one
-// object's above). The counts are the arrays' dimension_size().
+// object's above). The counts are the arrays' dimension_size(). The objects share
+// `max_points`: each is sampled as trail_times() does with max_points / objects
+// (at least 2), so that a frame parses no more points for many objects than for one.
 std::string scene_trail_include(const std::deque<PlannedObject>& objects, const FrameTiming& timing,
                                 std::size_t max_points = kTrailMaxPoints);
 

@@ -173,6 +173,26 @@ TEST(SceneTrailInclude, DeclaresEveryObjectsTrailInTheScenesOrder) {
   EXPECT_EQ(text.find("KF_Trail_"), std::string::npos) << text;
 }
 
+// Many objects share the points one object may have: each gets max_points / objects
+// (here 8 evenly spaced times), its keys still among them.
+TEST(SceneTrailInclude, TheObjectsShareThePointCap) {
+  std::deque<PlannedObject> objects;
+  for (const char* name : {"a", "b"}) {
+    PlannedObject& object = objects.emplace_back();
+    object.name = name;
+    object.track = make_track(kKeys);
+    object.interpolator.emplace(*object.track, InterpolationOptions{});
+  }
+  const FrameTiming timing = *frame_timing(0, 3.01, 30, 1000);
+  const std::string text = scene_trail_include(objects, timing, 16);
+  const std::size_t expected = trail_times(objects[0].track->times(), timing, 8).size();
+  EXPECT_LT(expected, 16u);
+  const std::string each = "  array[" + std::to_string(expected) + "] {\n";
+  const std::size_t first = text.find("#declare KF_Trails_Points = array[2] {\n" + each);
+  ASSERT_NE(first, std::string::npos) << text;
+  EXPECT_NE(text.find(each, first + 40), std::string::npos) << text;
+}
+
 TEST(TrailPath, IsBesideTheFrames) {
   EXPECT_EQ(trail_path("out/fly-by/fly-by_"), "out/fly-by/fly-by_trail.inc");
   EXPECT_EQ(trail_path("f"), "ftrail.inc");
