@@ -72,7 +72,7 @@ bool PovraySnapshot::start(ViewedAnimation& animation, double t, bool trail, int
       }
     }
     if (trail) {
-      write_trail(folder_ + "/f_", *plan.objects.front().interpolator, plan.timing);
+      write_trail(folder_ + "/f_", plan);
       scene.trail_include = "f_trail.inc";
     }
     FrameState frame;
