@@ -12,12 +12,12 @@
 #declare KF_late_Orientation = <1, 0, 0, 0>;
 #declare KF_late_Transform = transform { matrix <1, 0, 0,  0, 1, 0,  0, 0, 1,  -1, 0.5, -2> }
 #declare KF_late_Radius = 0.5;
-#declare KF_Camera_Location = <6.387828836, 6.0694598585, -17.9107103512>;
+#declare KF_Camera_Location = <5.1035262554, 5.213258138, -15.0567046164>;
 #declare KF_Camera_Look_At = <-1.3333333333, 0.95, -0.8333333333>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.733065703;
-#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
-#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Camera_Angle = 39.8832975925;
+#declare KF_Camera_Min = <5.0719000945, 4.9028436176, -17.7173761112>;
+#declare KF_Camera_Max = <8.4397728464, 5.9152128334, -13.7884470763>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.5, -2.5>;
 #declare KF_Path_Max = <3, 1.6, 1>;

@@ -12,12 +12,12 @@
 #declare KF_late_Orientation = <1, 0, 0, 0>;
 #declare KF_late_Transform = transform { matrix <1, 0, 0,  0, 1, 0,  0, 0, 1,  -1, 0.5, -2> }
 #declare KF_late_Radius = 0.5;
-#declare KF_Camera_Location = <6.632612482, 6.0062095604, -17.5780860555>;
+#declare KF_Camera_Location = <5.1221947803, 4.999264426, -14.2216022741>;
 #declare KF_Camera_Look_At = <-1, 1.05, -1>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.5746629088;
-#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
-#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Camera_Angle = 40.9821944802;
+#declare KF_Camera_Min = <5.0719000945, 4.9028436176, -17.7173761112>;
+#declare KF_Camera_Max = <8.4397728464, 5.9152128334, -13.7884470763>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.5, -2.5>;
 #declare KF_Path_Max = <3, 1.6, 1>;

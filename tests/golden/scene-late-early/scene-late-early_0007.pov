@@ -12,12 +12,12 @@
 #declare KF_late_Orientation = <0.9914448614, 0, 0, -0.1305261922>;
 #declare KF_late_Transform = transform { matrix <0.9659258263, -0.2588190451, 0,  0.2588190451, 0.9659258263, 0,  0, 0, 1,  -0.5833333333, 0.6666666667, -2.0833333333> }
 #declare KF_late_Radius = 0.5;
-#declare KF_Camera_Location = <6.7330475181, 5.917383054, -17.2365233413>;
+#declare KF_Camera_Location = <5.2586050371, 4.9344213999, -13.9599844946>;
 #declare KF_Camera_Look_At = <-0.6041666667, 1.0833333333, -1.1041666667>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.6892517992;
-#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
-#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Camera_Angle = 40.4256696726;
+#declare KF_Camera_Min = <5.0719000945, 4.9028436176, -17.7173761112>;
+#declare KF_Camera_Max = <8.4397728464, 5.9152128334, -13.7884470763>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.5, -2.5>;
 #declare KF_Path_Max = <3, 1.6, 1>;

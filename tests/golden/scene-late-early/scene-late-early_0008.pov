@@ -12,12 +12,12 @@
 #declare KF_late_Orientation = <0.9659258263, 0, 0, -0.2588190451>;
 #declare KF_late_Transform = transform { matrix <0.8660254038, -0.5, 0,  0.5, 0.8660254038, 0,  0, 0, 1,  -0.1666666667, 0.8333333333, -2.1666666667> }
 #declare KF_late_Radius = 0.5;
-#declare KF_Camera_Location = <6.8401302752, 5.8133103577, -16.8473047539>;
+#declare KF_Camera_Location = <5.4744301652, 4.9028436176, -13.8124156205>;
 #declare KF_Camera_Look_At = <-0.2083333333, 1.1166666667, -1.2083333333>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7879428206;
-#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
-#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Camera_Angle = 39.0263265321;
+#declare KF_Camera_Min = <5.0719000945, 4.9028436176, -17.7173761112>;
+#declare KF_Camera_Max = <8.4397728464, 5.9152128334, -13.7884470763>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.5, -2.5>;
 #declare KF_Path_Max = <3, 1.6, 1>;

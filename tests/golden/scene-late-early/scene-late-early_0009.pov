@@ -12,12 +12,12 @@
 #declare KF_late_Orientation = <0.9238795325, 0, 0, -0.3826834324>;
 #declare KF_late_Transform = transform { matrix <0.7071067812, -0.7071067812, 0,  0.7071067812, 0.7071067812, 0,  0, 0, 1,  0.25, 1, -2.25> }
 #declare KF_late_Radius = 0.5;
-#declare KF_Camera_Location = <6.9735962013, 5.72194537, -16.4970382893>;
+#declare KF_Camera_Location = <5.7547301554, 4.9093680061, -13.7884470763>;
 #declare KF_Camera_Look_At = <0.1875, 1.15, -1.3125>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.9120090656;
-#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
-#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Camera_Angle = 37.0768597376;
+#declare KF_Camera_Min = <5.0719000945, 4.9028436176, -17.7173761112>;
+#declare KF_Camera_Max = <8.4397728464, 5.9152128334, -13.7884470763>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.5, -2.5>;
 #declare KF_Path_Max = <3, 1.6, 1>;

@@ -12,12 +12,12 @@
 #declare KF_late_Orientation = <0.8660254038, 0, 0, -0.5>;
 #declare KF_late_Transform = transform { matrix <0.5, -0.8660254038, 0,  0.8660254038, 0.5, 0,  0, 0, 1,  0.6666666667, 1.1666666667, -2.3333333333> }
 #declare KF_late_Radius = 0.5;
-#declare KF_Camera_Location = <7.1412969546, 5.6596436653, -16.2439397792>;
+#declare KF_Camera_Location = <6.0807383704, 4.9526046092, -13.8871429254>;
 #declare KF_Camera_Look_At = <0.5833333333, 1.1833333333, -1.4166666667>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 52.1154444803;
-#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
-#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Camera_Angle = 35.0114656884;
+#declare KF_Camera_Min = <5.0719000945, 4.9028436176, -17.7173761112>;
+#declare KF_Camera_Max = <8.4397728464, 5.9152128334, -13.7884470763>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.5, -2.5>;
 #declare KF_Path_Max = <3, 1.6, 1>;

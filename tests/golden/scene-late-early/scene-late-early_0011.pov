@@ -12,12 +12,12 @@
 #declare KF_late_Orientation = <0.7933533403, 0, 0, -0.608761429>;
 #declare KF_late_Transform = transform { matrix <0.2588190451, -0.9659258263, 0,  0.9659258263, 0.2588190451, 0,  0, 0, 1,  1.0833333333, 1.3333333333, -2.4166666667> }
 #declare KF_late_Radius = 0.5;
-#declare KF_Camera_Location = <7.3351552322, 5.6206643517, -16.0897609958>;
+#declare KF_Camera_Location = <6.4335077219, 5.0195660115, -14.0860998618>;
 #declare KF_Camera_Look_At = <0.7916666667, 1.2666666667, -1.4583333333>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 52.1279796643;
-#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
-#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Camera_Angle = 33.0541333417;
+#declare KF_Camera_Min = <5.0719000945, 4.9028436176, -17.7173761112>;
+#declare KF_Camera_Max = <8.4397728464, 5.9152128334, -13.7884470763>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.5, -2.5>;
 #declare KF_Path_Max = <3, 1.6, 1>;

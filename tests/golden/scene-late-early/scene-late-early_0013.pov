@@ -12,12 +12,12 @@
 #declare KF_late_Orientation = <0.555570233, 0, 0, -0.8314696123>;
 #declare KF_late_Transform = transform { matrix <-0.3826834324, -0.9238795325, 0,  0.9238795325, -0.3826834324, 0,  0, 0, 1,  1.875, 1.25, -2.25> }
 #declare KF_late_Radius = 0.5;
-#declare KF_Camera_Location = <7.7418650476, 5.5280432678, -15.9133329523>;
+#declare KF_Camera_Location = <7.1753397805, 5.1503597565, -14.6543879144>;
 #declare KF_Camera_Look_At = <1.1875, 1.225, -1.375>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 52.0225439921;
-#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
-#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Camera_Angle = 31.2608149282;
+#declare KF_Camera_Min = <5.0719000945, 4.9028436176, -17.7173761112>;
+#declare KF_Camera_Max = <8.4397728464, 5.9152128334, -13.7884470763>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.5, -2.5>;
 #declare KF_Path_Max = <3, 1.6, 1>;

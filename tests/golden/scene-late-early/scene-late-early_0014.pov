@@ -12,12 +12,12 @@
 #declare KF_late_Orientation = <0.3826834324, 0, 0, -0.9238795325>;
 #declare KF_late_Transform = transform { matrix <-0.7071067812, -0.7071067812, 0,  0.7071067812, -0.7071067812, 0,  0, 0, 1,  2.25, 1, -2> }
 #declare KF_late_Radius = 0.5;
-#declare KF_Camera_Location = <7.9383126991, 5.4463554732, -15.8211848852>;
+#declare KF_Camera_Location = <7.5711987125, 5.2016128155, -15.005376026>;
 #declare KF_Camera_Look_At = <1.375, 1.1, -1.25>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8754814472;
-#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
-#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Camera_Angle = 31.5174239874;
+#declare KF_Camera_Min = <5.0719000945, 4.9028436176, -17.7173761112>;
+#declare KF_Camera_Max = <8.4397728464, 5.9152128334, -13.7884470763>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.5, -2.5>;
 #declare KF_Path_Max = <3, 1.6, 1>;

@@ -12,12 +12,12 @@
 #declare KF_late_Orientation = <0.195090322, 0, 0, -0.9807852804>;
 #declare KF_late_Transform = transform { matrix <-0.9238795325, -0.3826834324, 0,  0.3826834324, -0.9238795325, 0,  0, 0, 1,  2.625, 0.75, -1.75> }
 #declare KF_late_Radius = 0.5;
-#declare KF_Camera_Location = <8.1298987962, 5.3433787213, -15.7140331716>;
+#declare KF_Camera_Location = <7.9948464999, 5.2533438571, -15.4139169576>;
 #declare KF_Camera_Look_At = <1.5625, 0.975, -1.125>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8067784372;
-#declare KF_Camera_Min = <5.7475401571, 5.2294595312, -17.9178153457>;
-#declare KF_Camera_Max = <8.3191892968, 6.0694598585, -15.5981984373>;
+#declare KF_Camera_Angle = 32.367367965;
+#declare KF_Camera_Min = <5.0719000945, 4.9028436176, -17.7173761112>;
+#declare KF_Camera_Max = <8.4397728464, 5.9152128334, -13.7884470763>;
 #declare KF_Object_Radius = 1;
 #declare KF_Path_Min = <-3, 0.5, -2.5>;
 #declare KF_Path_Max = <3, 1.6, 1>;

@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <1, 0, 0, 0>;
 #declare KF_crate_Transform = transform { matrix <1, 0, 0,  0, 1, 0,  0, 0, 1,  -1.5, 2.6, -1.2> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <4.6112022822, 5.7217539024, -15.3677511032>;
+#declare KF_Camera_Location = <4.6115117866, 5.7219602387, -15.368438891>;
 #declare KF_Camera_Look_At = <-2.2142857143, 1.1714285714, -0.2>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7757410634;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 39.21143124;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.9951847267, 0.0693085846, 0.0693085846, 0>;
 #declare KF_crate_Transform = transform { matrix <0.9903926402, 0.0096073598, -0.1379496896,  0.0096073598, 0.9903926402, 0.1379496896,  0.1379496896, -0.1379496896, 0.9807852804,  -1.25, 2.575, -1.175> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <4.900710862, 5.8201597443, -15.3959350477>;
+#declare KF_Camera_Location = <4.522776516, 5.5682035137, -14.5560809455>;
 #declare KF_Camera_Look_At = <-1.9238095238, 1.2714285714, -0.230952381>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7746634106;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 38.8117011735;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

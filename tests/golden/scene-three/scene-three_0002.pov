@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.9807852804, 0.1379496896, 0.1379496896, 0>;
 #declare KF_crate_Transform = transform { matrix <0.9619397663, 0.0380602337, -0.2705980501,  0.0380602337, 0.9619397663, 0.2705980501,  0.2705980501, -0.2705980501, 0.9238795325,  -1, 2.55, -1.15> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <5.1871298282, 5.9142298996, -15.4157682849>;
+#declare KF_Camera_Location = <4.4399519571, 5.4161113189, -13.755373016>;
 #declare KF_Camera_Look_At = <-1.6333333333, 1.3714285714, -0.2619047619>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7768880851;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 38.3803965244;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

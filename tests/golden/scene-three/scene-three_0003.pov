@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.9569403357, 0.2052622638, 0.2052622638, 0>;
 #declare KF_crate_Transform = transform { matrix <0.9157348062, 0.0842651938, -0.3928474792,  0.0842651938, 0.9157348062, 0.3928474792,  0.3928474792, -0.3928474792, 0.8314696123,  -0.75, 2.525, -1.125> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <5.4645206512, 5.9951939145, -15.4109087148>;
+#declare KF_Camera_Location = <4.3746674795, 5.2686251333, -12.9890127777>;
 #declare KF_Camera_Look_At = <-1.3428571429, 1.4714285714, -0.2928571429>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7840119854;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 37.9470150125;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

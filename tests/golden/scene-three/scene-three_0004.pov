@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.9238795325, 0.2705980501, 0.2705980501, 0>;
 #declare KF_crate_Transform = transform { matrix <0.8535533906, 0.1464466094, -0.5,  0.1464466094, 0.8535533906, 0.5,  0.5, -0.5, 0.7071067812,  -0.5, 2.5, -1.1> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <5.721239466, 6.0459279386, -15.3493395807>;
+#declare KF_Camera_Location = <4.3495494687, 5.1314679404, -12.3011395867>;
 #declare KF_Camera_Look_At = <-1.0523809524, 1.5714285714, -0.3238095238>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8025853924;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 37.6623238334;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

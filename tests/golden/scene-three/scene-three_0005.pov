@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.8819212643, 0.3333278292, 0.3333278292, 0>;
 #declare KF_crate_Transform = transform { matrix <0.7777851165, 0.2222148835, -0.5879378012,  0.2222148835, 0.7777851165, 0.5879378012,  0.5879378012, -0.5879378012, 0.555570233,  -0.25, 2.475, -1.075> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <5.9416925783, 6.042630111, -15.1875430198>;
+#declare KF_Camera_Location = <4.3982515652, 5.0136694355, -11.7576741017>;
 #declare KF_Camera_Look_At = <-0.7619047619, 1.6714285714, -0.3547619048>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8423330975;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 37.7953684468;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

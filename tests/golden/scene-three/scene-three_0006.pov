@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.8314696123, 0.3928474792, 0.3928474792, 0>;
 #declare KF_crate_Transform = transform { matrix <0.6913417162, 0.3086582838, -0.6532814824,  0.3086582838, 0.6913417162, 0.6532814824,  0.6532814824, -0.6532814824, 0.3826834324,  0, 2.45, -1.05> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <6.1149692049, 5.9654786935, -14.8927876039>;
+#declare KF_Camera_Location = <4.555190206, 4.9256260276, -11.4266120507>;
 #declare KF_Camera_Look_At = <-0.4714285714, 1.7714285714, -0.3857142857>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.9133680759;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 38.6120802076;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.7730104534, 0.4485837932, 0.4485837932, 0>;
 #declare KF_crate_Transform = transform { matrix <0.597545161, 0.402454839, -0.6935199227,  0.402454839, 0.597545161, 0.6935199227,  0.6935199227, -0.6935199227, 0.195090322,  0.25, 2.425, -1.025> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <6.2469328397, 5.8140003091, -14.4746187346>;
+#declare KF_Camera_Location = <4.8380917711, 4.8747729301, -11.3438608044>;
 #declare KF_Camera_Look_At = <-0.1238095238, 1.6595238095, -0.380952381>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8421166329;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 39.9966917851;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

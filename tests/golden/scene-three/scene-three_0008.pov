@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.7071067812, 0.5, 0.5, 0>;
 #declare KF_crate_Transform = transform { matrix <0.5, 0.5, -0.7071067812,  0.5, 0.5, 0.7071067812,  0.7071067812, -0.7071067812, 0,  0.5, 2.4, -1> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <6.3646658599, 5.6140616162, -13.9970553045>;
+#declare KF_Camera_Location = <5.236494384, 4.8619472989, -11.4900075801>;
 #declare KF_Camera_Look_At = <0.2238095238, 1.5476190476, -0.3761904762>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.797800644;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 41.9120034043;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.6360782203, 0.5456209754, 0.5456209754, 0>;
 #declare KF_crate_Transform = transform { matrix <0.4045955023, 0.5954044977, -0.694115238,  0.5954044977, 0.4045955023, 0.694115238,  0.694115238, -0.694115238, -0.1908089954,  0.75, 2.42, -0.98> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <6.5052079388, 5.4080199362, -13.5513982854>;
+#declare KF_Camera_Location = <5.7154412374, 4.881508802, -11.7963611713>;
 #declare KF_Camera_Look_At = <0.5714285714, 1.4485714286, -0.3728571429>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.790620487;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 43.9745247838;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.5591929035, 0.5862180894, 0.5862180894, 0>;
 #declare KF_crate_Transform = transform { matrix <0.3126967033, 0.6873032967, -0.655617991,  0.6873032967, 0.3126967033, 0.655617991,  0.655617991, -0.655617991, -0.3746065934,  1, 2.44, -0.96> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <6.6951714382, 5.2354730135, -13.2064670031>;
+#declare KF_Camera_Location = <6.2288074643, 4.9245636976, -12.1701026167>;
 #declare KF_Camera_Look_At = <0.919047619, 1.3495238095, -0.3695238095>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8061860236;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 45.7590227879;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

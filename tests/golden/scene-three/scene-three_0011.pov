@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.4771587603, 0.6214175398, 0.6214175398, 0>;
 #declare KF_crate_Transform = transform { matrix <0.2276804825, 0.7723195175, -0.5930296458,  0.7723195175, 0.2276804825, 0.5930296458,  0.5930296458, -0.5930296458, -0.544639035,  1.25, 2.46, -0.94> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <6.9379433023, 5.1197144125, -12.9770379317>;
+#declare KF_Camera_Location = <6.7316897045, 4.982212014, -12.5186966033>;
 #declare KF_Camera_Look_At = <1.2666666667, 1.2504761905, -0.3661904762>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8489272453;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 46.9515522578;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.3907311285, 0.650895224, 0.650895224, 0>;
 #declare KF_crate_Transform = transform { matrix <0.1526708148, 0.8473291852, -0.5086500508,  0.8473291852, 0.1526708148, 0.5086500508,  0.5086500508, -0.5086500508, -0.6946583705,  1.5, 2.48, -0.92> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <7.2178625926, 5.0661250953, -12.8324441102>;
+#declare KF_Camera_Location = <7.189702008, 5.0473513722, -12.7698650334>;
 #declare KF_Camera_Look_At = <1.6142857143, 1.1514285714, -0.3628571429>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.9250978511;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 47.3671338008;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.3007057995, 0.6743797232, 0.6743797232, 0>;
 #declare KF_crate_Transform = transform { matrix <0.0904239779, 0.9095760221, -0.4055797877,  0.9095760221, 0.0904239779, 0.4055797877,  0.4055797877, -0.4055797877, -0.8191520443,  1.75, 2.5, -0.9> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <7.514577182, 5.0674052064, -12.7290402373>;
+#declare KF_Camera_Location = <7.5866206331, 5.1154341739, -12.8891367954>;
 #declare KF_Camera_Look_At = <1.9071428571, 1.2404761905, -0.2595238095>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8497846878;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 46.7898209726;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.2079116908, 0.6916548015, 0.6916548015, 0>;
 #declare KF_crate_Transform = transform { matrix <0.0432272712, 0.9567727288, -0.2876062385,  0.9567727288, 0.0432272712, 0.2876062385,  0.2876062385, -0.2876062385, -0.9135454576,  2, 2.52, -0.88> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <7.8142458566, 5.1096138836, -12.6358911887>;
+#declare KF_Camera_Location = <7.9264878524, 5.1844418808, -12.885317846>;
 #declare KF_Camera_Look_At = <2.2, 1.3295238095, -0.1561904762>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8060726359;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 45.4849965428;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.1132032138, 0.7025613967, 0.7025613967, 0>;
 #declare KF_crate_Transform = transform { matrix <0.0128149676, 0.9871850324, -0.159064416,  0.9871850324, 0.0128149676, 0.159064416,  0.159064416, -0.159064416, -0.9743700648,  2.25, 2.54, -0.86> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <8.1116275395, 5.1774790037, -12.5402750462>;
+#declare KF_Camera_Location = <8.2266888883, 5.2541865696, -12.7959669324>;
 #declare KF_Camera_Look_At = <2.4928571429, 1.4185714286, -0.0528571429>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.785282976;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 43.6143152324;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <0.0174524064, 0.7069990854, 0.7069990854, 0>;
 #declare KF_crate_Transform = transform { matrix <0.0003045865, 0.9996954135, -0.0246776708,  0.9996954135, 0.0003045865, 0.0246776708,  0.0246776708, -0.0246776708, -0.999390827,  2.5, 2.56, -0.84> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <8.4065227431, 5.2585827428, -12.4405722394>;
+#declare KF_Camera_Location = <8.5076258534, 5.3259848162, -12.6652458177>;
 #declare KF_Camera_Look_At = <2.7857142857, 1.5076190476, 0.0504761905>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7772565643;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 41.3586462199;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

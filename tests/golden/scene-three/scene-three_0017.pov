@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <-0.0784590957, 0.704927007, 0.704927007, 0>;
 #declare KF_crate_Transform = transform { matrix <0.0061558297, 0.9938441703, 0.110615871,  0.9938441703, 0.0061558297, -0.110615871,  -0.110615871, 0.110615871, -0.9876883406,  2.75, 2.58, -0.82> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <8.7000731757, 5.3451880542, -12.338499021>;
+#declare KF_Camera_Location = <8.7860642583, 5.4025154426, -12.5295903156>;
 #declare KF_Camera_Look_At = <3.0785714286, 1.5966666667, 0.1538095238>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7747466424;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 38.9015634029;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

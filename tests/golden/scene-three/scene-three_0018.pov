@@ -16,12 +16,12 @@
 #declare KF_crate_Orientation = <-0.1736481777, 0.6963642403, 0.6963642403, 0>;
 #declare KF_crate_Transform = transform { matrix <0.0301536896, 0.9698463104, 0.2418447626,  0.9698463104, 0.0301536896, -0.2418447626,  -0.2418447626, 0.2418447626, -0.9396926208,  3, 2.6, -0.8> }
 #declare KF_crate_Radius = 0.6;
-#declare KF_Camera_Location = <8.9931455464, 5.4335256024, -12.2355615317>;
+#declare KF_Camera_Location = <9.0723035877, 5.4862976299, -12.4114682901>;
 #declare KF_Camera_Look_At = <3.3714285714, 1.6857142857, 0.2571428571>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7740275621;
-#declare KF_Camera_Min = <4.6112022822, 5.0661250953, -15.4157682849>;
-#declare KF_Camera_Max = <8.9931455464, 6.0459279386, -12.2355615317>;
+#declare KF_Camera_Angle = 36.4194326155;
+#declare KF_Camera_Min = <4.3495494687, 4.8619472989, -15.368438891>;
+#declare KF_Camera_Max = <9.0723035877, 5.7219602387, -11.3438608044>;
 #declare KF_Object_Radius = 0.6;
 #declare KF_Path_Min = <-2.5, 0.5, -1.2>;
 #declare KF_Path_Max = <3.6, 2.6, 1.4>;

@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <0.9914448614, 0, 0, -0.1305261922>;
 #declare KF_ball_Transform = transform { matrix <0.9659258263, -0.2588190451, 0,  0.2588190451, 0.9659258263, 0,  0, 0, 1,  -2.1666666667, 0.65, 0> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <2.2148626225, 4.1366727834, -10.4238743543>;
+#declare KF_Camera_Location = <2.1640195429, 4.102777397, -10.3108897329>;
 #declare KF_Camera_Look_At = <-2.5333333333, 0.9722222222, 0.1277777778>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7746774814;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 43.7312530085;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

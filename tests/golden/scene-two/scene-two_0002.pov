@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <0.9659258263, 0, 0, -0.2588190451>;
 #declare KF_ball_Transform = transform { matrix <0.8660254038, -0.5, 0,  0.5, 0.8660254038, 0,  0, 0, 1,  -1.8333333333, 0.8, 0> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <2.5576718868, 4.2784305064, -10.4508467479>;
+#declare KF_Camera_Location = <2.4533497922, 4.2088824433, -10.219019871>;
 #declare KF_Camera_Look_At = <-2.2, 1.1111111111, 0.1222222222>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7769448815;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 43.3996305635;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <0.9238795325, 0, 0, -0.3826834324>;
 #declare KF_ball_Transform = transform { matrix <0.7071067812, -0.7071067812, 0,  0.7071067812, 0.7071067812, 0,  0, 0, 1,  -1.5, 0.95, 0> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <2.9101004851, 4.4190059759, -10.4999866002>;
+#declare KF_Camera_Location = <2.7472332694, 4.3104278321, -10.1380594543>;
 #declare KF_Camera_Look_At = <-1.8666666667, 1.25, 0.1166666667>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7841461663;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 43.0536302352;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

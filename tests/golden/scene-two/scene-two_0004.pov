@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <0.8660254038, 0, 0, -0.5>;
 #declare KF_ball_Transform = transform { matrix <0.5, -0.8660254038, 0,  0.8660254038, 0.5, 0,  0, 0, 1,  -1.1666666667, 1.1, 0> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <3.2740386604, 4.5495766672, -10.576544731>;
+#declare KF_Camera_Location = <3.0511958337, 4.4010147827, -10.0813384494>;
 #declare KF_Camera_Look_At = <-1.5333333333, 1.3888888889, 0.1111111111>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8025558944;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 42.7360189246;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

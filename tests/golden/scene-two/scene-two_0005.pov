@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <0.7933533403, 0, 0, -0.608761429>;
 #declare KF_ball_Transform = transform { matrix <0.2588190451, -0.9659258263, 0,  0.9659258263, 0.2588190451, 0,  0, 0, 1,  -0.8333333333, 1.25, 0> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <3.6464058647, 4.6535295405, -10.6751841328>;
+#declare KF_Camera_Location = <3.373174211, 4.4713751047, -10.06800268>;
 #declare KF_Camera_Look_At = <-1.2, 1.5277777778, 0.1055555556>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8404668792;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 42.5316247681;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

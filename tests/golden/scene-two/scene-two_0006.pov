@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <0.7071067812, 0, 0, -0.7071067812>;
 #declare KF_ball_Transform = transform { matrix <0, -1, 0,  1, 0, 0,  0, 0, 1,  -0.5, 1.4, 0> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <4.0193604355, 4.7117320515, -10.7798796401>;
+#declare KF_Camera_Location = <3.720693862, 4.5126210026, -10.1161761436>;
 #declare KF_Camera_Look_At = <-0.8666666667, 1.6666666667, 0.1>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.9040242193;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 42.530612232;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <0.608761429, 0, 0, -0.7933533403>;
 #declare KF_ball_Transform = transform { matrix <-0.2588190451, -0.9659258263, 0,  0.9659258263, -0.2588190451, 0,  0, 0, 1,  -0.1666666667, 1.25, 0> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <4.3846911659, 4.7132731411, -10.8727399508>;
+#declare KF_Camera_Location = <4.0963903347, 4.521072587, -10.232071437>;
 #declare KF_Camera_Look_At = <-0.5333333333, 1.5388888889, 0.0666666667>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.84026847;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 42.6288038062;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <0.5, 0, 0, -0.8660254038>;
 #declare KF_ball_Transform = transform { matrix <-0.5, -0.8660254038, 0,  0.8660254038, -0.5, 0,  0, 0, 1,  0.1666666667, 1.1, 0> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <4.7385690687, 4.6631677358, -10.9437335883>;
+#declare KF_Camera_Location = <4.4954655612, 4.5010987308, -10.4035035718>;
 #declare KF_Camera_Look_At = <-0.2, 1.4111111111, 0.0333333333>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8049939262;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 42.9236396442;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <0.3826834324, 0, 0, -0.9238795325>;
 #declare KF_ball_Transform = transform { matrix <-0.7071067812, -0.7071067812, 0,  0.7071067812, -0.7071067812, 0,  0, 0, 1,  0.5, 0.95, 0> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <5.0823791962, 4.5807590596, -10.9920651482>;
+#declare KF_Camera_Location = <4.9071986567, 4.4639720332, -10.6027750604>;
 #declare KF_Camera_Look_At = <0.1333333333, 1.2833333333, 0>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7946975186;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 43.3143293654;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <0.2588190451, 0, 0, -0.9659258263>;
 #declare KF_ball_Transform = transform { matrix <-0.8660254038, -0.5, 0,  0.5, -0.8660254038, 0,  0, 0, 1,  0.8333333333, 0.8, 0> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <5.4199504811, 4.4919814263, -11.0199034274>;
+#declare KF_Camera_Location = <5.3183651373, 4.4242578638, -10.794158219>;
 #declare KF_Camera_Look_At = <0.4666666667, 1.1555555556, -0.0333333333>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8075884913;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 43.6986259468;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

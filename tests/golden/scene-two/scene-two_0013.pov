@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <-0.1305261922, 0, 0, -0.9914448614>;
 #declare KF_ball_Transform = transform { matrix <-0.9659258263, 0.2588190451, 0,  -0.2588190451, -0.9659258263, 0,  0, 0, 1,  1.8333333333, 0.6166666667, 0.0833333333> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <6.4217208187, 4.4009574878, -10.9663791781>;
+#declare KF_Camera_Location = <6.4303970764, 4.4067416596, -10.9856597507>;
 #declare KF_Camera_Look_At = <1.4666666667, 1.0055555556, -0.0055555556>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8461747039;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 44.1250193901;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <-0.2588190451, 0, 0, -0.9659258263>;
 #declare KF_ball_Transform = transform { matrix <-0.8660254038, 0.5, 0,  -0.5, -0.8660254038, 0,  0, 0, 1,  2.1666666667, 0.7333333333, 0.1666666667> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <6.7550632714, 4.4531851491, -10.9011707766>;
+#declare KF_Camera_Location = <6.7427615205, 4.4449839818, -10.8738335525>;
 #declare KF_Camera_Look_At = <1.8, 1.1111111111, 0.0888888889>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.8046985594;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 43.9635429015;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

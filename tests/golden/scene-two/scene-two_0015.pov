@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <-0.3826834324, 0, 0, -0.9238795325>;
 #declare KF_ball_Transform = transform { matrix <-0.7071067812, 0.7071067812, 0,  -0.7071067812, -0.7071067812, 0,  0, 0, 1,  2.5, 0.85, 0.25> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <7.0883966047, 4.5336094572, -10.8204886819>;
+#declare KF_Camera_Location = <7.0317352767, 4.4958352386, -10.6945746198>;
 #declare KF_Camera_Look_At = <2.1333333333, 1.2166666667, 0.1833333333>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7848270683;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 43.7557837255;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;

@@ -12,12 +12,12 @@
 #declare KF_ball_Orientation = <-0.608761429, 0, 0, -0.7933533403>;
 #declare KF_ball_Transform = transform { matrix <-0.2588190451, 0.9659258263, 0,  -0.9659258263, -0.2588190451, 0,  0, 0, 1,  3.1666666667, 1.0833333333, 0.4166666667> }
 #declare KF_ball_Radius = 0.5;
-#declare KF_Camera_Location = <7.7550632714, 4.7320400252, -10.6385439>;
+#declare KF_Camera_Location = <7.5725402031, 4.6103579797, -10.2329370816>;
 #declare KF_Camera_Look_At = <2.8, 1.4277777778, 0.3722222222>;
 #declare KF_Camera_Sky = <0, 1, 0>;
-#declare KF_Camera_Angle = 51.7747177605;
-#declare KF_Camera_Min = <1.8777925373, 3.9963061359, -11.026679273>;
-#declare KF_Camera_Max = <8.0883966047, 4.8367088476, -10.409909342>;
+#declare KF_Camera_Angle = 43.3408609745;
+#declare KF_Camera_Min = <1.8763040059, 3.9953137817, -11.0094732745>;
+#declare KF_Camera_Max = <7.8394385472, 4.6707368092, -9.9913449196>;
 #declare KF_Object_Radius = 0.7;
 #declare KF_Path_Min = <-3.6, 0.5, -0.3>;
 #declare KF_Path_Max = <3.5, 2.2, 0.5>;
