@@ -188,7 +188,8 @@ TEST(SceneFile, ANameTheFramesUseForThemselvesIsReserved) {
 
 TEST(SceneFile, AnUnknownWordIsAnErrorWithTheNearestKnownWord) {
   const std::string expected =
-      "scene.txt:2:20: error: expected one of 'radius', 'pov', 'mesh', 'weight', 'translation' or 'rotation' after "
+      "scene.txt:2:20: error: expected one of 'radius', 'pov', 'mesh', 'weight', 'translation' or "
+      "'rotation' after "
       "KEYFILE, found ";
   EXPECT_EQ(error_on_line_2("object ball b.key  raduis 2"),
             expected + "'raduis'; did you mean 'radius'?");
