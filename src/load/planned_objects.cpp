@@ -183,12 +183,10 @@ bool load_scene_file(const std::string& text, const AnimationOptions& options,
                      PlannedAnimation& plan, std::ostream& messages) {
   plan.scene.named_objects = true;
   Diagnostics scene(plan.source_name);
+  // The lines without errors are read on, so that every file they name is checked too:
+  // a missing key file is reported with a mistyped word on another line, not after it.
   const SceneFile file = parse_scene_file(text, scene);
-  if (scene.has_errors()) {
-    report(scene, {options.quiet, options.werror}, messages);
-    return false;
-  }
-  bool ok = true;
+  bool ok = !scene.has_errors();
   for (const SceneObject& line : file.objects) {
     ok = read_scene_object(line, options, plan, scene, messages) && ok;
   }

@@ -89,6 +89,15 @@ TEST_F(SceneLoad, ReportsEveryMissingFileAtItsPlaceAndEveryKeyFilesErrors) {
   }
 }
 
+// The scene file's own errors and those of the files its good lines name, at once.
+TEST_F(SceneLoad, ReportsTheFilesOfGoodLinesBesideTheBadLines) {
+  EXPECT_FALSE(load("object a a.key raduis 2\nobject b missing.key\n"));
+  const std::string out = messages_.str();
+  EXPECT_NE(out.find(":1:16: error: expected one of"), std::string::npos) << out;
+  EXPECT_NE(out.find(":2:10: error: cannot open '" + in_scene("missing.key")), std::string::npos)
+      << out;
+}
+
 TEST_F(SceneLoad, FramesTheNamedObjectAloneForChaseAndTrackByName) {
   options_.camera.mode = CameraMode::chase;
   options_.camera_object = "b";
