@@ -146,13 +146,14 @@ void add_camera_options(CLI::App& app, AnimationOptions& options, OptionTable& t
       ->type_name("frame|chase|track|fixed|path:FILE|chase:NAME|track:NAME")
       ->capture_default_str()
       ->check(camera_word_check(options));
-  table.framing =
-      app.add_option("--framing", options.camera.framing,
-                     "Share of the image height the object's bounding sphere fills (of the "
-                     "width, for an image taller than wide); every mode but fixed")
-          ->type_name("F")
-          ->capture_default_str()
-          ->check(open_unit_interval());
+  table.framing = app.add_option("--framing", options.camera.framing,
+                                 "Share of the image height the object's bounding sphere fills (a "
+                                 "scene's objects: their "
+                                 "spheres, together; of the "
+                                 "width, for an image taller than wide); every mode but fixed")
+                      ->type_name("F")
+                      ->capture_default_str()
+                      ->check(open_unit_interval());
   table.direction =
       app.add_option_function<std::string>(
              "--camera-direction",
