@@ -122,7 +122,7 @@ double height_share(const CameraView& view, double aspect, Vec3 centre, double r
 
 // The share of the image the framed members reach from its centre, as --framing counts
 // it (the larger of the height's share and the width's), from points on each sphere: a
-// lower bound of the exact extent, within a thousandth of it.
+// lower bound of the exact extent, within 0.2 % of it (points 5.6 degrees apart).
 double extent_share(const CameraView& view, double aspect, const CameraTarget& target,
                     const std::vector<Vec3>& p) {
   const Vec3 w = normalized(view.look_at - view.location);
@@ -132,9 +132,9 @@ double extent_share(const CameraView& view, double aspect, const CameraTarget& t
   const double tan_v = tan_h / aspect;
   double share = 0;
   for (std::size_t m : target.framed()) {
-    for (int a = 0; a < 128; ++a) {
-      for (int b = 0; b <= 64; ++b) {
-        const double theta = kPi * b / 64, phi = 2 * kPi * a / 128;
+    for (int a = 0; a < 64; ++a) {
+      for (int b = 0; b <= 32; ++b) {
+        const double theta = kPi * b / 32, phi = 2 * kPi * a / 64;
         const Vec3 n{std::sin(theta) * std::cos(phi), std::cos(theta),
                      std::sin(theta) * std::sin(phi)};
         const Vec3 q = p[m] + n * target.members()[m].radius - view.location;
@@ -220,7 +220,9 @@ Filmed film(const CameraTarget& target, const CameraSettings& settings,
         std::max(filmed.largest_zoom_bend,
                  std::fabs(filmed.zooms[i + 1] - 2 * filmed.zooms[i] + filmed.zooms[i - 1]));
   }
-  for (std::size_t i = 1; i + 1 < filmed.locations.size(); ++i) {
+  // `fixed` frames no radius (its lens is the nominal one): no ratio to take.
+  for (std::size_t i = 1; settings.mode != CameraMode::fixed && i + 1 < filmed.locations.size();
+       ++i) {
     filmed.largest_ratio =
         std::max(filmed.largest_ratio, second_difference(filmed.locations, i) / filmed.radii[i]);
   }
@@ -397,7 +399,7 @@ TEST(CameraTarget, TheCameraIsAsSmoothAsForOneObjectOnTheAimsPathPlusTheDolly) {
           of_one.largest_ratio, dolly_largest, of_group.least_share, of_group.largest_share,
           of_group.largest_zoom_bend);
       // Where the planned lens is tight the members fill the framing (within the
-      // sampling's thousandth).
+      // sampling's 0.2 %).
       EXPECT_GE(of_group.largest_share, 0.998) << "scenario " << n;
       // The zoom is planned, not the members' extent frame by frame: its second
       // difference (in log tan, a frame apart) stays under 0.009 in these scenarios,
