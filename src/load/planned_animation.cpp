@@ -97,12 +97,7 @@ bool load_camera_path(const AnimationOptions& options, PlannedAnimation& plan,
 
 // From the earliest first key of any object to the latest last key.
 FrameTiming checked_timing(const AnimationOptions& options, const PlannedAnimation& plan) {
-  double start = plan.objects.front().track->start_time();
-  double end = plan.objects.front().track->end_time();
-  for (const PlannedObject& object : plan.objects) {
-    start = std::min(start, object.track->start_time());
-    end = std::max(end, object.track->end_time());
-  }
+  const auto [start, end] = internal::clip_span(plan);
   const auto timing = frame_timing(start, end, options.fps, options.max_frames);
   if (!timing) {
     throw RunError("the animation would have " +

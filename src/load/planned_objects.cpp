@@ -153,12 +153,7 @@ void check_include_names(const SceneFile& file, const PlannedAnimation& plan,
 
 // The warning, once an object, that it holds its first or last pose for part of the clip.
 void warn_about_held(const SceneFile& file, const PlannedAnimation& plan, Diagnostics& scene) {
-  double start = plan.objects.front().track->start_time();
-  double end = plan.objects.front().track->end_time();
-  for (const PlannedObject& object : plan.objects) {
-    start = std::min(start, object.track->start_time());
-    end = std::max(end, object.track->end_time());
-  }
+  const auto [start, end] = clip_span(plan);
   for (std::size_t i = 0; i < plan.objects.size(); ++i) {
     const Track& track = *plan.objects[i].track;
     std::string held;
@@ -196,6 +191,16 @@ bool load_scene_file(const std::string& text, const AnimationOptions& options,
 }
 
 }  // namespace
+
+std::pair<double, double> clip_span(const PlannedAnimation& plan) {
+  double start = plan.objects.front().track->start_time();
+  double end = plan.objects.front().track->end_time();
+  for (const PlannedObject& object : plan.objects) {
+    start = std::min(start, object.track->start_time());
+    end = std::max(end, object.track->end_time());
+  }
+  return {start, end};
+}
 
 bool declares_object(const std::string& text) {
   static const std::regex declaration(R"(#[ \t]*declare[ \t]+KF_Object\b)");

@@ -4,6 +4,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <utility>
 
 #include "keyframe/load/animation_options.hpp"
 #include "keyframe/load/planned_animation.hpp"
@@ -17,6 +18,10 @@ namespace keyframe::internal {
 // pose there, which a scene file's line is warned of once. Every error of every file is
 // reported (as --quiet and --werror ask) before it returns false.
 bool load_objects(const AnimationOptions& options, PlannedAnimation& plan, std::ostream& messages);
+
+// The clip: from the earliest first key of any object to the latest last key (the
+// objects' tracks built).
+std::pair<double, double> clip_span(const PlannedAnimation& plan);
 
 // A template or `pov` include must declare KF_Object: without it every frame would fail
 // in POV-Ray, one by one, long after this run.
